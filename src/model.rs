@@ -1,8 +1,19 @@
 //! The track model as the outside world sees it: build from parameters,
 //! equilibrate under the initial wheel loads, advance by one internal step,
 //! read responses, save and restore the dynamic state.
+//!
+//! Wheel forces enter as consistent nodal loads of the Hermite rail element
+//! under the wheel, and rail displacements are read with the same shape
+//! functions, so load and response are reciprocal.
 
+use crate::assembly::{assemble, System};
+use crate::elements::beam;
+use crate::elements::interface::Zone;
 use crate::error::ModelError;
+use crate::factor::{Factor, Symbolic};
+use crate::irregularity::Profile;
+use crate::mesh::{Block, Mesh, NodeDofs};
+use crate::newmark::{Kinematics, Newmark};
 use crate::params::TrackParams;
 
 /// A wheel acting on the rail.
@@ -50,16 +61,99 @@ pub struct TrackState {
     pub acceleration: Vec<f64>,
 }
 
+/// Linear interpolation of a vertical nodal quantity along a node row.
+#[derive(Debug, Clone, Copy)]
+struct RowPoint {
+    dofs: [Option<usize>; 2],
+    weight: f64,
+}
+
+impl RowPoint {
+    fn new(mesh: &Mesh, block: &Block, row: usize, x: f64) -> RowPoint {
+        let g = mesh.interval(x).clamp(block.first_column, block.first_column + block.columns - 2);
+        let (x0, x1) = (mesh.x[g], mesh.x[g + 1]);
+        let local = g - block.first_column;
+        let z = |n: NodeDofs| n[1];
+        RowPoint {
+            dofs: [z(block.node(row, local)), z(block.node(row, local + 1))],
+            weight: ((x - x0) / (x1 - x0)).clamp(0.0, 1.0),
+        }
+    }
+
+    fn read(&self, values: &[f64]) -> f64 {
+        let value = |d: Option<usize>| d.map_or(0.0, |i| values[i]);
+        value(self.dofs[0]) * (1.0 - self.weight) + value(self.dofs[1]) * self.weight
+    }
+}
+
+/// Where the monitoring section reads each response.
+#[derive(Debug, Clone, Copy)]
+struct Monitor {
+    slab_top: RowPoint,
+    base_top: RowPoint,
+    base_bottom: RowPoint,
+    soil_top: RowPoint,
+    support: f64,
+}
+
+/// Largest displacement accepted as physical, m; beyond it a step is a fault.
+const DISPLACEMENT_LIMIT: f64 = 1.0;
+
 /// A built track model.
 pub struct TrackModel {
     params: TrackParams,
+    mesh: Mesh,
+    system: System,
+    symbolic: Symbolic,
+    integrator: Newmark,
+    state: Kinematics,
+    time: f64,
+    force: Vec<f64>,
+    monitor: Monitor,
+    profile: Option<Profile>,
 }
 
 impl TrackModel {
     /// Validates the parameters, meshes, assembles and factorizes.
     pub fn new(params: TrackParams) -> Result<Self, ModelError> {
         params.validate()?;
-        Ok(Self { params })
+        let mesh = Mesh::generate(&params)?;
+        let system = assemble(&mesh, &params)?;
+        let symbolic = Symbolic::analyse(&system.pattern)?;
+        let integrator = Newmark::new(&system, &symbolic, params.dt)?;
+        let x = params.monitor_x;
+        let slab = mesh.slab_at(x).ok_or_else(|| {
+            ModelError::parameter("monitor.x", x, "a position on a slab, not in a gap between slabs")
+        })?;
+        let base_bottom = mesh.base.rows() - 1;
+        let zone = Zone {
+            start: params.mud_start,
+            end: params.mud_end(),
+            residual: params.mud_residual,
+        };
+        let monitor = Monitor {
+            slab_top: RowPoint::new(&mesh, &mesh.slabs[slab], 0, x),
+            base_top: RowPoint::new(&mesh, &mesh.base, 0, x),
+            base_bottom: RowPoint::new(&mesh, &mesh.base, base_bottom, x),
+            soil_top: RowPoint::new(&mesh, &mesh.soil, 0, x),
+            support: zone.factor(x),
+        };
+        let profile = params
+            .irregularity_enabled
+            .then(|| Profile::generate(params.track_length, params.irregularity_seed as u64));
+        let n = mesh.dof_count;
+        Ok(Self {
+            params,
+            mesh,
+            system,
+            symbolic,
+            integrator,
+            state: Kinematics::zeros(n),
+            time: 0.0,
+            force: vec![0.0; n],
+            monitor,
+            profile,
+        })
     }
 
     /// The parameters the model was built with.
@@ -67,67 +161,193 @@ impl TrackModel {
         &self.params
     }
 
+    /// The mesh.
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// The assembled matrices.
+    pub fn system(&self) -> &System {
+        &self.system
+    }
+
     /// Number of free degrees of freedom.
     pub fn dof_count(&self) -> usize {
-        0
+        self.mesh.dof_count
+    }
+
+    /// Stored values of the Cholesky factor of the effective matrix.
+    pub fn factor_nnz(&self) -> usize {
+        self.symbolic.factor_nnz()
     }
 
     /// Simulation time, s.
     pub fn time(&self) -> f64 {
-        0.0
+        self.time
     }
 
-    /// Solves the static equilibrium under `wheels` and makes it the state at
-    /// time zero, with zero velocity and acceleration.
+    /// Builds the load vector of `wheels`; a wheel off the track must carry
+    /// no force.
+    fn load(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        let length = self.params.track_length;
+        for (i, w) in wheels.iter().enumerate() {
+            if !w.force.is_finite() {
+                return Err(ModelError::input(&format!("wheel[{}].F", i + 1), w.force, "finite"));
+            }
+            let on_track = w.x >= 0.0 && w.x <= length;
+            if !w.x.is_finite() || (!on_track && w.force != 0.0) {
+                return Err(ModelError::input(
+                    &format!("wheel[{}].x", i + 1),
+                    w.x,
+                    &format!("[0, track.length = {length}] m while wheel[{}].F is not 0", i + 1),
+                ));
+            }
+        }
+        self.force.fill(0.0);
+        for w in wheels.iter().filter(|w| w.force != 0.0) {
+            let (dofs, n) = self.rail_interpolation(w.x);
+            for (d, ni) in dofs.iter().zip(n.iter()) {
+                if let Some(d) = d {
+                    self.force[*d] += w.force * ni;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Rail dofs (w1, theta1, w2, theta2) around `x` and their shape values.
+    fn rail_interpolation(&self, x: f64) -> ([Option<usize>; 4], nalgebra::SVector<f64, 4>) {
+        let e = self.mesh.rail_element(x);
+        let (x0, x1) = (self.mesh.rail_x[e], self.mesh.rail_x[e + 1]);
+        let (a, b) = (self.mesh.rail_dofs[e], self.mesh.rail_dofs[e + 1]);
+        let xi = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
+        ([a[0], a[1], b[0], b[1]], beam::shape(xi, x1 - x0))
+    }
+
+    fn rail_value(&self, x: f64, values: &[f64]) -> f64 {
+        if !(x >= 0.0 && x <= self.params.track_length) {
+            return 0.0;
+        }
+        let (dofs, n) = self.rail_interpolation(x);
+        dofs.iter()
+            .zip(n.iter())
+            .map(|(d, ni)| d.map_or(0.0, |i| values[i] * ni))
+            .sum()
+    }
+
+    /// Solves the static equilibrium K u = f under `wheels` and makes it the
+    /// current state, with zero velocity and acceleration.
     pub fn equilibrate(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
-        let _ = wheels;
-        Err(ModelError::Solver("not built yet".into()))
+        self.load(wheels)?;
+        let mut stiffness = Factor::new(&self.symbolic, &self.system.pattern, &self.system.stiffness)?;
+        let mut u = self.force.clone();
+        stiffness.solve_in_place(&self.symbolic, &mut u);
+        check_displacements(&u, self.time)?;
+        self.state.u = u;
+        self.state.v.fill(0.0);
+        self.state.a.fill(0.0);
+        Ok(())
     }
 
     /// Advances one internal step of `dt` s; `wheels` are the loads at the end
     /// of the step. A wheel outside [0, track.length] must carry zero force.
+    /// On error the state is left as it was before the call.
     pub fn step(&mut self, dt: f64, wheels: &[WheelLoad]) -> Result<(), ModelError> {
-        let _ = (dt, wheels);
-        Err(ModelError::Solver("not built yet".into()))
+        if !(dt > 0.0 && dt.is_finite()) {
+            return Err(ModelError::input("step size", dt, "(0, inf) s"));
+        }
+        self.load(wheels)?;
+        if (dt - self.integrator.dt()).abs() > 1e-12 * dt {
+            self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
+        }
+        self.integrator
+            .step(&self.system, &self.symbolic, &mut self.state, &self.force, DISPLACEMENT_LIMIT)
+            .map_err(|detail| ModelError::Diverged {
+                time: self.time + dt,
+                detail,
+            })?;
+        self.time += dt;
+        Ok(())
     }
 
     /// Rail displacement at `x` m, m (0 outside the track).
     pub fn rail_displacement(&self, x: f64) -> f64 {
-        let _ = x;
-        0.0
+        self.rail_value(x, &self.state.u)
     }
 
     /// Rail velocity at `x` m, m/s (0 outside the track).
     pub fn rail_velocity(&self, x: f64) -> f64 {
-        let _ = x;
-        0.0
+        self.rail_value(x, &self.state.v)
     }
 
     /// Vertical track irregularity at `x` m, m (0 when disabled).
     pub fn irregularity(&self, x: f64) -> f64 {
-        let _ = x;
-        0.0
+        self.profile.as_ref().map_or(0.0, |p| p.at(x))
     }
 
     /// Responses at the monitoring section.
     pub fn section(&self) -> SectionResponse {
-        SectionResponse::default()
+        let m = &self.monitor;
+        let s = &self.state;
+        let p = &self.params;
+        let gap = m.base_bottom.read(&s.u) - m.soil_top.read(&s.u);
+        let gap_rate = m.base_bottom.read(&s.v) - m.soil_top.read(&s.v);
+        SectionResponse {
+            rail_z: self.rail_displacement(p.monitor_x),
+            slab_z: m.slab_top.read(&s.u),
+            slab_a: m.slab_top.read(&s.a),
+            base_z: m.base_top.read(&s.u),
+            base_a: m.base_top.read(&s.a),
+            subgrade_z: m.soil_top.read(&s.u),
+            subgrade_v: m.soil_top.read(&s.v),
+            subgrade_a: m.soil_top.read(&s.a),
+            contact_p: m.support * (p.contact.stiffness * gap + p.contact.damping * gap_rate),
+        }
     }
 
     /// A copy of the dynamic state.
     pub fn state(&self) -> TrackState {
         TrackState {
-            time: 0.0,
-            displacement: vec![],
-            velocity: vec![],
-            acceleration: vec![],
+            time: self.time,
+            displacement: self.state.u.clone(),
+            velocity: self.state.v.clone(),
+            acceleration: self.state.a.clone(),
         }
     }
 
     /// Restores a state taken from a model with the same parameters; fails
     /// when the vector lengths do not match or a value is not finite.
     pub fn restore(&mut self, state: &TrackState) -> Result<(), ModelError> {
-        let _ = state;
-        Err(ModelError::Solver("not built yet".into()))
+        let n = self.mesh.dof_count;
+        for (name, v) in [
+            ("state displacement", &state.displacement),
+            ("state velocity", &state.velocity),
+            ("state acceleration", &state.acceleration),
+        ] {
+            if v.len() != n {
+                return Err(ModelError::input(&format!("{name} length"), v.len() as f64, &format!("{n} (the model's dofs)")));
+            }
+            if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
+                return Err(ModelError::input(name, *bad, "finite"));
+            }
+        }
+        if !state.time.is_finite() {
+            return Err(ModelError::input("state time", state.time, "finite"));
+        }
+        self.time = state.time;
+        self.state.u.copy_from_slice(&state.displacement);
+        self.state.v.copy_from_slice(&state.velocity);
+        self.state.a.copy_from_slice(&state.acceleration);
+        Ok(())
+    }
+}
+
+fn check_displacements(u: &[f64], time: f64) -> Result<(), ModelError> {
+    match u.iter().find(|x| !(x.abs() <= DISPLACEMENT_LIMIT)) {
+        Some(bad) => Err(ModelError::Diverged {
+            time,
+            detail: format!("a displacement of {bad:e} m exceeds the limit of {DISPLACEMENT_LIMIT} m"),
+        }),
+        None => Ok(()),
     }
 }

@@ -1,0 +1,253 @@
+//! Global mass, damping and stiffness of the track, M a + C v + K u = f.
+//!
+//! Contributions: rail beam elements; fasteners (discrete spring-dampers,
+//! eq. 5); slab, base and subgrade continua (eq. 8-10) with Rayleigh damping
+//! C = alpha M + beta K per continuum; the CA mortar and the base-subgrade
+//! contact as distributed spring-dampers (eq. 11-12, with the residual
+//! factor); spring-dashpot boundaries (Lysmer-Kuhlemeyer dashpots rho c_p and
+//! rho c_s in parallel with springs E/t and G/t over the virtual depth t) at
+//! both ends of the base and subgrade, and at the bottom when it is not fixed.
+
+use crate::elements::interface::{self, Zone};
+use crate::elements::{beam, quad};
+use crate::error::ModelError;
+use crate::mesh::Mesh;
+use crate::params::TrackParams;
+use crate::sparse::{Pattern, Values};
+
+/// The assembled system.
+#[derive(Debug, Clone)]
+pub struct System {
+    /// Shared sparsity pattern.
+    pub pattern: Pattern,
+    /// Mass, kg (or kg m^2 for rotations).
+    pub mass: Values,
+    /// Damping, N s/m.
+    pub damping: Values,
+    /// Stiffness, N/m.
+    pub stiffness: Values,
+}
+
+/// One element contribution: its dofs and row-major dense matrices.
+struct Contribution<'a> {
+    dofs: &'a [Option<usize>],
+    mass: &'a [f64],
+    damping: &'a [f64],
+    stiffness: &'a [f64],
+}
+
+fn quad_material(layer: &crate::params::Continuum, width: f64, state: quad::PlaneState) -> quad::Material {
+    quad::Material {
+        youngs_modulus: layer.youngs_modulus,
+        poisson: layer.poisson,
+        density: layer.density,
+        thickness: width,
+        state,
+    }
+}
+
+/// Calls `visit` for every element of the track.
+fn for_each_element(
+    mesh: &Mesh,
+    p: &TrackParams,
+    mut visit: impl FnMut(Contribution<'_>),
+) -> Result<(), ModelError> {
+    // Rail.
+    let ei = p.rail_youngs_modulus * p.rail_second_moment;
+    for r in 0..mesh.rail_x.len() - 1 {
+        let length = mesh.rail_x[r + 1] - mesh.rail_x[r];
+        let (a, b) = (mesh.rail_dofs[r], mesh.rail_dofs[r + 1]);
+        let dofs = [a[0], a[1], b[0], b[1]];
+        let k = beam::stiffness(ei, length);
+        let m = beam::mass(p.rail_mass, length);
+        visit(Contribution {
+            dofs: &dofs,
+            mass: m.transpose().as_slice(),
+            damping: &[0.0; 16],
+            stiffness: k.transpose().as_slice(),
+        });
+    }
+    // Fasteners.
+    for f in &mesh.fasteners {
+        let slab = &mesh.slabs[f.slab];
+        let dofs = [mesh.rail_dofs[f.rail_node][0], slab.node(0, f.column - slab.first_column)[1]];
+        let spring = |s: f64| [s, -s, -s, s];
+        visit(Contribution {
+            dofs: &dofs,
+            mass: &[0.0; 4],
+            damping: &spring(p.fastener_damping),
+            stiffness: &spring(p.fastener_stiffness),
+        });
+    }
+    // Continua.
+    let (alpha, beta) = p.rayleigh();
+    use quad::PlaneState::{Strain, Stress};
+    let slab_material = [quad_material(&p.slab, p.slab_width, Stress)];
+    let base_material = [quad_material(&p.base, p.base_width, Stress)];
+    let soil_materials = [
+        quad_material(&p.upper, p.subgrade_width, Strain),
+        quad_material(&p.bottom, p.subgrade_width, Strain),
+        quad_material(&p.body, p.subgrade_width, Strain),
+    ];
+    let bodies = mesh
+        .slabs
+        .iter()
+        .map(|s| (s, &slab_material[..]))
+        .chain([(&mesh.base, &base_material[..]), (&mesh.soil, &soil_materials[..])]);
+    for (block, materials) in bodies {
+        for row in 0..block.rows() - 1 {
+            let material = &materials[block.row_material[row]];
+            for c in 0..block.columns - 1 {
+                let (x0, x1) = (mesh.x[block.first_column + c], mesh.x[block.first_column + c + 1]);
+                let (z0, z1) = (block.z[row], block.z[row + 1]);
+                let coords = [[x0, z0], [x1, z0], [x1, z1], [x0, z1]];
+                let nodes = [
+                    block.node(row, c),
+                    block.node(row, c + 1),
+                    block.node(row + 1, c + 1),
+                    block.node(row + 1, c),
+                ];
+                let dofs: Vec<Option<usize>> = nodes.iter().flatten().copied().collect();
+                let degenerate = || ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"));
+                let k = quad::stiffness(&coords, material).ok_or_else(degenerate)?;
+                let m = quad::mass(&coords, material).ok_or_else(degenerate)?;
+                let c_mat = m * alpha + k * beta;
+                visit(Contribution {
+                    dofs: &dofs,
+                    mass: m.transpose().as_slice(),
+                    damping: c_mat.transpose().as_slice(),
+                    stiffness: k.transpose().as_slice(),
+                });
+            }
+        }
+    }
+    // CA mortar under each slab.
+    let ca_width = p.slab_width.min(p.base_width);
+    for slab in &mesh.slabs {
+        let bottom = slab.rows() - 1;
+        for c in 0..slab.columns - 1 {
+            let g = slab.first_column + c;
+            let top = [slab.node(bottom, c), slab.node(bottom, c + 1)];
+            let below = [mesh.base.node(0, g), mesh.base.node(0, g + 1)];
+            let block = interface::support_block(mesh.x[g], mesh.x[g + 1], ca_width, &Zone::NONE);
+            interface_pair(&mut visit, top, below, &block, &p.ca);
+        }
+    }
+    // Base-subgrade contact with the mud-pumping zone.
+    let zone = Zone {
+        start: p.mud_start,
+        end: p.mud_end(),
+        residual: p.mud_residual,
+    };
+    let contact_width = p.base_width.min(p.subgrade_width);
+    let base_bottom = mesh.base.rows() - 1;
+    for g in 0..mesh.x.len() - 1 {
+        let top = [mesh.base.node(base_bottom, g), mesh.base.node(base_bottom, g + 1)];
+        let below = [mesh.soil.node(0, g), mesh.soil.node(0, g + 1)];
+        let block = interface::support_block(mesh.x[g], mesh.x[g + 1], contact_width, &zone);
+        interface_pair(&mut visit, top, below, &block, &p.contact);
+    }
+    // Spring-dashpot boundaries.
+    let t = p.boundary_depth;
+    for (block, materials) in [(&mesh.base, &base_material[..]), (&mesh.soil, &soil_materials[..])] {
+        let last = block.columns - 1;
+        for row in 0..block.rows() - 1 {
+            let material = &materials[block.row_material[row]];
+            let area = (block.z[row + 1] - block.z[row]) * material.thickness;
+            for column in [0, last] {
+                for node in [block.node(row, column), block.node(row + 1, column)] {
+                    // Normal to the end face is x, tangential is z.
+                    boundary_node(&mut visit, node, material, 0.5 * area, t, [0, 1]);
+                }
+            }
+        }
+    }
+    if p.bottom_absorbing {
+        let soil = &mesh.soil;
+        let bottom = soil.rows() - 1;
+        let material = &soil_materials[2];
+        for c in 0..soil.columns - 1 {
+            let area = (mesh.x[c + 1] - mesh.x[c]) * material.thickness;
+            for node in [soil.node(bottom, c), soil.node(bottom, c + 1)] {
+                // Normal to the bottom face is z, tangential is x.
+                boundary_node(&mut visit, node, material, 0.5 * area, t, [1, 0]);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Normal (z) and tangential (x) springs of an interface segment joining
+/// nodes `top` to nodes `below`.
+fn interface_pair(
+    visit: &mut impl FnMut(Contribution<'_>),
+    top: [[Option<usize>; 2]; 2],
+    below: [[Option<usize>; 2]; 2],
+    block: &nalgebra::Matrix2<f64>,
+    layer: &crate::params::Interface,
+) {
+    let coupled = interface::couple(block);
+    for (component, stiffness, damping) in [
+        (1, layer.stiffness, layer.damping),
+        (0, layer.stiffness * layer.tangential_ratio, 0.0),
+    ] {
+        let dofs = [top[0][component], top[1][component], below[0][component], below[1][component]];
+        let k = coupled * stiffness;
+        let c = coupled * damping;
+        visit(Contribution {
+            dofs: &dofs,
+            mass: &[0.0; 16],
+            damping: c.transpose().as_slice(),
+            stiffness: k.transpose().as_slice(),
+        });
+    }
+}
+
+/// Dashpots rho c and springs E/t (normal) and G/t (tangential) of a
+/// boundary node with tributary area `area` m^2. `axes` = [normal, tangential]
+/// dof component.
+fn boundary_node(
+    visit: &mut impl FnMut(Contribution<'_>),
+    node: [Option<usize>; 2],
+    material: &quad::Material,
+    area: f64,
+    depth: f64,
+    axes: [usize; 2],
+) {
+    let d = material.elasticity();
+    let (constrained, shear) = (d[(0, 0)], d[(2, 2)]);
+    let rho = material.density;
+    let normal = (area * (rho * constrained).sqrt(), area * material.youngs_modulus / depth);
+    let tangential = (area * (rho * shear).sqrt(), area * shear / depth);
+    for (axis, (c, k)) in axes.into_iter().zip([normal, tangential]) {
+        visit(Contribution {
+            dofs: &[node[axis]],
+            mass: &[0.0],
+            damping: &[c],
+            stiffness: &[k],
+        });
+    }
+}
+
+/// Assembles the system of `mesh` with parameters `p`.
+pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
+    let mut element_dofs: Vec<Vec<Option<usize>>> = Vec::new();
+    for_each_element(mesh, p, |e| element_dofs.push(e.dofs.to_vec()))?;
+    let pattern = Pattern::from_elements(mesh.dof_count, element_dofs.iter().map(|d| d.as_slice()));
+    drop(element_dofs);
+    let mut mass = Values::zeros(&pattern);
+    let mut damping = Values::zeros(&pattern);
+    let mut stiffness = Values::zeros(&pattern);
+    for_each_element(mesh, p, |e| {
+        let n = e.dofs.len();
+        mass.add(&pattern, e.dofs, |i, j| e.mass[i * n + j]);
+        damping.add(&pattern, e.dofs, |i, j| e.damping[i * n + j]);
+        stiffness.add(&pattern, e.dofs, |i, j| e.stiffness[i * n + j]);
+    })?;
+    Ok(System {
+        pattern,
+        mass,
+        damping,
+        stiffness,
+    })
+}

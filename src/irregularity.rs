@@ -1,0 +1,96 @@
+//! Random vertical track irregularity from the Chinese ballastless-track
+//! spectrum (TB/T 3352-2014), S(f) = A / f^k in mm^2/(1/m), by the spectral
+//! representation z(x) = sum sqrt(2 S(f_n) df) cos(2 pi f_n x + phi_n) over
+//! wavelengths of 2 to 200 m, with uniformly random phases from a seeded
+//! generator so that a run is reproducible.
+
+/// Lower band limit, 1/m (200 m wavelength).
+pub const F_MIN: f64 = 1.0 / 200.0;
+/// Upper band limit, 1/m (2 m wavelength).
+pub const F_MAX: f64 = 1.0 / 2.0;
+
+/// One-sided PSD of the vertical profile at spatial frequency `f` 1/m,
+/// mm^2/(1/m).
+pub fn spectrum(f: f64) -> f64 {
+    let (a, k) = if f < 0.0187 {
+        (1.0544e-5, 3.3891)
+    } else if f < 0.0474 {
+        (3.5588e-3, 1.9271)
+    } else if f < 0.1533 {
+        (1.9784e-2, 1.3643)
+    } else {
+        (3.9488e-4, 3.4516)
+    };
+    a / f.powf(k)
+}
+
+/// SplitMix64: a small, fully specified generator, so profiles are the same
+/// on every platform.
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_unit(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A generated profile, tabulated along the track.
+#[derive(Debug, Clone)]
+pub struct Profile {
+    spacing: f64,
+    values: Vec<f64>,
+}
+
+impl Profile {
+    /// Table spacing, m: 1/40 of the shortest wavelength, so linear
+    /// interpolation errs by under 0.4 % of the amplitude.
+    pub const SPACING: f64 = 0.05;
+
+    /// Generates the profile over [0, `length`] m from `seed`. The frequency
+    /// step is 1 / (2 length) (at most 1/1000 1/m) so the profile does not
+    /// repeat within the track.
+    pub fn generate(length: f64, seed: u64) -> Profile {
+        let df = (0.5 / length).min(1e-3);
+        let count = ((F_MAX - F_MIN) / df).round() as usize;
+        let mut rng = SplitMix64(seed);
+        let components: Vec<(f64, f64, f64)> = (0..count)
+            .map(|n| {
+                let f = F_MIN + (n as f64 + 0.5) * df;
+                let amplitude = 1e-3 * (2.0 * spectrum(f) * df).sqrt();
+                (amplitude, 2.0 * std::f64::consts::PI * f, 2.0 * std::f64::consts::PI * rng.next_unit())
+            })
+            .collect();
+        let points = (length / Self::SPACING).ceil() as usize + 1;
+        let values = (0..points)
+            .map(|i| {
+                let x = i as f64 * Self::SPACING;
+                components.iter().map(|&(a, w, phi)| a * (w * x + phi).cos()).sum()
+            })
+            .collect();
+        Profile {
+            spacing: Self::SPACING,
+            values,
+        }
+    }
+
+    /// Irregularity at `x` m, m; 0 outside the table.
+    pub fn at(&self, x: f64) -> f64 {
+        let s = x / self.spacing;
+        if !(s >= 0.0) || s > (self.values.len() - 1) as f64 {
+            return 0.0;
+        }
+        let i = (s.floor() as usize).min(self.values.len() - 2);
+        let w = s - i as f64;
+        self.values[i] * (1.0 - w) + self.values[i + 1] * w
+    }
+
+    /// Tabulated values, m, at multiples of [`Profile::SPACING`].
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+}

@@ -1,0 +1,407 @@
+//! Structured mesh of the track, generated from the parameters.
+//!
+//! All continua share one set of node columns along the track: the slab ends,
+//! the fasteners and the track ends are columns, and the intervals between
+//! them are split into equal elements no longer than `mesh.elementLength`.
+//! So fasteners, CA mortar and contact join node pairs at the same x. Slabs are
+//! separate blocks over their own columns (the gap columns belong to the base
+//! and subgrade only); the rail has `mesh.railDivisions` beam elements per
+//! column interval. Degrees of freedom are numbered column by column along
+//! the track, which keeps the matrix banded before the fill-reducing
+//! ordering.
+
+use crate::error::ModelError;
+use crate::params::TrackParams;
+
+/// Degrees of freedom of one node; `None` where the motion is prescribed zero.
+pub type NodeDofs = [Option<usize>; 2];
+
+/// A structured block of nodes (rows from the top down, columns along x).
+#[derive(Debug, Clone)]
+pub struct Block {
+    /// Index of the block's first column in [`Mesh::x`].
+    pub first_column: usize,
+    /// Number of node columns.
+    pub columns: usize,
+    /// Depth of each node row below the slab top, m, top row first.
+    pub z: Vec<f64>,
+    /// Material index of each element row (0 for single-material blocks).
+    pub row_material: Vec<usize>,
+    /// (u_x, u_z) degrees of freedom of node (row, column) at `row * columns + column`.
+    pub dofs: Vec<NodeDofs>,
+}
+
+impl Block {
+    /// Degrees of freedom of the node at `row`, local `column`.
+    pub fn node(&self, row: usize, column: usize) -> NodeDofs {
+        self.dofs[row * self.columns + column]
+    }
+
+    /// Number of node rows.
+    pub fn rows(&self) -> usize {
+        self.z.len()
+    }
+
+    /// Whether global column `column` lies in the block.
+    pub fn has_column(&self, column: usize) -> bool {
+        column >= self.first_column && column < self.first_column + self.columns
+    }
+}
+
+/// A fastener: a rail node joined to the slab top node below it.
+#[derive(Debug, Clone, Copy)]
+pub struct Fastener {
+    /// Rail node index.
+    pub rail_node: usize,
+    /// Slab index.
+    pub slab: usize,
+    /// Global column of the slab top node.
+    pub column: usize,
+}
+
+/// The generated mesh.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// x of every node column of the continua, m, increasing.
+    pub x: Vec<f64>,
+    /// x of every rail node, m, increasing.
+    pub rail_x: Vec<f64>,
+    /// (w, theta) degrees of freedom of each rail node.
+    pub rail_dofs: Vec<NodeDofs>,
+    /// The slabs, in order along the track.
+    pub slabs: Vec<Block>,
+    /// The concrete base (all columns).
+    pub base: Block,
+    /// The subgrade (all columns); row materials 0 upper bed, 1 bottom bed, 2 body.
+    pub soil: Block,
+    /// The fasteners.
+    pub fasteners: Vec<Fastener>,
+    /// Number of free degrees of freedom.
+    pub dof_count: usize,
+}
+
+/// A slab's extent along the track and its fastener positions, m.
+struct SlabLayout {
+    start: f64,
+    end: f64,
+    fasteners: Vec<f64>,
+}
+
+/// Slabs laid from the track start at the slab period, fasteners centred on
+/// each slab at the fastener spacing; the last slab is cut by the track end
+/// and dropped if no fastener is left on it.
+fn slab_layout(p: &TrackParams) -> Result<Vec<SlabLayout>, ModelError> {
+    let period = p.slab_period();
+    let per_slab = ((period / p.fastener_spacing).round() as usize).max(1);
+    let span = (per_slab - 1) as f64 * p.fastener_spacing;
+    if span >= p.slab_length {
+        return Err(ModelError::parameter(
+            "fastener.spacing",
+            p.fastener_spacing,
+            &format!(
+                "spacings such that round(slab period / spacing) - 1 = {} spans fit on slab.length = {} m",
+                per_slab - 1,
+                p.slab_length
+            ),
+        ));
+    }
+    let mut slabs = Vec::new();
+    let end_of_track = p.track_length - 0.5 * p.slab_gap;
+    let mut j = 0usize;
+    loop {
+        let start = j as f64 * period + 0.5 * p.slab_gap;
+        if start >= end_of_track {
+            break;
+        }
+        let centre = start + 0.5 * p.slab_length;
+        let end = (start + p.slab_length).min(end_of_track);
+        let fasteners: Vec<f64> = (0..per_slab)
+            .map(|m| centre + (m as f64 - 0.5 * (per_slab - 1) as f64) * p.fastener_spacing)
+            .filter(|&x| x < end)
+            .collect();
+        if !fasteners.is_empty() {
+            slabs.push(SlabLayout {
+                start,
+                end,
+                fasteners,
+            });
+        }
+        j += 1;
+    }
+    Ok(slabs)
+}
+
+/// Element heights through a stack of layers: geometric growth by `growth`
+/// from `first`, rescaled within each layer so its boundaries are node rows.
+/// Returns (height, layer index) per element row.
+fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)> {
+    let mut rows = Vec::new();
+    let mut h = first;
+    for (layer, &t) in thicknesses.iter().enumerate() {
+        let mut heights = Vec::new();
+        let mut sum = 0.0;
+        while sum < t * (1.0 - 1e-9) {
+            heights.push(h);
+            sum += h;
+            h *= growth;
+        }
+        // The last element would overshoot; rescale the layer to fit exactly.
+        rows.extend(heights.iter().map(|&hi| (hi * t / sum, layer)));
+    }
+    rows
+}
+
+/// Node columns: every breakpoint, intervals split into equal parts of at
+/// most `max_len`.
+fn columns(breakpoints: &mut Vec<f64>, max_len: f64) -> Vec<f64> {
+    breakpoints.sort_by(f64::total_cmp);
+    breakpoints.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let mut x = vec![breakpoints[0]];
+    for pair in breakpoints.windows(2) {
+        let len = pair[1] - pair[0];
+        let n = (len / max_len * (1.0 - 1e-9)).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            x.push(pair[0] + len * k as f64 / n as f64);
+        }
+    }
+    x
+}
+
+struct Numbering {
+    next: usize,
+}
+
+impl Numbering {
+    fn take(&mut self, free: bool) -> Option<usize> {
+        free.then(|| {
+            self.next += 1;
+            self.next - 1
+        })
+    }
+}
+
+impl Mesh {
+    /// Generates the mesh; parameters must already be validated.
+    pub fn generate(p: &TrackParams) -> Result<Mesh, ModelError> {
+        let layout = slab_layout(p)?;
+        let mut breakpoints = vec![0.0, p.track_length];
+        for s in &layout {
+            breakpoints.extend([s.start, s.end]);
+            breakpoints.extend(&s.fasteners);
+        }
+        let x = columns(&mut breakpoints, p.element_length);
+        let column_of = |xv: f64| -> usize {
+            x.partition_point(|&c| c < xv - 1e-9)
+        };
+        let divisions = p.rail_divisions as usize;
+        let rail_count = (x.len() - 1) * divisions + 1;
+        let rail_x: Vec<f64> = (0..rail_count)
+            .map(|r| {
+                let (i, k) = (r / divisions, r % divisions);
+                if i + 1 < x.len() {
+                    x[i] + (x[i + 1] - x[i]) * k as f64 / divisions as f64
+                } else {
+                    x[i]
+                }
+            })
+            .collect();
+
+        let plate_rows = p.plate_rows as usize;
+        let slab_z: Vec<f64> = (0..=plate_rows)
+            .map(|r| p.slab.thickness * r as f64 / plate_rows as f64)
+            .collect();
+        let base_z: Vec<f64> = (0..=plate_rows)
+            .map(|r| p.slab.thickness + p.base.thickness * r as f64 / plate_rows as f64)
+            .collect();
+        let soil_rows = graded_rows(
+            &[p.upper.thickness, p.bottom.thickness, p.body.thickness],
+            p.soil_top_height,
+            p.soil_growth,
+        );
+        let mut soil_z = vec![p.slab.thickness + p.base.thickness];
+        for &(h, _) in &soil_rows {
+            soil_z.push(soil_z.last().copied().unwrap_or(0.0) + h);
+        }
+
+        let block = |first: usize, columns: usize, z: Vec<f64>, row_material: Vec<usize>| Block {
+            first_column: first,
+            columns,
+            dofs: vec![[None, None]; z.len() * columns],
+            z,
+            row_material,
+        };
+        let mut slabs: Vec<Block> = layout
+            .iter()
+            .map(|s| {
+                let (c0, c1) = (column_of(s.start), column_of(s.end));
+                block(c0, c1 - c0 + 1, slab_z.clone(), vec![0; plate_rows])
+            })
+            .collect();
+        let mut base = block(0, x.len(), base_z, vec![0; plate_rows]);
+        let mut soil = block(
+            0,
+            x.len(),
+            soil_z,
+            soil_rows.iter().map(|&(_, layer)| layer).collect(),
+        );
+
+        // Number column by column along the track.
+        let mut rail_dofs = vec![[None, None]; rail_count];
+        let mut numbering = Numbering { next: 0 };
+        let mut slab_cursor = 0;
+        for i in 0..x.len() {
+            let rail_nodes = if i + 1 < x.len() {
+                i * divisions..(i + 1) * divisions
+            } else {
+                i * divisions..rail_count
+            };
+            for r in rail_nodes {
+                let pinned = r == 0 || r == rail_count - 1;
+                rail_dofs[r] = [numbering.take(!pinned), numbering.take(true)];
+            }
+            while slab_cursor < slabs.len()
+                && slabs[slab_cursor].first_column + slabs[slab_cursor].columns <= i
+            {
+                slab_cursor += 1;
+            }
+            if let Some(slab) = slabs.get_mut(slab_cursor).filter(|s| s.has_column(i)) {
+                let c = i - slab.first_column;
+                for row in 0..slab.rows() {
+                    slab.dofs[row * slab.columns + c] = [numbering.take(true), numbering.take(true)];
+                }
+            }
+            for row in 0..base.rows() {
+                base.dofs[row * base.columns + i] = [numbering.take(true), numbering.take(true)];
+            }
+            let bottom = soil.rows() - 1;
+            for row in 0..soil.rows() {
+                let free = row != bottom || p.bottom_absorbing;
+                soil.dofs[row * soil.columns + i] = [numbering.take(free), numbering.take(free)];
+            }
+        }
+
+        let mut fasteners = Vec::new();
+        for (j, s) in layout.iter().enumerate() {
+            for &xf in &s.fasteners {
+                let column = column_of(xf);
+                fasteners.push(Fastener {
+                    rail_node: column * divisions,
+                    slab: j,
+                    column,
+                });
+            }
+        }
+        Ok(Mesh {
+            x,
+            rail_x,
+            rail_dofs,
+            slabs,
+            base,
+            soil,
+            fasteners,
+            dof_count: numbering.next,
+        })
+    }
+
+    /// Index of the column interval [x_i, x_i+1] that holds `xv`, clamped
+    /// to the mesh.
+    pub fn interval(&self, xv: f64) -> usize {
+        self.x
+            .partition_point(|&c| c <= xv)
+            .saturating_sub(1)
+            .min(self.x.len() - 2)
+    }
+
+    /// Index of the rail element that holds `xv`, clamped to the rail.
+    pub fn rail_element(&self, xv: f64) -> usize {
+        self.rail_x
+            .partition_point(|&c| c <= xv)
+            .saturating_sub(1)
+            .min(self.rail_x.len() - 2)
+    }
+
+    /// Index of the slab whose extent holds `xv`, if any.
+    pub fn slab_at(&self, xv: f64) -> Option<usize> {
+        self.slabs.iter().position(|s| {
+            let x0 = self.x[s.first_column];
+            let x1 = self.x[s.first_column + s.columns - 1];
+            xv >= x0 - 1e-12 && xv <= x1 + 1e-12
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mesh(edit: impl Fn(&mut TrackParams)) -> (TrackParams, Mesh) {
+        let mut p = TrackParams {
+            track_length: 30.0,
+            monitor_x: 12.6,
+            mud_start: 12.6,
+            ..TrackParams::default()
+        };
+        edit(&mut p);
+        p.validate().unwrap();
+        let m = Mesh::generate(&p).unwrap();
+        (p, m)
+    }
+
+    #[test]
+    fn fasteners_are_on_columns_at_the_spacing() {
+        let (p, m) = mesh(|_| {});
+        let xs: Vec<f64> = m.fasteners.iter().map(|f| m.x[f.column]).collect();
+        for pair in xs.windows(2) {
+            assert!((pair[1] - pair[0] - p.fastener_spacing).abs() < 1e-9);
+        }
+        assert!((xs[0] - 0.315).abs() < 1e-9);
+        for f in &m.fasteners {
+            assert!((m.rail_x[f.rail_node] - m.x[f.column]).abs() < 1e-12);
+            assert!(m.slabs[f.slab].has_column(f.column));
+        }
+    }
+
+    #[test]
+    fn slabs_are_separate_with_gaps() {
+        let (p, m) = mesh(|_| {});
+        for pair in m.slabs.windows(2) {
+            let end = m.x[pair[0].first_column + pair[0].columns - 1];
+            let start = m.x[pair[1].first_column];
+            assert!((start - end - p.slab_gap).abs() < 1e-9);
+        }
+        let first = &m.slabs[0];
+        let length = m.x[first.first_column + first.columns - 1] - m.x[first.first_column];
+        assert!((length - p.slab_length).abs() < 1e-9);
+    }
+
+    #[test]
+    fn elements_respect_the_length_limit_and_numbering_is_dense() {
+        let (p, m) = mesh(|p| p.element_length = 0.2);
+        for pair in m.x.windows(2) {
+            assert!(pair[1] - pair[0] <= p.element_length + 1e-9);
+            assert!(pair[1] > pair[0]);
+        }
+        let mut seen = vec![false; m.dof_count];
+        let blocks = m.slabs.iter().chain([&m.base, &m.soil]);
+        let all = blocks.flat_map(|b| b.dofs.iter()).chain(m.rail_dofs.iter());
+        for d in all.flatten().flatten() {
+            assert!(!seen[*d], "dof {d} numbered twice");
+            seen[*d] = true;
+        }
+        assert!(seen.iter().all(|&s| s));
+    }
+
+    #[test]
+    fn soil_rows_grow_with_depth_and_hit_layer_boundaries() {
+        let (p, m) = mesh(|_| {});
+        let top = p.slab.thickness + p.base.thickness;
+        let z = &m.soil.z;
+        for boundary in [p.upper.thickness, p.upper.thickness + p.bottom.thickness] {
+            assert!(z.iter().any(|&zi| (zi - top - boundary).abs() < 1e-9));
+        }
+        let total = p.upper.thickness + p.bottom.thickness + p.body.thickness;
+        assert!((z.last().unwrap() - top - total).abs() < 1e-9);
+        let h: Vec<f64> = z.windows(2).map(|w| w[1] - w[0]).collect();
+        assert!(h.last().unwrap() > &(2.0 * h[0]));
+    }
+}

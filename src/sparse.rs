@@ -1,0 +1,139 @@
+//! Sparse symmetric matrices sharing one pattern: mass, damping and
+//! stiffness of the track. The pattern is built once from the element
+//! degree-of-freedom lists; values are then scattered into it. Both triangles
+//! are stored so that products need no special casing; the factorization
+//! reads the lower one.
+
+/// A compressed-sparse-column pattern, both triangles, rows sorted.
+#[derive(Debug, Clone)]
+pub struct Pattern {
+    /// Matrix dimension.
+    pub n: usize,
+    /// Start of each column in `rows`, length n + 1.
+    pub col_ptr: Vec<usize>,
+    /// Row index of each stored entry.
+    pub rows: Vec<usize>,
+}
+
+impl Pattern {
+    /// The pattern holding every pair of free degrees of freedom that share
+    /// an element.
+    pub fn from_elements<'a>(n: usize, elements: impl Iterator<Item = &'a [Option<usize>]>) -> Pattern {
+        let mut columns: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for dofs in elements {
+            for a in dofs.iter().flatten() {
+                for b in dofs.iter().flatten() {
+                    columns[*b].push(*a);
+                }
+            }
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut rows = Vec::new();
+        col_ptr.push(0);
+        for mut column in columns {
+            column.sort_unstable();
+            column.dedup();
+            rows.extend_from_slice(&column);
+            col_ptr.push(rows.len());
+        }
+        Pattern { n, col_ptr, rows }
+    }
+
+    /// Position of entry (row, col) in the value arrays.
+    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
+        let range = self.col_ptr[col]..self.col_ptr[col + 1];
+        self.rows[range.clone()]
+            .binary_search(&row)
+            .ok()
+            .map(|k| range.start + k)
+    }
+
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.rows.len()
+    }
+}
+
+/// Values of one matrix on a [`Pattern`].
+#[derive(Debug, Clone)]
+pub struct Values(pub Vec<f64>);
+
+impl Values {
+    /// All-zero values on `pattern`.
+    pub fn zeros(pattern: &Pattern) -> Values {
+        Values(vec![0.0; pattern.nnz()])
+    }
+
+    /// Adds a dense element matrix `m` (row-major, `dofs.len()` square).
+    /// Every pair of free dofs must be in the pattern.
+    pub fn add(&mut self, pattern: &Pattern, dofs: &[Option<usize>], m: impl Fn(usize, usize) -> f64) {
+        for (j, dj) in dofs.iter().enumerate() {
+            let Some(col) = dj else { continue };
+            for (i, di) in dofs.iter().enumerate() {
+                let Some(row) = di else { continue };
+                if let Some(pos) = pattern.position(*row, *col) {
+                    self.0[pos] += m(i, j);
+                }
+            }
+        }
+    }
+
+    /// y = A x.
+    pub fn mul(&self, pattern: &Pattern, x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        for (col, &xc) in x.iter().enumerate() {
+            let range = pattern.col_ptr[col]..pattern.col_ptr[col + 1];
+            for (&row, &v) in pattern.rows[range.clone()].iter().zip(&self.0[range]) {
+                y[row] += v * xc;
+            }
+        }
+    }
+
+    /// a * self + b * other + c * third, entry by entry.
+    pub fn combine(&self, a: f64, other: &Values, b: f64, third: &Values, c: f64) -> Values {
+        Values(
+            self.0
+                .iter()
+                .zip(&other.0)
+                .zip(&third.0)
+                .map(|((x, y), z)| a * x + b * y + c * z)
+                .collect(),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pattern_and_product_match_a_dense_assembly() {
+        let elements: Vec<Vec<Option<usize>>> = vec![
+            vec![Some(0), Some(1)],
+            vec![Some(1), None, Some(2)],
+            vec![Some(2), Some(3)],
+        ];
+        let pattern = Pattern::from_elements(4, elements.iter().map(|e| e.as_slice()));
+        let mut values = Values::zeros(&pattern);
+        let mut dense = [[0.0; 4]; 4];
+        for (e, dofs) in elements.iter().enumerate() {
+            let m = |i: usize, j: usize| (1 + e + i + j) as f64;
+            values.add(&pattern, dofs, m);
+            for (i, di) in dofs.iter().enumerate() {
+                for (j, dj) in dofs.iter().enumerate() {
+                    if let (Some(a), Some(b)) = (di, dj) {
+                        dense[*a][*b] += m(i, j);
+                    }
+                }
+            }
+        }
+        assert_eq!(pattern.nnz(), 10);
+        let x = [1.0, -2.0, 0.5, 3.0];
+        let mut y = [0.0; 4];
+        values.mul(&pattern, &x, &mut y);
+        for i in 0..4 {
+            let expected: f64 = (0..4).map(|j| dense[i][j] * x[j]).sum();
+            assert!((y[i] - expected).abs() < 1e-12);
+        }
+    }
+}
