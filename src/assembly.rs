@@ -134,11 +134,7 @@ fn for_each_element(
         }
     }
     // Base-subgrade contact with the mud-pumping zone.
-    let zone = Zone {
-        start: p.mud_start,
-        end: p.mud_end(),
-        residual: p.mud_residual,
-    };
+    let zone = Zone::mud_pumping(p);
     let contact_width = p.base_width.min(p.subgrade_width);
     let base_bottom = mesh.base.rows() - 1;
     for g in 0..mesh.x.len() - 1 {

@@ -126,11 +126,7 @@ impl TrackModel {
             ModelError::parameter("monitor.x", x, "a position on a slab, not in a gap between slabs")
         })?;
         let base_bottom = mesh.base.rows() - 1;
-        let zone = Zone {
-            start: params.mud_start,
-            end: params.mud_end(),
-            residual: params.mud_residual,
-        };
+        let zone = Zone::mud_pumping(&params);
         let monitor = Monitor {
             slab_top: RowPoint::new(&mesh, &mesh.slabs[slab], 0, x),
             base_top: RowPoint::new(&mesh, &mesh.base, 0, x),
@@ -290,8 +286,6 @@ impl TrackModel {
         let m = &self.monitor;
         let s = &self.state;
         let p = &self.params;
-        let gap = m.base_bottom.read(&s.u) - m.soil_top.read(&s.u);
-        let gap_rate = m.base_bottom.read(&s.v) - m.soil_top.read(&s.v);
         SectionResponse {
             rail_z: self.rail_displacement(p.monitor_x),
             slab_z: m.slab_top.read(&s.u),
@@ -301,8 +295,24 @@ impl TrackModel {
             subgrade_z: m.soil_top.read(&s.u),
             subgrade_v: m.soil_top.read(&s.v),
             subgrade_a: m.soil_top.read(&s.a),
-            contact_p: m.support * (p.contact.stiffness * gap + p.contact.damping * gap_rate),
+            contact_p: self.contact_pressure_between(&m.base_bottom, &m.soil_top, m.support),
         }
+    }
+
+    /// Base-subgrade contact pressure at `x` m, Pa, compression positive:
+    /// H(x) (k (z_base - z_subgrade) + c (v_base - v_subgrade)), eq. 11.
+    pub fn contact_pressure(&self, x: f64) -> f64 {
+        let base_bottom = RowPoint::new(&self.mesh, &self.mesh.base, self.mesh.base.rows() - 1, x);
+        let soil_top = RowPoint::new(&self.mesh, &self.mesh.soil, 0, x);
+        self.contact_pressure_between(&base_bottom, &soil_top, Zone::mud_pumping(&self.params).factor(x))
+    }
+
+    fn contact_pressure_between(&self, base: &RowPoint, soil: &RowPoint, support: f64) -> f64 {
+        let s = &self.state;
+        let contact = &self.params.contact;
+        let gap = base.read(&s.u) - soil.read(&s.u);
+        let gap_rate = base.read(&s.v) - soil.read(&s.v);
+        support * (contact.stiffness * gap + contact.damping * gap_rate)
     }
 
     /// A copy of the dynamic state.

@@ -149,7 +149,7 @@ impl Default for TrackParams {
             mud_start: 249.48,
             mud_length: 0.0,
             mud_residual: 0.0,
-            subgrade_width: 1.0,
+            subgrade_width: 7.0,
             upper: Continuum {
                 thickness: 0.4,
                 youngs_modulus: 2.0e8,

@@ -1,0 +1,80 @@
+//! Verification rung 6: the mud-pumping defect (eq. 11-12 with the residual
+//! factor), on static solutions under one 68.7 kN wheel at the zone centre.
+
+use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+
+const CENTRE: f64 = 30.24 + 2.52;
+const FORCE: f64 = 68.7e3;
+
+fn solve(length: f64, residual: f64) -> TrackModel {
+    let p = TrackParams {
+        track_length: 60.48,
+        monitor_x: CENTRE,
+        mud_start: CENTRE - 0.5 * length,
+        mud_length: length,
+        mud_residual: residual,
+        ..TrackParams::default()
+    };
+    let mut model = TrackModel::new(p).unwrap();
+    model.equilibrate(&[WheelLoad { x: CENTRE, force: FORCE }]).unwrap();
+    model
+}
+
+/// Contact force per unit length, N/m, integrated over the track by the
+/// trapezoid rule on a 1 cm grid.
+fn total_contact_force(model: &TrackModel) -> f64 {
+    let p = model.params();
+    let width = p.base_width.min(p.subgrade_width);
+    let n = (p.track_length / 0.01).round() as usize;
+    let h = p.track_length / n as f64;
+    (0..=n)
+        .map(|i| {
+            let w = if i == 0 || i == n { 0.5 } else { 1.0 };
+            w * model.contact_pressure(i as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        * width
+}
+
+#[test]
+fn no_contact_pressure_inside_the_zone_and_the_load_goes_around_it() {
+    let length = 3.15;
+    let model = solve(length, 0.0);
+    for i in 0..=20 {
+        let x = CENTRE - 0.5 * length + length * i as f64 / 20.0;
+        assert_eq!(model.contact_pressure(x), 0.0, "x = {x}");
+    }
+    assert_eq!(model.section().contact_p, 0.0);
+    // Just outside the zone the contact carries load.
+    assert!(model.contact_pressure(CENTRE + 0.5 * length + 0.05) > 1.0e3);
+    // Vertical equilibrium: the contact carries the wheel load. 0.5 %: the
+    // trapezoid rule on the kinks at the zone edges and the boundary springs
+    // of the base ends.
+    let total = total_contact_force(&model);
+    assert!((total - FORCE).abs() < 0.005 * FORCE, "contact carries {total} N");
+}
+
+#[test]
+fn deflection_grows_with_zone_length() {
+    let mut previous = [0.0; 3];
+    for spans in 0..=10 {
+        let s = solve(0.63 * spans as f64, 0.0).section();
+        let now = [s.rail_z, s.slab_z, s.base_z];
+        println!("{:.2} m: rail {:.3} slab {:.3} base {:.3} mm", 0.63 * spans as f64, 1e3 * now[0], 1e3 * now[1], 1e3 * now[2]);
+        for k in 0..3 {
+            assert!(now[k] > previous[k], "{spans} spans: {now:?} after {previous:?}");
+        }
+        previous = now;
+    }
+}
+
+#[test]
+fn full_residual_support_is_the_normal_state() {
+    let normal = solve(0.0, 0.0).section();
+    let full = solve(6.3, 1.0).section();
+    assert_eq!(normal, full);
+    let partial = solve(6.3, 0.3).section();
+    let lost = solve(6.3, 0.0).section();
+    assert!(partial.base_z > normal.base_z && partial.base_z < lost.base_z);
+}
