@@ -36,7 +36,11 @@ struct Contribution<'a> {
     stiffness: &'a [f64],
 }
 
-fn quad_material(layer: &crate::params::Continuum, width: f64, state: quad::PlaneState) -> quad::Material {
+fn quad_material(
+    layer: &crate::params::Continuum,
+    width: f64,
+    state: quad::PlaneState,
+) -> quad::Material {
     quad::Material {
         youngs_modulus: layer.youngs_modulus,
         poisson: layer.poisson,
@@ -70,7 +74,10 @@ fn for_each_element(
     // Fasteners.
     for f in &mesh.fasteners {
         let slab = &mesh.slabs[f.slab];
-        let dofs = [mesh.rail_dofs[f.rail_node][0], slab.node(0, f.column - slab.first_column)[1]];
+        let dofs = [
+            mesh.rail_dofs[f.rail_node][0],
+            slab.node(0, f.column - slab.first_column)[1],
+        ];
         let spring = |s: f64| [s, -s, -s, s];
         visit(Contribution {
             dofs: &dofs,
@@ -89,16 +96,18 @@ fn for_each_element(
         quad_material(&p.bottom, p.subgrade_width, Strain),
         quad_material(&p.body, p.subgrade_width, Strain),
     ];
-    let bodies = mesh
-        .slabs
-        .iter()
-        .map(|s| (s, &slab_material[..]))
-        .chain([(&mesh.base, &base_material[..]), (&mesh.soil, &soil_materials[..])]);
+    let bodies = mesh.slabs.iter().map(|s| (s, &slab_material[..])).chain([
+        (&mesh.base, &base_material[..]),
+        (&mesh.soil, &soil_materials[..]),
+    ]);
     for (block, materials) in bodies {
         for row in 0..block.rows() - 1 {
             let material = &materials[block.row_material[row]];
             for c in 0..block.columns - 1 {
-                let (x0, x1) = (mesh.x[block.first_column + c], mesh.x[block.first_column + c + 1]);
+                let (x0, x1) = (
+                    mesh.x[block.first_column + c],
+                    mesh.x[block.first_column + c + 1],
+                );
                 let (z0, z1) = (block.z[row], block.z[row + 1]);
                 let coords = [[x0, z0], [x1, z0], [x1, z1], [x0, z1]];
                 let nodes = [
@@ -108,7 +117,8 @@ fn for_each_element(
                     block.node(row + 1, c),
                 ];
                 let dofs: Vec<Option<usize>> = nodes.iter().flatten().copied().collect();
-                let degenerate = || ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"));
+                let degenerate =
+                    || ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"));
                 let k = quad::stiffness(&coords, material).ok_or_else(degenerate)?;
                 let m = quad::mass(&coords, material).ok_or_else(degenerate)?;
                 let c_mat = m * alpha + k * beta;
@@ -138,14 +148,20 @@ fn for_each_element(
     let contact_width = p.base_width.min(p.subgrade_width);
     let base_bottom = mesh.base.rows() - 1;
     for g in 0..mesh.x.len() - 1 {
-        let top = [mesh.base.node(base_bottom, g), mesh.base.node(base_bottom, g + 1)];
+        let top = [
+            mesh.base.node(base_bottom, g),
+            mesh.base.node(base_bottom, g + 1),
+        ];
         let below = [mesh.soil.node(0, g), mesh.soil.node(0, g + 1)];
         let block = interface::support_block(mesh.x[g], mesh.x[g + 1], contact_width, &zone);
         interface_pair(&mut visit, top, below, &block, &p.contact);
     }
     // Spring-dashpot boundaries.
     let t = p.boundary_depth;
-    for (block, materials) in [(&mesh.base, &base_material[..]), (&mesh.soil, &soil_materials[..])] {
+    for (block, materials) in [
+        (&mesh.base, &base_material[..]),
+        (&mesh.soil, &soil_materials[..]),
+    ] {
         let last = block.columns - 1;
         for row in 0..block.rows() - 1 {
             let material = &materials[block.row_material[row]];
@@ -187,7 +203,12 @@ fn interface_pair(
         (1, layer.stiffness, layer.damping),
         (0, layer.stiffness * layer.tangential_ratio, 0.0),
     ] {
-        let dofs = [top[0][component], top[1][component], below[0][component], below[1][component]];
+        let dofs = [
+            top[0][component],
+            top[1][component],
+            below[0][component],
+            below[1][component],
+        ];
         let k = coupled * stiffness;
         let c = coupled * damping;
         visit(Contribution {
@@ -213,7 +234,10 @@ fn boundary_node(
     let d = material.elasticity();
     let (constrained, shear) = (d[(0, 0)], d[(2, 2)]);
     let rho = material.density;
-    let normal = (area * (rho * constrained).sqrt(), area * material.youngs_modulus / depth);
+    let normal = (
+        area * (rho * constrained).sqrt(),
+        area * material.youngs_modulus / depth,
+    );
     let tangential = (area * (rho * shear).sqrt(), area * shear / depth);
     for (axis, (c, k)) in axes.into_iter().zip([normal, tangential]) {
         visit(Contribution {

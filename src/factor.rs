@@ -6,7 +6,8 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
+    SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
@@ -23,7 +24,13 @@ pub struct Symbolic {
 impl Symbolic {
     /// Analyses `pattern` (fill-reducing ordering and elimination tree).
     pub fn analyse(pattern: &Pattern) -> Result<Symbolic, ModelError> {
-        let view = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.rows);
+        let view = SymbolicSparseColMatRef::new_checked(
+            pattern.n,
+            pattern.n,
+            &pattern.col_ptr,
+            None,
+            &pattern.rows,
+        );
         let inner = factorize_symbolic_cholesky(
             view,
             Side::Lower,
@@ -55,7 +62,11 @@ pub struct Factor {
 impl Factor {
     /// Factorizes the matrix with `values` on `pattern`; fails when it is not
     /// numerically positive definite.
-    pub fn new(symbolic: &Symbolic, pattern: &Pattern, values: &Values) -> Result<Factor, ModelError> {
+    pub fn new(
+        symbolic: &Symbolic,
+        pattern: &Pattern,
+        values: &Values,
+    ) -> Result<Factor, ModelError> {
         let mut factor = Factor {
             values: vec![0.0; symbolic.inner.len_val()],
             workspace: MemBuffer::new(symbolic.inner.solve_in_place_scratch::<f64>(1, Par::Seq)),
@@ -65,8 +76,19 @@ impl Factor {
     }
 
     /// Factorizes new values on the same pattern, keeping the allocations.
-    pub fn refactor(&mut self, symbolic: &Symbolic, pattern: &Pattern, values: &Values) -> Result<(), ModelError> {
-        let view = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.rows);
+    pub fn refactor(
+        &mut self,
+        symbolic: &Symbolic,
+        pattern: &Pattern,
+        values: &Values,
+    ) -> Result<(), ModelError> {
+        let view = SymbolicSparseColMatRef::new_checked(
+            pattern.n,
+            pattern.n,
+            &pattern.col_ptr,
+            None,
+            &pattern.rows,
+        );
         let matrix = SparseColMatRef::new(view, &values.0);
         let scratch = symbolic
             .inner

@@ -62,14 +62,21 @@ impl Profile {
             .map(|n| {
                 let f = F_MIN + (n as f64 + 0.5) * df;
                 let amplitude = 1e-3 * (2.0 * spectrum(f) * df).sqrt();
-                (amplitude, 2.0 * std::f64::consts::PI * f, 2.0 * std::f64::consts::PI * rng.next_unit())
+                (
+                    amplitude,
+                    2.0 * std::f64::consts::PI * f,
+                    2.0 * std::f64::consts::PI * rng.next_unit(),
+                )
             })
             .collect();
         let points = (length / Self::SPACING).ceil() as usize + 1;
         let values = (0..points)
             .map(|i| {
                 let x = i as f64 * Self::SPACING;
-                components.iter().map(|&(a, w, phi)| a * (w * x + phi).cos()).sum()
+                components
+                    .iter()
+                    .map(|&(a, w, phi)| a * (w * x + phi).cos())
+                    .sum()
             })
             .collect();
         Profile {

@@ -80,6 +80,9 @@ pub struct Mesh {
     pub dof_count: usize,
 }
 
+/// Halvings of the element length towards a mud-pumping zone edge.
+const EDGE_GRADING_LEVELS: u32 = 3;
+
 /// A slab's extent along the track and its fastener positions, m.
 struct SlabLayout {
     start: f64,
@@ -151,20 +154,39 @@ fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)
     rows
 }
 
-/// Node columns: every breakpoint, intervals split into equal parts of at
-/// most `max_len`.
-fn columns(breakpoints: &mut Vec<f64>, max_len: f64) -> Vec<f64> {
+/// Node columns: every breakpoint, intervals split into equal parts no
+/// longer than `max_len` at the interval's middle.
+fn columns(breakpoints: &mut Vec<f64>, max_len: impl Fn(f64) -> f64) -> Vec<f64> {
     breakpoints.sort_by(f64::total_cmp);
     breakpoints.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     let mut x = vec![breakpoints[0]];
     for pair in breakpoints.windows(2) {
         let len = pair[1] - pair[0];
-        let n = (len / max_len * (1.0 - 1e-9)).ceil().max(1.0) as usize;
+        let n = (len / max_len(0.5 * (pair[0] + pair[1])) * (1.0 - 1e-9))
+            .ceil()
+            .max(1.0) as usize;
         for k in 1..=n {
             x.push(pair[0] + len * k as f64 / n as f64);
         }
     }
     x
+}
+
+/// Adds a node column at the monitoring section, so that its responses are
+/// nodal values rather than linear interpolations across an element (which
+/// would cut the peak of a curved deflection by a few per cent). Skipped
+/// when a column is already within a quarter element, where interpolation
+/// errs negligibly and a sliver element would be worse.
+fn insert_monitor_column(x: &mut Vec<f64>, monitor: f64) {
+    let i = x.partition_point(|&c| c < monitor);
+    if i == 0 || i == x.len() {
+        return;
+    }
+    let (left, right) = (x[i - 1], x[i]);
+    let quarter = 0.25 * (right - left);
+    if monitor - left > quarter && right - monitor > quarter {
+        x.insert(i, monitor);
+    }
 }
 
 struct Numbering {
@@ -185,14 +207,42 @@ impl Mesh {
     pub fn generate(p: &TrackParams) -> Result<Mesh, ModelError> {
         let layout = slab_layout(p)?;
         let mut breakpoints = vec![0.0, p.track_length];
+        // The edges of the mud-pumping zone are columns, with columns graded
+        // towards them: the base bears on the subgrade there with a pressure
+        // peak that uniform elements of the default length under-resolve by
+        // several per cent in the deflection over the void.
+        if p.mud_length > 0.0 {
+            for edge in [p.mud_start, p.mud_end()] {
+                breakpoints.push(edge);
+                for k in 1..=EDGE_GRADING_LEVELS {
+                    let d = p.element_length * ((1 << k) - 1) as f64
+                        / (1 << EDGE_GRADING_LEVELS) as f64;
+                    breakpoints.extend(
+                        [edge - d, edge + d]
+                            .iter()
+                            .filter(|&&x| x > 0.0 && x < p.track_length),
+                    );
+                }
+            }
+        }
         for s in &layout {
             breakpoints.extend([s.start, s.end]);
             breakpoints.extend(&s.fasteners);
         }
-        let x = columns(&mut breakpoints, p.element_length);
-        let column_of = |xv: f64| -> usize {
-            x.partition_point(|&c| c < xv - 1e-9)
+        // Over the zone the slab and base span the void as plates in strong
+        // bending, and get elements of a quarter of the length.
+        let margin = p.element_length;
+        let (zone_lo, zone_hi) = (p.mud_start - margin, p.mud_end() + margin);
+        let max_len = |xm: f64| {
+            if p.mud_length > 0.0 && xm > zone_lo && xm < zone_hi {
+                0.25 * p.element_length
+            } else {
+                p.element_length
+            }
         };
+        let mut x = columns(&mut breakpoints, max_len);
+        insert_monitor_column(&mut x, p.monitor_x);
+        let column_of = |xv: f64| -> usize { x.partition_point(|&c| c < xv - 1e-9) };
         let divisions = p.rail_divisions as usize;
         let rail_count = (x.len() - 1) * divisions + 1;
         let rail_x: Vec<f64> = (0..rail_count)
@@ -267,7 +317,8 @@ impl Mesh {
             if let Some(slab) = slabs.get_mut(slab_cursor).filter(|s| s.has_column(i)) {
                 let c = i - slab.first_column;
                 for row in 0..slab.rows() {
-                    slab.dofs[row * slab.columns + c] = [numbering.take(true), numbering.take(true)];
+                    slab.dofs[row * slab.columns + c] =
+                        [numbering.take(true), numbering.take(true)];
                 }
             }
             for row in 0..base.rows() {
@@ -389,6 +440,12 @@ mod tests {
             seen[*d] = true;
         }
         assert!(seen.iter().all(|&s| s));
+    }
+
+    #[test]
+    fn monitoring_section_is_a_column() {
+        let (p, m) = mesh(|p| p.monitor_x = 13.23);
+        assert!(m.x.iter().any(|&x| (x - p.monitor_x).abs() < 1e-12));
     }
 
     #[test]

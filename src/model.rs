@@ -70,7 +70,9 @@ struct RowPoint {
 
 impl RowPoint {
     fn new(mesh: &Mesh, block: &Block, row: usize, x: f64) -> RowPoint {
-        let g = mesh.interval(x).clamp(block.first_column, block.first_column + block.columns - 2);
+        let g = mesh
+            .interval(x)
+            .clamp(block.first_column, block.first_column + block.columns - 2);
         let (x0, x1) = (mesh.x[g], mesh.x[g + 1]);
         let local = g - block.first_column;
         let z = |n: NodeDofs| n[1];
@@ -123,7 +125,11 @@ impl TrackModel {
         let integrator = Newmark::new(&system, &symbolic, params.dt)?;
         let x = params.monitor_x;
         let slab = mesh.slab_at(x).ok_or_else(|| {
-            ModelError::parameter("monitor.x", x, "a position on a slab, not in a gap between slabs")
+            ModelError::parameter(
+                "monitor.x",
+                x,
+                "a position on a slab, not in a gap between slabs",
+            )
         })?;
         let base_bottom = mesh.base.rows() - 1;
         let zone = Zone::mud_pumping(&params);
@@ -188,14 +194,21 @@ impl TrackModel {
         let length = self.params.track_length;
         for (i, w) in wheels.iter().enumerate() {
             if !w.force.is_finite() {
-                return Err(ModelError::input(&format!("wheel[{}].F", i + 1), w.force, "finite"));
+                return Err(ModelError::input(
+                    &format!("wheel[{}].F", i + 1),
+                    w.force,
+                    "finite",
+                ));
             }
             let on_track = w.x >= 0.0 && w.x <= length;
             if !w.x.is_finite() || (!on_track && w.force != 0.0) {
                 return Err(ModelError::input(
                     &format!("wheel[{}].x", i + 1),
                     w.x,
-                    &format!("[0, track.length = {length}] m while wheel[{}].F is not 0", i + 1),
+                    &format!(
+                        "[0, track.length = {length}] m while wheel[{}].F is not 0",
+                        i + 1
+                    ),
                 ));
             }
         }
@@ -235,7 +248,8 @@ impl TrackModel {
     /// current state, with zero velocity and acceleration.
     pub fn equilibrate(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
         self.load(wheels)?;
-        let mut stiffness = Factor::new(&self.symbolic, &self.system.pattern, &self.system.stiffness)?;
+        let mut stiffness =
+            Factor::new(&self.symbolic, &self.system.pattern, &self.system.stiffness)?;
         let mut u = self.force.clone();
         stiffness.solve_in_place(&self.symbolic, &mut u);
         check_displacements(&u, self.time)?;
@@ -257,7 +271,13 @@ impl TrackModel {
             self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
         }
         self.integrator
-            .step(&self.system, &self.symbolic, &mut self.state, &self.force, DISPLACEMENT_LIMIT)
+            .step(
+                &self.system,
+                &self.symbolic,
+                &mut self.state,
+                &self.force,
+                DISPLACEMENT_LIMIT,
+            )
             .map_err(|detail| ModelError::Diverged {
                 time: self.time + dt,
                 detail,
@@ -304,7 +324,11 @@ impl TrackModel {
     pub fn contact_pressure(&self, x: f64) -> f64 {
         let base_bottom = RowPoint::new(&self.mesh, &self.mesh.base, self.mesh.base.rows() - 1, x);
         let soil_top = RowPoint::new(&self.mesh, &self.mesh.soil, 0, x);
-        self.contact_pressure_between(&base_bottom, &soil_top, Zone::mud_pumping(&self.params).factor(x))
+        self.contact_pressure_between(
+            &base_bottom,
+            &soil_top,
+            Zone::mud_pumping(&self.params).factor(x),
+        )
     }
 
     fn contact_pressure_between(&self, base: &RowPoint, soil: &RowPoint, support: f64) -> f64 {
@@ -335,7 +359,11 @@ impl TrackModel {
             ("state acceleration", &state.acceleration),
         ] {
             if v.len() != n {
-                return Err(ModelError::input(&format!("{name} length"), v.len() as f64, &format!("{n} (the model's dofs)")));
+                return Err(ModelError::input(
+                    &format!("{name} length"),
+                    v.len() as f64,
+                    &format!("{n} (the model's dofs)"),
+                ));
             }
             if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
                 return Err(ModelError::input(name, *bad, "finite"));
@@ -356,7 +384,9 @@ fn check_displacements(u: &[f64], time: f64) -> Result<(), ModelError> {
     match u.iter().find(|x| !(x.abs() <= DISPLACEMENT_LIMIT)) {
         Some(bad) => Err(ModelError::Diverged {
             time,
-            detail: format!("a displacement of {bad:e} m exceeds the limit of {DISPLACEMENT_LIMIT} m"),
+            detail: format!(
+                "a displacement of {bad:e} m exceeds the limit of {DISPLACEMENT_LIMIT} m"
+            ),
         }),
         None => Ok(()),
     }

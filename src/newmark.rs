@@ -69,7 +69,12 @@ impl Newmark {
     }
 
     /// Refactorizes for a new step size `dt` s.
-    pub fn set_dt(&mut self, system: &System, symbolic: &Symbolic, dt: f64) -> Result<(), ModelError> {
+    pub fn set_dt(
+        &mut self,
+        system: &System,
+        symbolic: &Symbolic,
+        dt: f64,
+    ) -> Result<(), ModelError> {
         self.effective
             .refactor(symbolic, &system.pattern, &effective_matrix(system, dt))?;
         self.dt = dt;
@@ -111,7 +116,9 @@ impl Newmark {
             .map(|(u, a)| u + bdt2 * a)
             .find(|u| !(u.abs() <= limit));
         if let Some(u) = bad {
-            return Err(format!("a displacement of {u:e} m exceeds the limit of {limit} m"));
+            return Err(format!(
+                "a displacement of {u:e} m exceeds the limit of {limit} m"
+            ));
         }
         for i in 0..state.u.len() {
             let a = self.rhs[i];
@@ -125,7 +132,11 @@ impl Newmark {
 
 /// M + gamma dt C + beta dt^2 K.
 fn effective_matrix(system: &System, dt: f64) -> Values {
-    system
-        .mass
-        .combine(1.0, &system.damping, GAMMA * dt, &system.stiffness, BETA * dt * dt)
+    system.mass.combine(
+        1.0,
+        &system.damping,
+        GAMMA * dt,
+        &system.stiffness,
+        BETA * dt * dt,
+    )
 }

@@ -18,7 +18,10 @@ pub struct Pattern {
 impl Pattern {
     /// The pattern holding every pair of free degrees of freedom that share
     /// an element.
-    pub fn from_elements<'a>(n: usize, elements: impl Iterator<Item = &'a [Option<usize>]>) -> Pattern {
+    pub fn from_elements<'a>(
+        n: usize,
+        elements: impl Iterator<Item = &'a [Option<usize>]>,
+    ) -> Pattern {
         let mut columns: Vec<Vec<usize>> = vec![Vec::new(); n];
         for dofs in elements {
             for a in dofs.iter().flatten() {
@@ -66,7 +69,12 @@ impl Values {
 
     /// Adds a dense element matrix `m` (row-major, `dofs.len()` square).
     /// Every pair of free dofs must be in the pattern.
-    pub fn add(&mut self, pattern: &Pattern, dofs: &[Option<usize>], m: impl Fn(usize, usize) -> f64) {
+    pub fn add(
+        &mut self,
+        pattern: &Pattern,
+        dofs: &[Option<usize>],
+        m: impl Fn(usize, usize) -> f64,
+    ) {
         for (j, dj) in dofs.iter().enumerate() {
             let Some(col) = dj else { continue };
             for (i, di) in dofs.iter().enumerate() {

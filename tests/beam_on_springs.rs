@@ -21,7 +21,13 @@ fn rigid_track(spacing: f64, fastener_k: f64) -> TrackParams {
         element_length: spacing,
         ..TrackParams::default()
     };
-    for layer in [&mut p.slab, &mut p.base, &mut p.upper, &mut p.bottom, &mut p.body] {
+    for layer in [
+        &mut p.slab,
+        &mut p.base,
+        &mut p.upper,
+        &mut p.bottom,
+        &mut p.body,
+    ] {
         layer.youngs_modulus *= RIGID;
     }
     p.ca.stiffness *= RIGID;
@@ -31,7 +37,14 @@ fn rigid_track(spacing: f64, fastener_k: f64) -> TrackParams {
 
 /// Deflection of a free beam on springs `k` at `supports` under `force` at
 /// `x_load`, evaluated at `points`.
-fn discrete_solution(ei: f64, k: f64, supports: &[f64], x_load: f64, force: f64, points: &[f64]) -> Vec<f64> {
+fn discrete_solution(
+    ei: f64,
+    k: f64,
+    supports: &[f64],
+    x_load: f64,
+    force: f64,
+    points: &[f64],
+) -> Vec<f64> {
     let n = supports.len();
     let green = |x: f64, s: f64| (x - s).abs().powi(3) / (12.0 * ei);
     // Unknowns: reactions R_1..R_n, rigid motion a + b x.
@@ -66,10 +79,18 @@ fn discrete_solution(ei: f64, k: f64, supports: &[f64], x_load: f64, force: f64,
 
 fn model_deflection(p: TrackParams, x_load: f64, points: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let mut model = TrackModel::new(p).unwrap();
-    model.equilibrate(&[WheelLoad { x: x_load, force: 68.7e3 }]).unwrap();
+    model
+        .equilibrate(&[WheelLoad {
+            x: x_load,
+            force: 68.7e3,
+        }])
+        .unwrap();
     let mesh = model.mesh();
     let supports: Vec<f64> = mesh.fasteners.iter().map(|f| mesh.x[f.column]).collect();
-    (points.iter().map(|&x| model.rail_displacement(x)).collect(), supports)
+    (
+        points.iter().map(|&x| model.rail_displacement(x)).collect(),
+        supports,
+    )
 }
 
 #[test]

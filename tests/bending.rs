@@ -26,10 +26,16 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let (cols, h) = (xs.len(), p.slab.thickness);
     let node = |r: usize, c: usize| r * cols + c;
     let mid_row = (rows - 1) / 2;
-    assert_eq!(2 * mid_row, rows - 1, "needs a node row on the neutral axis");
+    assert_eq!(
+        2 * mid_row,
+        rows - 1,
+        "needs a node row on the neutral axis"
+    );
     // Simple supports on the neutral axis: both ends vertical, left end horizontal.
     let fixed = |d: usize| {
-        d == 2 * node(mid_row, 0) + 1 || d == 2 * node(mid_row, cols - 1) + 1 || d == 2 * node(mid_row, 0)
+        d == 2 * node(mid_row, 0) + 1
+            || d == 2 * node(mid_row, cols - 1) + 1
+            || d == 2 * node(mid_row, 0)
     };
     let mut map = vec![None; 2 * rows * cols];
     let mut n = 0;
@@ -46,13 +52,28 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
         thickness: p.slab_width,
         state: PlaneState::Stress,
     };
-    let z: Vec<f64> = (0..rows).map(|r| h * r as f64 / (rows - 1) as f64).collect();
+    let z: Vec<f64> = (0..rows)
+        .map(|r| h * r as f64 / (rows - 1) as f64)
+        .collect();
     let mut elements = Vec::new();
     for r in 0..rows - 1 {
         for c in 0..cols - 1 {
-            let nodes = [node(r, c), node(r, c + 1), node(r + 1, c + 1), node(r + 1, c)];
-            let dofs: Vec<Option<usize>> = nodes.iter().flat_map(|&k| [map[2 * k], map[2 * k + 1]]).collect();
-            let coords = [[xs[c], z[r]], [xs[c + 1], z[r]], [xs[c + 1], z[r + 1]], [xs[c], z[r + 1]]];
+            let nodes = [
+                node(r, c),
+                node(r, c + 1),
+                node(r + 1, c + 1),
+                node(r + 1, c),
+            ];
+            let dofs: Vec<Option<usize>> = nodes
+                .iter()
+                .flat_map(|&k| [map[2 * k], map[2 * k + 1]])
+                .collect();
+            let coords = [
+                [xs[c], z[r]],
+                [xs[c + 1], z[r]],
+                [xs[c + 1], z[r + 1]],
+                [xs[c], z[r + 1]],
+            ];
             elements.push((dofs, quad::stiffness(&coords, &material).unwrap()));
         }
     }
@@ -63,7 +84,9 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     }
     // Load at the top node of the column nearest mid-span, read on the neutral axis.
     let centre = 0.5 * (xs[0] + xs[cols - 1]);
-    let c_load = (0..cols).min_by(|&a, &b| (xs[a] - centre).abs().total_cmp(&(xs[b] - centre).abs())).unwrap();
+    let c_load = (0..cols)
+        .min_by(|&a, &b| (xs[a] - centre).abs().total_cmp(&(xs[b] - centre).abs()))
+        .unwrap();
     let force = 1.0e5;
     let mut rhs = vec![0.0; n];
     rhs[map[2 * node(0, c_load) + 1].unwrap()] = force;
@@ -88,7 +111,10 @@ fn slab_strip_bends_like_a_beam() {
     for rows in [2, 4] {
         let (fem, theory) = strip_deflection(rows);
         let error = (fem - theory).abs() / theory;
-        println!("plate rows {rows}: FEM {fem:e} m, beam theory {theory:e} m, error {:.3} %", 100.0 * error);
+        println!(
+            "plate rows {rows}: FEM {fem:e} m, beam theory {theory:e} m, error {:.3} %",
+            100.0 * error
+        );
         assert!(error < 0.02, "rows {rows}: {fem} vs {theory}");
     }
 }

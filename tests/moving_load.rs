@@ -28,7 +28,13 @@ fn winkler_track(mass_scale: f64) -> TrackParams {
         dt: 2.5e-4,
         ..TrackParams::default()
     };
-    for layer in [&mut p.slab, &mut p.base, &mut p.upper, &mut p.bottom, &mut p.body] {
+    for layer in [
+        &mut p.slab,
+        &mut p.base,
+        &mut p.upper,
+        &mut p.bottom,
+        &mut p.body,
+    ] {
         layer.youngs_modulus *= 1.0e4;
     }
     p.ca.stiffness *= 1.0e4;
@@ -67,7 +73,12 @@ fn moving_load_reaches_the_winkler_steady_state() {
                 x0 + speed * (t - 0.5 * ramp)
             }
         };
-        model.equilibrate(&[WheelLoad { x: x0, force: FORCE }]).unwrap();
+        model
+            .equilibrate(&[WheelLoad {
+                x: x0,
+                force: FORCE,
+            }])
+            .unwrap();
         let steps = ((ramp + 20.0 / speed) / p.dt).round() as usize;
         for n in 1..=steps {
             let x = position(p.dt * n as f64);
@@ -104,7 +115,11 @@ fn simply_supported_rail_matches_frybas_series() {
         ..TrackParams::default()
     };
     p.dt = 5e-5;
-    let (ei, m, l) = (p.rail_youngs_modulus * p.rail_second_moment, p.rail_mass, p.track_length);
+    let (ei, m, l) = (
+        p.rail_youngs_modulus * p.rail_second_moment,
+        p.rail_mass,
+        p.track_length,
+    );
     let omega_1 = (PI / l).powi(2) * (ei / m).sqrt();
     let alpha = 0.5;
     let speed = alpha * omega_1 * l / PI;
@@ -122,18 +137,34 @@ fn simply_supported_rail_matches_frybas_series() {
             * w0
     };
     let mut model = TrackModel::new(p.clone()).unwrap();
-    model.equilibrate(&[WheelLoad { x: 0.0, force: FORCE }]).unwrap();
+    model
+        .equilibrate(&[WheelLoad {
+            x: 0.0,
+            force: FORCE,
+        }])
+        .unwrap();
     let steps = (l / speed / p.dt).floor() as usize;
     let mut peak: f64 = 0.0;
     let mut worst: f64 = 0.0;
     for n in 1..=steps {
         let t = p.dt * n as f64;
-        model.step(p.dt, &[WheelLoad { x: speed * t, force: FORCE }]).unwrap();
+        model
+            .step(
+                p.dt,
+                &[WheelLoad {
+                    x: speed * t,
+                    force: FORCE,
+                }],
+            )
+            .unwrap();
         let reference = series(0.5 * l, t);
         peak = peak.max(reference.abs());
         worst = worst.max((model.rail_displacement(0.5 * l) - reference).abs());
     }
-    println!("Fryba: peak {peak:e} m, worst error {:.3} % of peak", 100.0 * worst / peak);
+    println!(
+        "Fryba: peak {peak:e} m, worst error {:.3} % of peak",
+        100.0 * worst / peak
+    );
     // 2 %: rail elements of 0.315 m and the step resolve the first modes
     // that carry the response.
     assert!(worst < 0.02 * peak);

@@ -16,7 +16,12 @@ fn solve(length: f64, residual: f64) -> TrackModel {
         ..TrackParams::default()
     };
     let mut model = TrackModel::new(p).unwrap();
-    model.equilibrate(&[WheelLoad { x: CENTRE, force: FORCE }]).unwrap();
+    model
+        .equilibrate(&[WheelLoad {
+            x: CENTRE,
+            force: FORCE,
+        }])
+        .unwrap();
     model
 }
 
@@ -52,7 +57,10 @@ fn no_contact_pressure_inside_the_zone_and_the_load_goes_around_it() {
     // trapezoid rule on the kinks at the zone edges and the boundary springs
     // of the base ends.
     let total = total_contact_force(&model);
-    assert!((total - FORCE).abs() < 0.005 * FORCE, "contact carries {total} N");
+    assert!(
+        (total - FORCE).abs() < 0.005 * FORCE,
+        "contact carries {total} N"
+    );
 }
 
 #[test]
@@ -61,9 +69,18 @@ fn deflection_grows_with_zone_length() {
     for spans in 0..=10 {
         let s = solve(0.63 * spans as f64, 0.0).section();
         let now = [s.rail_z, s.slab_z, s.base_z];
-        println!("{:.2} m: rail {:.3} slab {:.3} base {:.3} mm", 0.63 * spans as f64, 1e3 * now[0], 1e3 * now[1], 1e3 * now[2]);
+        println!(
+            "{:.2} m: rail {:.3} slab {:.3} base {:.3} mm",
+            0.63 * spans as f64,
+            1e3 * now[0],
+            1e3 * now[1],
+            1e3 * now[2]
+        );
         for k in 0..3 {
-            assert!(now[k] > previous[k], "{spans} spans: {now:?} after {previous:?}");
+            assert!(
+                now[k] > previous[k],
+                "{spans} spans: {now:?} after {previous:?}"
+            );
         }
         previous = now;
     }

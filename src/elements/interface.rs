@@ -113,7 +113,10 @@ mod tests {
         assert!((b.sum() - 0.2).abs() < 1e-14);
         let inside = support_block(1.3, 1.5, 1.0, &zone);
         assert!(inside.norm() < 1e-15);
-        let half = Zone { residual: 0.3, ..zone };
+        let half = Zone {
+            residual: 0.3,
+            ..zone
+        };
         let b = support_block(1.3, 1.5, 1.0, &half);
         assert!((b.sum() - 0.3 * 0.2).abs() < 1e-14);
     }

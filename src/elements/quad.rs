@@ -184,12 +184,18 @@ mod tests {
     fn stiffness_is_symmetric_psd_with_three_rigid_modes() {
         for coords in [RECT, SKEW] {
             for state in [PlaneState::Stress, PlaneState::Strain] {
-                let material = Material { state, ..concrete() };
+                let material = Material {
+                    state,
+                    ..concrete()
+                };
                 let k = stiffness(&coords, &material).unwrap();
                 let scale = k.norm();
                 assert!((k - k.transpose()).norm() < 1e-12 * scale);
                 for mode in rigid_modes(&coords) {
-                    assert!((k * mode).norm() < 1e-9 * scale, "rigid mode carries energy");
+                    assert!(
+                        (k * mode).norm() < 1e-9 * scale,
+                        "rigid mode carries energy"
+                    );
                 }
                 let eig = k.symmetric_eigen().eigenvalues;
                 assert!(eig.iter().all(|&e| e > -1e-9 * scale));
