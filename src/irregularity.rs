@@ -88,7 +88,7 @@ impl Profile {
     /// Irregularity at `x` m, m; 0 outside the table.
     pub fn at(&self, x: f64) -> f64 {
         let s = x / self.spacing;
-        if !(s >= 0.0) || s > (self.values.len() - 1) as f64 {
+        if s.is_nan() || s < 0.0 || s > (self.values.len() - 1) as f64 {
             return 0.0;
         }
         let i = (s.floor() as usize).min(self.values.len() - 2);

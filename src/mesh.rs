@@ -211,7 +211,9 @@ impl Mesh {
         // towards them: the base bears on the subgrade there with a pressure
         // peak that uniform elements of the default length under-resolve by
         // several per cent in the deflection over the void.
-        if p.mud_length > 0.0 {
+        // A zone with full residual support changes nothing and refines nothing.
+        let defect = p.mud_length > 0.0 && p.mud_residual < 1.0;
+        if defect {
             for edge in [p.mud_start, p.mud_end()] {
                 breakpoints.push(edge);
                 for k in 1..=EDGE_GRADING_LEVELS {
@@ -234,7 +236,7 @@ impl Mesh {
         let margin = p.element_length;
         let (zone_lo, zone_hi) = (p.mud_start - margin, p.mud_end() + margin);
         let max_len = |xm: f64| {
-            if p.mud_length > 0.0 && xm > zone_lo && xm < zone_hi {
+            if defect && xm > zone_lo && xm < zone_hi {
                 0.25 * p.element_length
             } else {
                 p.element_length

@@ -286,6 +286,12 @@ impl TrackModel {
         Ok(())
     }
 
+    /// Refactorizes the effective matrix for internal step `dt` s (done
+    /// automatically by [`TrackModel::step`] when the step changes).
+    pub fn prepare_step(&mut self, dt: f64) -> Result<(), ModelError> {
+        self.integrator.set_dt(&self.system, &self.symbolic, dt)
+    }
+
     /// Rail displacement at `x` m, m (0 outside the track).
     pub fn rail_displacement(&self, x: f64) -> f64 {
         self.rail_value(x, &self.state.u)
@@ -381,7 +387,10 @@ impl TrackModel {
 }
 
 fn check_displacements(u: &[f64], time: f64) -> Result<(), ModelError> {
-    match u.iter().find(|x| !(x.abs() <= DISPLACEMENT_LIMIT)) {
+    match u
+        .iter()
+        .find(|x| x.is_nan() || x.abs() > DISPLACEMENT_LIMIT)
+    {
         Some(bad) => Err(ModelError::Diverged {
             time,
             detail: format!(

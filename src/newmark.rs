@@ -114,7 +114,7 @@ impl Newmark {
             .iter()
             .zip(&self.rhs)
             .map(|(u, a)| u + bdt2 * a)
-            .find(|u| !(u.abs() <= limit));
+            .find(|u| u.is_nan() || u.abs() > limit);
         if let Some(u) = bad {
             return Err(format!(
                 "a displacement of {u:e} m exceeds the limit of {limit} m"

@@ -177,9 +177,9 @@ impl Default for TrackParams {
             bottom_absorbing: false,
             element_length: 0.63,
             rail_divisions: 2,
-            plate_rows: 2,
+            plate_rows: 1,
             soil_top_height: 0.2,
-            soil_growth: 1.3,
+            soil_growth: 1.5,
             irregularity_enabled: false,
             irregularity_seed: 1,
         }
@@ -908,8 +908,10 @@ mod tests {
 
     #[test]
     fn message_names_value_and_range() {
-        let mut p = TrackParams::default();
-        p.fastener_stiffness = -1.0;
+        let p = TrackParams {
+            fastener_stiffness: -1.0,
+            ..TrackParams::default()
+        };
         let text = p.validate().unwrap_err().to_string();
         assert!(text.contains("fastener.k"), "{text}");
         assert!(text.contains("-1e0"), "{text}");

@@ -1,6 +1,6 @@
 //! Verification rung 2: a slab strip meshed like the slab (the default
 //! mesh's columns over one slab, `mesh.plateRows` rows through the
-//! thickness), simply supported at its ends on the neutral axis, under a
+//! thickness), simply supported at its end faces, under a
 //! point load near mid-span. Beam theory (with Timoshenko's shear term, which
 //! is 0.5 % here) must be met within 2 %: a locking element would be several
 //! times too stiff.
@@ -25,17 +25,17 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let rows = slab.rows();
     let (cols, h) = (xs.len(), p.slab.thickness);
     let node = |r: usize, c: usize| r * cols + c;
-    let mid_row = (rows - 1) / 2;
-    assert_eq!(
-        2 * mid_row,
-        rows - 1,
-        "needs a node row on the neutral axis"
-    );
-    // Simple supports on the neutral axis: both ends vertical, left end horizontal.
+    // Simple supports: every node of both end columns held vertically (the
+    // end faces may rotate), the bottom left node held horizontally.
+    let bottom = rows - 1;
     let fixed = |d: usize| {
-        d == 2 * node(mid_row, 0) + 1
-            || d == 2 * node(mid_row, cols - 1) + 1
-            || d == 2 * node(mid_row, 0)
+        let (k, vertical) = (d / 2, d % 2 == 1);
+        let (r, c) = (k / cols, k % cols);
+        if vertical {
+            c == 0 || c == cols - 1
+        } else {
+            r == bottom && c == 0
+        }
     };
     let mut map = vec![None; 2 * rows * cols];
     let mut n = 0;
@@ -93,7 +93,11 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let symbolic = Symbolic::analyse(&pattern).unwrap();
     let mut factor = Factor::new(&symbolic, &pattern, &k).unwrap();
     factor.solve_in_place(&symbolic, &mut rhs);
-    let fem = rhs[map[2 * node(mid_row, c_load) + 1].unwrap()];
+    // Deflection of the section: the mean over its nodes.
+    let fem = (0..rows)
+        .map(|r| rhs[map[2 * node(r, c_load) + 1].unwrap()])
+        .sum::<f64>()
+        / rows as f64;
 
     let span = xs[cols - 1] - xs[0];
     let (a, b) = (xs[c_load] - xs[0], xs[cols - 1] - xs[c_load]);
@@ -108,7 +112,7 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
 
 #[test]
 fn slab_strip_bends_like_a_beam() {
-    for rows in [2, 4] {
+    for rows in [1, 2, 4] {
         let (fem, theory) = strip_deflection(rows);
         let error = (fem - theory).abs() / theory;
         println!(

@@ -1,0 +1,123 @@
+//! Benchmark of the track model: for 60, 100 and 500 m of track at the
+//! default mesh, prints DOFs, stored values of the Cholesky factor, set-up and
+//! factorization time, median time per step with four moving wheels, the
+//! real-time factor (simulated seconds per wall second), peak resident
+//! memory, the machine's measured memory bandwidth and the ratio of the time
+//! per step to the time to read the factor twice (forward and backward
+//! solve) at that bandwidth.
+//!
+//! Run with `cargo run --release --bin track_bench`.
+
+use std::time::Instant;
+use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Peak resident set size of this process, bytes (Linux), if known.
+fn peak_memory() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// Read bandwidth, bytes/s: median of summing a 256 MB buffer.
+fn bandwidth() -> f64 {
+    let data = vec![1.0f64; 32 << 20];
+    let samples: Vec<f64> = (0..7)
+        .map(|_| {
+            let t = Instant::now();
+            let s: f64 = data.iter().sum();
+            std::hint::black_box(s);
+            (data.len() * 8) as f64 / t.elapsed().as_secs_f64()
+        })
+        .collect();
+    median(samples)
+}
+
+fn main() {
+    println!(
+        "date: {}",
+        std::env::var("BENCH_DATE").unwrap_or_else(|_| "(set BENCH_DATE)".into())
+    );
+    let mut rows = Vec::new();
+    let speed = 250.0 / 3.6;
+    for length in [60.48f64, 100.8, 500.0] {
+        let centre = 5.04 * (length / 10.08).floor() + 2.52;
+        let p = TrackParams {
+            track_length: length,
+            monitor_x: centre,
+            mud_start: centre,
+            ..TrackParams::default()
+        };
+        let dt = p.dt;
+        let t = Instant::now();
+        let mut model = TrackModel::new(p).expect("default parameters are valid");
+        let setup = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        model.prepare_step(dt).expect("factorization");
+        let factor_time = t.elapsed().as_secs_f64();
+        let car = |time: f64| -> Vec<WheelLoad> {
+            [-10.0, -7.5, 7.5, 10.0]
+                .iter()
+                .map(|d| WheelLoad {
+                    x: centre - 15.0 + speed * time + d,
+                    force: 68.7e3,
+                })
+                .collect()
+        };
+        model.equilibrate(&car(0.0)).expect("static solve");
+        let steps = 300;
+        let mut times = Vec::with_capacity(steps);
+        for n in 1..=steps {
+            let wheels = car(dt * n as f64);
+            let t = Instant::now();
+            model.step(dt, &wheels).expect("step");
+            times.push(t.elapsed().as_secs_f64());
+        }
+        let step = median(times);
+        rows.push((
+            length,
+            model.dof_count(),
+            model.factor_nnz(),
+            setup,
+            factor_time,
+            step,
+            dt,
+            peak_memory(),
+        ));
+    }
+    // Measured after the models so that its buffer does not count in their peak memory.
+    let bw = bandwidth();
+    println!("memory read bandwidth: {:.2} GB/s (median of 7)", bw / 1e9);
+    println!(
+        "{:>7} {:>8} {:>10} {:>9} {:>9} {:>10} {:>8} {:>9} {:>11}",
+        "length",
+        "DOFs",
+        "factor nz",
+        "setup s",
+        "factor s",
+        "step ms",
+        "RTF",
+        "peak MB",
+        "step/read"
+    );
+    for (length, dofs, nnz, setup, factor_time, step, dt, peak) in rows {
+        let read_time = 2.0 * (nnz * 8) as f64 / bw;
+        println!(
+            "{:>7.1} {:>8} {:>10} {:>9.3} {:>9.3} {:>10.3} {:>8.4} {:>9.0} {:>11.2}",
+            length,
+            dofs,
+            nnz,
+            setup,
+            factor_time,
+            1e3 * step,
+            dt / step,
+            peak.map_or(f64::NAN, |b| b as f64 / 1e6),
+            step / read_time
+        );
+    }
+}
