@@ -24,6 +24,21 @@ pub fn spectrum(f: f64) -> f64 {
     a / f.powf(k)
 }
 
+/// int S df over [a, b] clipped to the band, mm^2, by a 32-point midpoint
+/// rule. A harmonic carries the variance of its whole bin: S(f_n) df alone
+/// would overstate the steep low end of the spectrum by about 10 %.
+pub fn integral(a: f64, b: f64) -> f64 {
+    let (a, b) = (a.max(F_MIN), b.min(F_MAX));
+    if b <= a {
+        return 0.0;
+    }
+    let h = (b - a) / 32.0;
+    (0..32)
+        .map(|i| spectrum(a + (i as f64 + 0.5) * h))
+        .sum::<f64>()
+        * h
+}
+
 /// SplitMix64: a small, fully specified generator, so profiles are the same
 /// on every platform.
 struct SplitMix64(u64);
@@ -51,17 +66,22 @@ impl Profile {
     /// interpolation errs by under 0.4 % of the amplitude.
     pub const SPACING: f64 = 0.05;
 
-    /// Generates the profile over [0, `length`] m from `seed`. The frequency
-    /// step is 1 / (2 length) (at most 1/1000 1/m) so the profile does not
-    /// repeat within the track.
+    /// Generates the profile over [0, `length`] m from `seed`. The
+    /// frequencies are the harmonics n / P of a period P = max(length,
+    /// 200 m), so the components are orthogonal over a period: a profile as
+    /// long as P has exactly the spectrum's variance in every band, and the
+    /// whole 2-200 m band is present on shorter tracks too.
     pub fn generate(length: f64, seed: u64) -> Profile {
-        let df = (0.5 / length).min(1e-3);
-        let count = ((F_MAX - F_MIN) / df).round() as usize;
+        let period = length.max(1.0 / F_MIN);
+        let df = 1.0 / period;
+        let first = (F_MIN * period).ceil() as usize;
+        let last = (F_MAX * period).floor() as usize;
         let mut rng = SplitMix64(seed);
-        let components: Vec<(f64, f64, f64)> = (0..count)
+        let components: Vec<(f64, f64, f64)> = (first..=last)
             .map(|n| {
-                let f = F_MIN + (n as f64 + 0.5) * df;
-                let amplitude = 1e-3 * (2.0 * spectrum(f) * df).sqrt();
+                let f = n as f64 * df;
+                let variance = integral(f - 0.5 * df, f + 0.5 * df);
+                let amplitude = 1e-3 * (2.0 * variance).sqrt();
                 (
                     amplitude,
                     2.0 * std::f64::consts::PI * f,
