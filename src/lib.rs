@@ -21,3 +21,5 @@ pub mod irregularity;
 pub mod mesh;
 pub mod newmark;
 pub mod sparse;
+pub mod vehicle;
+pub mod coupled;
