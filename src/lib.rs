@@ -8,6 +8,7 @@
 //! types and `unsafe`.
 
 pub mod error;
+pub mod fmi2;
 pub mod model;
 pub mod params;
 

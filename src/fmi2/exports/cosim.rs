@@ -1,0 +1,179 @@
+//! Co-Simulation functions: stepping, input derivatives, status queries, and
+//! the derivative functions this FMU declines.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use libc::c_int;
+
+use crate::fmi2::ffi::{out, slice, with_instance};
+use crate::fmi2::state_machine as sm;
+use crate::fmi2::types::*;
+
+use fmi2Status::{fmi2Discard, fmi2OK};
+
+/// Declined: `providesDirectionalDerivative` is false.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::GET_DIRECTIONAL_DERIVATIVE, |_| {
+        Err(
+            "directional derivatives are not provided (providesDirectionalDerivative = false)"
+                .to_owned(),
+        )
+    })
+}
+
+/// Sets first time derivatives of inputs for the next step.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::SET_REAL_INPUT_DERIVATIVES, |inst| {
+        // SAFETY: the three arrays hold `nvr` elements by the FMI contract.
+        let (vr, order, value) = unsafe {
+            (
+                slice(vr, nvr, "vr[]")?,
+                slice(order, nvr, "order[]")?,
+                slice(value, nvr, "value[]")?,
+            )
+        };
+        inst.set_input_derivatives(vr, order, value)
+            .map(|()| fmi2OK)
+    })
+}
+
+/// Declined: `maxOutputDerivativeOrder` is 0.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::GET_REAL_OUTPUT_DERIVATIVES, |_| {
+        Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".to_owned())
+    })
+}
+
+/// Advances from `currentCommunicationPoint` by `communicationStepSize`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, sm::DO_STEP, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+            .map(|()| fmi2OK)
+    })
+}
+
+/// Never legal: steps are synchronous, nothing is ever pending.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    with_instance(c, sm::CANCEL_STEP, |_| Ok(fmi2OK))
+}
+
+fn not_available(
+    inst: &crate::fmi2::instance::Instance,
+    what: &str,
+    kind: c_int,
+) -> Result<fmi2Status, String> {
+    inst.logger.warning(&format!(
+        "{what}: status kind {kind} is not available (steps are synchronous)"
+    ));
+    Ok(fmi2Discard)
+}
+
+/// No status kind applies: steps never pend.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    with_instance(c, sm::GET_STATUS, |inst| {
+        // SAFETY: a writable status by the FMI contract.
+        unsafe { out(value, "value")? };
+        not_available(inst, "fmi2GetStatus", s)
+    })
+}
+
+/// `fmi2LastSuccessfulTime`: end time of the last successful step.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::GET_REAL_STATUS, |inst| {
+        // SAFETY: a writable Real by the FMI contract.
+        let value = unsafe { out(value, "value")? };
+        if s == fmi2LastSuccessfulTime {
+            *value = inst.last_successful_time;
+            Ok(fmi2OK)
+        } else {
+            not_available(inst, "fmi2GetRealStatus", s)
+        }
+    })
+}
+
+/// No Integer status kinds exist.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, sm::GET_INTEGER_STATUS, |inst| {
+        // SAFETY: a writable Integer by the FMI contract.
+        unsafe { out(value, "value")? };
+        not_available(inst, "fmi2GetIntegerStatus", s)
+    })
+}
+
+/// `fmi2Terminated`: always false, the slave never asks to stop.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, sm::GET_BOOLEAN_STATUS, |inst| {
+        // SAFETY: a writable Boolean by the FMI contract.
+        let value = unsafe { out(value, "value")? };
+        if s == fmi2Terminated {
+            *value = fmi2False;
+            Ok(fmi2OK)
+        } else {
+            not_available(inst, "fmi2GetBooleanStatus", s)
+        }
+    })
+}
+
+/// No String status is available: nothing is ever pending.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, sm::GET_STRING_STATUS, |inst| {
+        // SAFETY: a writable string pointer by the FMI contract.
+        unsafe { out(value, "value")? };
+        not_available(inst, "fmi2GetStringStatus", s)
+    })
+}

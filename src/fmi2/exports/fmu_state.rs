@@ -1,0 +1,148 @@
+//! FMU state functions: get, set, free, serialize, deserialize. A state is a
+//! `Box<SavedState>` handed to the host as an opaque pointer; the host owns
+//! it until fmi2FreeFMUstate.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use crate::fmi2::ffi::{out, slice, slice_mut, with_instance};
+use crate::fmi2::serialize::SavedState;
+use crate::fmi2::state_machine as sm;
+use crate::fmi2::types::*;
+
+use fmi2Status::fmi2OK;
+
+/// Views a host-held FMU state.
+///
+/// # Safety
+/// `state` must be NULL or a live pointer from this FMU's fmi2GetFMUstate or
+/// fmi2DeSerializeFMUstate.
+unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, String> {
+    // SAFETY: NULL or a live `Box<SavedState>` pointer by the contract.
+    unsafe { state.cast::<SavedState>().as_ref() }.ok_or_else(|| "FMUstate is NULL".to_owned())
+}
+
+/// Stores `value` in `*slot`, reusing the state already there if any (the
+/// standard lets the host pass a previous state to be overwritten).
+///
+/// # Safety
+/// `*slot` must be NULL or a live pointer from this FMU.
+unsafe fn store(slot: &mut fmi2FMUstate, value: SavedState) {
+    // SAFETY: NULL or a live, exclusively used `Box<SavedState>` pointer.
+    match unsafe { slot.cast::<SavedState>().as_mut() } {
+        Some(existing) => *existing = value,
+        None => *slot = Box::into_raw(Box::new(value)).cast(),
+    }
+}
+
+/// Saves the complete instance state.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, sm::GET_FMU_STATE, |inst| {
+        // SAFETY: the host passes a writable slot holding NULL or a state of ours.
+        unsafe { store(out(FMUstate, "FMUstate")?, inst.save()) };
+        Ok(fmi2OK)
+    })
+}
+
+/// Restores a saved state (all or nothing); from the error state too.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, sm::SET_FMU_STATE, |inst| {
+        // SAFETY: NULL or a live state of ours by the FMI contract.
+        let s = unsafe { saved(FMUstate)? };
+        inst.load(s).map(|()| fmi2OK)
+    })
+}
+
+/// Frees a saved state and sets `*FMUstate` to NULL; NULL is ignored.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, sm::FREE_FMU_STATE, |_| {
+        // SAFETY: the host passes a writable slot holding NULL or a state of ours.
+        let slot = unsafe { out(FMUstate, "FMUstate")? };
+        if !slot.is_null() {
+            // SAFETY: a pointer from `Box::into_raw` in `store`, freed once:
+            // the slot is cleared right after.
+            drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
+            *slot = std::ptr::null_mut();
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// Size in bytes of the serialized form of a state.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance(c, sm::SERIALIZED_FMU_STATE_SIZE, |_| {
+        // SAFETY: a live state of ours and a writable size, by the contract.
+        let (s, size) = unsafe { (saved(FMUstate)?, out(size, "size")?) };
+        *size = s.to_bytes().len();
+        Ok(fmi2OK)
+    })
+}
+
+/// Writes the serialized form of a state into the host's buffer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance(c, sm::SERIALIZE_FMU_STATE, |_| {
+        // SAFETY: a live state of ours and a buffer of `size` bytes.
+        let (s, buffer) = unsafe {
+            (
+                saved(FMUstate)?,
+                slice_mut(serializedState, size, "serializedState")?,
+            )
+        };
+        let bytes = s.to_bytes();
+        if buffer.len() < bytes.len() {
+            return Err(format!(
+                "the buffer holds {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
+                bytes.len()
+            ));
+        }
+        for (b, &v) in buffer.iter_mut().zip(&bytes) {
+            *b = v as fmi2Byte;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// Parses a serialized state into `*FMUstate` (allocated when NULL). Damaged
+/// or foreign bytes are rejected with a message.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, sm::DESERIALIZE_FMU_STATE, |inst| {
+        // SAFETY: a buffer of `size` bytes and a writable slot, by the contract.
+        let (bytes, slot) = unsafe {
+            (
+                slice(serializedState, size, "serializedState")?,
+                out(FMUstate, "FMUstate")?,
+            )
+        };
+        let bytes: Vec<u8> = bytes.iter().map(|&b| b as u8).collect();
+        let state = SavedState::from_bytes(&bytes, inst.table.wheels, inst.table.fingerprint())
+            .map_err(|e| format!("rejected serialized state: {e}"))?;
+        // SAFETY: the slot holds NULL or a state of ours.
+        unsafe { store(slot, state) };
+        Ok(fmi2OK)
+    })
+}

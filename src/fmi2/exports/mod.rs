@@ -1,0 +1,337 @@
+//! The 34 functions of FMI 2.0 (common and Co-Simulation), exported with C
+//! linkage: instance life cycle and variable access here, FMU states in
+//! `fmu_state`, stepping and status queries in `cosim`. Each converts its arguments, checks pointers and the state mask
+//! (through [`with_instance`]) and delegates to [`Instance`]; nothing here
+//! computes anything.
+//!
+//! # Safety
+//! Every function has the contract of the FMI 2.0 standard: `c` is NULL or an
+//! instance from `fmi2Instantiate` not yet freed and not used concurrently;
+//! arrays hold at least the announced number of elements; strings are
+//! NUL-terminated; FMU states come from this FMU's `fmi2GetFMUstate` or
+//! `fmi2DeSerializeFMUstate` and are not yet freed. Within that contract no
+//! input, however wrong, causes undefined behaviour or a panic in the host.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use std::ptr;
+
+use libc::c_int;
+
+use crate::fmi2::ffi::{c_str, guard, slice, slice_mut, with_instance};
+use crate::fmi2::instance::{resource_path, Instance};
+use crate::fmi2::logger::Logger;
+use crate::fmi2::state_machine::{self as sm, State};
+use crate::fmi2::types::*;
+use crate::fmi2::variables::{VariableTable, WHEELS};
+
+use fmi2Status::fmi2OK;
+
+mod cosim;
+mod fmu_state;
+
+pub use cosim::*;
+pub use fmu_state::*;
+
+/// Returns "default".
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+    TYPES_PLATFORM.as_ptr().cast()
+}
+
+/// Returns "2.0".
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+    VERSION.as_ptr().cast()
+}
+
+/// Creates a Co-Simulation instance; NULL (with a logged reason) on any
+/// mismatch. Model Exchange is not offered.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: c_int,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    guard(ptr::null_mut(), || {
+        // SAFETY: the host passes NULL or a valid callback struct, copied here.
+        let Some(callbacks) = (unsafe { functions.as_ref() }).copied() else {
+            return ptr::null_mut();
+        };
+        // SAFETY: NULL or NUL-terminated strings by the FMI contract.
+        let (name, guid, location) = unsafe {
+            (
+                c_str(instanceName),
+                c_str(fmuGUID),
+                c_str(fmuResourceLocation),
+            )
+        };
+        let logger = Logger::new(
+            callbacks,
+            name.as_deref().unwrap_or(""),
+            loggingOn != fmi2False,
+        );
+        let fail = |message: String| {
+            logger.error(&format!("fmi2Instantiate: {message}"));
+            ptr::null_mut()
+        };
+        if name.as_deref().is_none_or(str::is_empty) {
+            return fail("instanceName is NULL or empty".to_owned());
+        }
+        if fmuType != fmi2CoSimulation {
+            return fail(format!(
+                "fmuType = {fmuType}: only Co-Simulation (1) is offered, Model Exchange is not"
+            ));
+        }
+        let expected = VariableTable::new(WHEELS).guid();
+        if guid.as_deref() != Some(expected.as_str()) {
+            return fail(format!(
+                "fmuGUID = {} does not match this binary's {expected}: modelDescription.xml and binary differ",
+                guid.as_deref().unwrap_or("NULL")
+            ));
+        }
+        let resource_dir = location.as_deref().and_then(resource_path);
+        if let (Some(uri), None) = (&location, &resource_dir) {
+            logger.warning(&format!(
+                "fmi2Instantiate: fmuResourceLocation = {uri} is not a local file URI; resources are unavailable"
+            ));
+        }
+        Box::into_raw(Box::new(Instance::new(logger, resource_dir))).cast()
+    })
+}
+
+/// Frees the instance and everything it owns (not the FMU states, which
+/// belong to the host until fmi2FreeFMUstate).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    guard((), || {
+        if !c.is_null() {
+            // SAFETY: `c` came from `Box::into_raw` in fmi2Instantiate and the
+            // host frees it once.
+            drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
+        }
+    })
+}
+
+/// Switches log categories.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, sm::SET_DEBUG_LOGGING, |inst| {
+        // SAFETY: `categories` holds `nCategories` strings by the FMI contract.
+        let pointers = unsafe { slice(categories, nCategories, "categories[]")? };
+        let mut names = Vec::with_capacity(pointers.len());
+        for &p in pointers {
+            // SAFETY: each entry is NULL or a NUL-terminated string.
+            names.push(unsafe { c_str(p) }.ok_or("a category name is NULL")?);
+        }
+        let unknown = inst
+            .logger
+            .set_debug_logging(loggingOn != fmi2False, &names);
+        if unknown.is_empty() {
+            Ok(fmi2OK)
+        } else {
+            Err(format!("unknown log categories: {}", unknown.join(", ")))
+        }
+    })
+}
+
+/// Sets the start time; tolerance and stop time are not used.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    _stopTimeDefined: fmi2Boolean,
+    _stopTime: fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::SETUP_EXPERIMENT, |inst| {
+        inst.setup_experiment(startTime).map(|()| fmi2OK)
+    })
+}
+
+/// Enters initialization mode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, sm::ENTER_INITIALIZATION_MODE, |inst| {
+        inst.state = State::InitializationMode;
+        Ok(fmi2OK)
+    })
+}
+
+/// Validates the parameters, builds the model and solves the static
+/// equilibrium under the wheel inputs.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, sm::EXIT_INITIALIZATION_MODE, |inst| {
+        inst.exit_initialization().map(|()| fmi2OK)
+    })
+}
+
+/// Ends the simulation; values stay readable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with_instance(c, sm::TERMINATE, |inst| {
+        inst.state = State::Terminated;
+        Ok(fmi2OK)
+    })
+}
+
+/// Returns to the freshly instantiated state with default parameters.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with_instance(c, sm::RESET, |inst| {
+        inst.reset();
+        Ok(fmi2OK)
+    })
+}
+
+/// Reads Real variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::GET_REAL, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        for (v, &r) in value.iter_mut().zip(vr) {
+            *v = inst.get_real(r)?;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// Reads Integer variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, sm::GET_INTEGER, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        for (v, &r) in value.iter_mut().zip(vr) {
+            *v = inst.get_integer(r)?;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// Reads Boolean variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, sm::GET_BOOLEAN, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        for (v, &r) in value.iter_mut().zip(vr) {
+            *v = if inst.get_boolean(r)? {
+                fmi2True
+            } else {
+                fmi2False
+            };
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// There are no String variables: only `nvr == 0` succeeds.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, sm::GET_STRING, |_| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        match vr.first() {
+            Some(r) => Err(format!("unknown String value reference {r}")),
+            None => Ok(fmi2OK),
+        }
+    })
+}
+
+/// Sets Real parameters (before the end of initialization) and inputs;
+/// non-finite values are rejected. All or nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, sm::SET_REAL, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        inst.set_reals(vr, value).map(|()| fmi2OK)
+    })
+}
+
+/// Sets Integer parameters. All or nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, sm::SET_INTEGER, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        inst.set_integers(vr, value).map(|()| fmi2OK)
+    })
+}
+
+/// Sets Boolean parameters. All or nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, sm::SET_BOOLEAN, |inst| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        let value: Vec<bool> = value.iter().map(|&b| b != fmi2False).collect();
+        inst.set_booleans(vr, &value).map(|()| fmi2OK)
+    })
+}
+
+/// There are no String variables: only `nvr == 0` succeeds.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, sm::SET_STRING, |_| {
+        // SAFETY: both arrays hold `nvr` elements by the FMI contract.
+        let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        match vr.first() {
+            Some(r) => Err(format!("unknown String value reference {r}")),
+            None => Ok(fmi2OK),
+        }
+    })
+}

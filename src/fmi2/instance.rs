@@ -1,0 +1,443 @@
+//! The Rust side of an FMU instance: parameters, the track model once built,
+//! wheel inputs and their time derivatives, the cache of outputs, and the
+//! simulation clock. Methods return `Err(message)` for anything the host
+//! should hear about; the exports log the message and return fmi2Error.
+//!
+//! Communication step `fmi2DoStep(t, h)`: n = ceil(h / solver.dt) equal
+//! substeps of h / n; over the step an input is u(t + tau) = u(t) + u' tau,
+//! with u' the derivative set by fmi2SetRealInputDerivatives (else 0). After
+//! a successful step the inputs hold their end values and the derivatives are
+//! cleared, so a master that sets nothing new continues without a jump.
+
+use std::path::PathBuf;
+
+use super::logger::Logger;
+use super::state_machine::State;
+use super::variables::{Binding, Causality, Kind, Start, Variable, VariableTable, WHEELS};
+use crate::model::{SectionResponse, TrackModel, WheelLoad};
+use crate::params::{TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS};
+
+/// Wheel inputs and their derivatives, per wheel (0-based).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inputs {
+    /// Positions `wheel[i].x`, m.
+    pub x: Vec<f64>,
+    /// Forces `wheel[i].F`, N.
+    pub force: Vec<f64>,
+    /// d x / d t over the next step, m/s.
+    pub dx: Vec<f64>,
+    /// d F / d t over the next step, N/s.
+    pub dforce: Vec<f64>,
+}
+
+impl Inputs {
+    fn new(table: &VariableTable) -> Self {
+        let start = |binding: fn(usize) -> Binding, i| {
+            table
+                .variables
+                .iter()
+                .find(|v| v.binding == binding(i))
+                .and_then(|v| match v.start {
+                    Some(Start::Real(s)) => Some(s),
+                    _ => None,
+                })
+                .unwrap_or(0.0)
+        };
+        let n = table.wheels;
+        Self {
+            x: (0..n).map(|i| start(Binding::WheelX, i)).collect(),
+            force: (0..n).map(|i| start(Binding::WheelForce, i)).collect(),
+            dx: vec![0.0; n],
+            dforce: vec![0.0; n],
+        }
+    }
+
+    /// Wheel loads `tau` s after the start of the step.
+    fn loads(&self, tau: f64) -> Vec<WheelLoad> {
+        (0..self.x.len())
+            .map(|i| WheelLoad {
+                x: self.x[i] + self.dx[i] * tau,
+                force: self.force[i] + self.dforce[i] * tau,
+            })
+            .collect()
+    }
+
+    fn advance(&mut self, h: f64) {
+        for i in 0..self.x.len() {
+            self.x[i] += self.dx[i] * h;
+            self.force[i] += self.dforce[i] * h;
+        }
+        self.dx.iter_mut().for_each(|d| *d = 0.0);
+        self.dforce.iter_mut().for_each(|d| *d = 0.0);
+    }
+}
+
+/// Outputs as of the last successful computation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    /// Rail displacement under each wheel, m.
+    pub z: Vec<f64>,
+    /// Rail velocity under each wheel, m/s.
+    pub v: Vec<f64>,
+    /// Irregularity under each wheel, m.
+    pub eta: Vec<f64>,
+    /// Monitoring-section responses.
+    pub section: SectionResponse,
+}
+
+impl Outputs {
+    fn zero(wheels: usize) -> Self {
+        Self {
+            z: vec![0.0; wheels],
+            v: vec![0.0; wheels],
+            eta: vec![0.0; wheels],
+            section: SectionResponse::default(),
+        }
+    }
+
+    fn evaluate(model: &TrackModel, x: &[f64]) -> Self {
+        Self {
+            z: x.iter().map(|&x| model.rail_displacement(x)).collect(),
+            v: x.iter().map(|&x| model.rail_velocity(x)).collect(),
+            eta: x.iter().map(|&x| model.irregularity(x)).collect(),
+            section: model.section(),
+        }
+    }
+}
+
+/// One FMU instance.
+pub struct Instance {
+    /// State of the FMI state machine.
+    pub state: State,
+    /// Host logger.
+    pub logger: Logger,
+    /// Decoded resource directory, if the host gave a file URI.
+    pub resource_dir: Option<PathBuf>,
+    /// The variable table of this build.
+    pub table: VariableTable,
+    /// Parameter values (fixed once the model is built).
+    pub params: TrackParams,
+    /// The model, built at fmi2ExitInitializationMode.
+    pub model: Option<TrackModel>,
+    /// Wheel inputs.
+    pub inputs: Inputs,
+    /// Output cache.
+    pub outputs: Outputs,
+    /// Start time from fmi2SetupExperiment, s.
+    pub start_time: f64,
+    /// Current communication time, s.
+    pub time: f64,
+    /// End time of the last successful step (or the start time), s.
+    pub last_successful_time: f64,
+}
+
+/// Decodes a resource location `file:///dir`, `file://localhost/dir` or
+/// `file:/dir` (percent-encoded) into a path; `None` for any other scheme.
+pub fn resource_path(uri: &str) -> Option<PathBuf> {
+    let rest = uri.strip_prefix("file:")?;
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        // An authority follows "//": only the local host is meaningful.
+        let slash = after.find('/')?;
+        let host = &after[..slash];
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return None;
+        }
+        &after[slash..]
+    } else {
+        rest
+    };
+    if !path.starts_with('/') {
+        return None;
+    }
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut k = 0;
+    while k < bytes.len() {
+        let hex = |b: u8| (b as char).to_digit(16);
+        if bytes[k] == b'%' && k + 2 < bytes.len() {
+            if let (Some(hi), Some(lo)) = (hex(bytes[k + 1]), hex(bytes[k + 2])) {
+                out.push((hi * 16 + lo) as u8);
+                k += 3;
+                continue;
+            }
+        }
+        out.push(bytes[k]);
+        k += 1;
+    }
+    String::from_utf8(out).ok().map(PathBuf::from)
+}
+
+impl Instance {
+    /// A freshly instantiated instance with default parameters.
+    pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Self {
+        let table = VariableTable::new(WHEELS);
+        Self {
+            state: State::Instantiated,
+            logger,
+            resource_dir,
+            inputs: Inputs::new(&table),
+            outputs: Outputs::zero(table.wheels),
+            table,
+            params: TrackParams::default(),
+            model: None,
+            start_time: 0.0,
+            time: 0.0,
+            last_successful_time: 0.0,
+        }
+    }
+
+    /// fmi2Reset: back to the freshly instantiated state.
+    pub fn reset(&mut self) {
+        self.state = State::Instantiated;
+        self.params = TrackParams::default();
+        self.model = None;
+        self.inputs = Inputs::new(&self.table);
+        self.outputs = Outputs::zero(self.table.wheels);
+        self.start_time = 0.0;
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_time: f64) -> Result<(), String> {
+        if !start_time.is_finite() {
+            return Err(format!("startTime = {start_time} is not finite"));
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: builds the model and solves the static
+    /// equilibrium under the current wheel inputs. A failure leaves the
+    /// instance in the error state.
+    pub fn exit_initialization(&mut self) -> Result<(), String> {
+        let built = TrackModel::new(self.params.clone()).and_then(|mut model| {
+            model.equilibrate(&self.inputs.loads(0.0))?;
+            Ok(model)
+        });
+        match built {
+            Ok(model) => {
+                self.logger.info(&format!(
+                    "model built: {} degrees of freedom, static equilibrium solved",
+                    model.dof_count()
+                ));
+                self.outputs = Outputs::evaluate(&model, &self.inputs.x);
+                self.model = Some(model);
+                self.state = State::StepComplete;
+                Ok(())
+            }
+            Err(e) => {
+                self.state = State::Error;
+                Err(format!("the track model could not be initialized: {e}"))
+            }
+        }
+    }
+
+    /// fmi2DoStep(t, h). A model failure rolls the model back to the start
+    /// of the step, keeps the previous outputs readable and moves to the
+    /// error state.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let tolerance = 1e-9 * t.abs().max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tolerance {
+            return Err(format!(
+                "currentCommunicationPoint = {t} s differs from the current time {} s",
+                self.time
+            ));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!("communicationStepSize = {h} s is not in (0, inf)"));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return Err("no model: fmi2ExitInitializationMode did not succeed".to_owned());
+        };
+        let dt = self.params.dt;
+        // The small slack keeps h = 3 dt from becoming 4 substeps by rounding.
+        let n = (h / dt - 1e-9).ceil().max(1.0);
+        if n > 1e9 {
+            return Err(format!(
+                "communicationStepSize = {h} s needs {n:e} substeps of solver.dt = {dt} s"
+            ));
+        }
+        let n = n as u64;
+        let sub = h / n as f64;
+        let before = model.state();
+        for k in 1..=n {
+            let loads = self.inputs.loads(k as f64 * sub);
+            if let Err(e) = model.step(sub, &loads) {
+                let rollback = match model.restore(&before) {
+                    Ok(()) => String::new(),
+                    Err(r) => format!(" (rolling back failed as well: {r})"),
+                };
+                self.state = State::Error;
+                return Err(format!(
+                    "step from t = {t} s with h = {h} s failed in substep {k} of {n}: {e}; outputs keep their values at t = {} s{rollback}",
+                    self.last_successful_time
+                ));
+            }
+        }
+        self.inputs.advance(h);
+        self.outputs = Outputs::evaluate(model, &self.inputs.x);
+        self.time = t + h;
+        self.last_successful_time = self.time;
+        Ok(())
+    }
+
+    fn lookup(&self, vr: u32, kind: Kind) -> Result<&Variable, String> {
+        self.table
+            .find(vr, kind)
+            .ok_or_else(|| format!("unknown {kind:?} value reference {vr}"))
+    }
+
+    /// Reads a Real variable.
+    pub fn get_real(&self, vr: u32) -> Result<f64, String> {
+        let o = &self.outputs;
+        Ok(match self.lookup(vr, Kind::Real)?.binding {
+            Binding::RealParameter(k) => (REAL_PARAMETERS[k].get)(&self.params),
+            Binding::WheelX(i) => self.inputs.x[i],
+            Binding::WheelForce(i) => self.inputs.force[i],
+            Binding::WheelZ(i) => o.z[i],
+            Binding::WheelV(i) => o.v[i],
+            Binding::WheelEta(i) => o.eta[i],
+            Binding::Monitor(m) => m.value(&o.section),
+            Binding::IntegerParameter(_) | Binding::BooleanParameter(_) => {
+                return Err(format!("value reference {vr} is not a Real"))
+            }
+        })
+    }
+
+    /// Reads an Integer variable.
+    pub fn get_integer(&self, vr: u32) -> Result<i32, String> {
+        match self.lookup(vr, Kind::Integer)?.binding {
+            Binding::IntegerParameter(k) => Ok((INTEGER_PARAMETERS[k].get)(&self.params)),
+            _ => Err(format!("value reference {vr} is not an Integer")),
+        }
+    }
+
+    /// Reads a Boolean variable.
+    pub fn get_boolean(&self, vr: u32) -> Result<bool, String> {
+        match self.lookup(vr, Kind::Boolean)?.binding {
+            Binding::BooleanParameter(k) => Ok((BOOLEAN_PARAMETERS[k].get)(&self.params)),
+            _ => Err(format!("value reference {vr} is not a Boolean")),
+        }
+    }
+
+    /// Checks that `vr` of `kind` may be set now; returns its binding.
+    fn settable(&self, vr: u32, kind: Kind) -> Result<Binding, String> {
+        let v = self.lookup(vr, kind)?;
+        match v.causality {
+            Causality::Output => Err(format!("{} is an output and cannot be set", v.name)),
+            Causality::Parameter
+                if !matches!(self.state, State::Instantiated | State::InitializationMode) =>
+            {
+                Err(format!(
+                    "parameter {} has variability fixed: set it before fmi2ExitInitializationMode",
+                    v.name
+                ))
+            }
+            _ => Ok(v.binding),
+        }
+    }
+
+    /// Sets Real variables, all or none: every value is checked first.
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        let mut bindings = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let binding = self.settable(vr, Kind::Real)?;
+            if !value.is_finite() {
+                let name = &self.lookup(vr, Kind::Real)?.name;
+                return Err(format!("{name} = {value} is not finite"));
+            }
+            bindings.push(binding);
+        }
+        for (binding, &value) in bindings.into_iter().zip(values) {
+            match binding {
+                Binding::RealParameter(k) => (REAL_PARAMETERS[k].set)(&mut self.params, value),
+                Binding::WheelX(i) => self.inputs.x[i] = value,
+                Binding::WheelForce(i) => self.inputs.force[i] = value,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets Integer variables, all or none. Ranges are checked when the
+    /// model is built, with the other cross-parameter checks.
+    pub fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+        let bindings = vrs
+            .iter()
+            .map(|&vr| self.settable(vr, Kind::Integer))
+            .collect::<Result<Vec<_>, _>>()?;
+        for (binding, &value) in bindings.into_iter().zip(values) {
+            if let Binding::IntegerParameter(k) = binding {
+                (INTEGER_PARAMETERS[k].set)(&mut self.params, value);
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets Boolean variables, all or none.
+    pub fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), String> {
+        let bindings = vrs
+            .iter()
+            .map(|&vr| self.settable(vr, Kind::Boolean))
+            .collect::<Result<Vec<_>, _>>()?;
+        for (binding, &value) in bindings.into_iter().zip(values) {
+            if let Binding::BooleanParameter(k) = binding {
+                (BOOLEAN_PARAMETERS[k].set)(&mut self.params, value);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives: only first derivatives of inputs.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.lookup(vr, Kind::Real)?;
+            if v.causality != Causality::Input {
+                return Err(format!("{} is not an input", v.name));
+            }
+            if order != 1 {
+                return Err(format!(
+                    "derivative order {order} of {} is not supported (only 1)",
+                    v.name
+                ));
+            }
+            if !value.is_finite() {
+                return Err(format!("derivative of {} = {value} is not finite", v.name));
+            }
+            checked.push((v.binding, value));
+        }
+        for (binding, value) in checked {
+            match binding {
+                Binding::WheelX(i) => self.inputs.dx[i] = value,
+                Binding::WheelForce(i) => self.inputs.dforce[i] = value,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_uris() {
+        let p = |s| resource_path(s).map(|p| p.to_string_lossy().into_owned());
+        assert_eq!(p("file:///tmp/a%20b/res"), Some("/tmp/a b/res".into()));
+        assert_eq!(p("file:/tmp/x"), Some("/tmp/x".into()));
+        assert_eq!(p("file://localhost/tmp/x"), Some("/tmp/x".into()));
+        assert_eq!(p("file://server/share"), None);
+        assert_eq!(p("http://example.org/x"), None);
+        assert_eq!(p("file:///bad%zzescape%"), Some("/bad%zzescape%".into()));
+    }
+}

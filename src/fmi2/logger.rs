@@ -1,0 +1,155 @@
+//! Messages to the host through its logger callback.
+//!
+//! The host's logger treats its fifth argument as a printf format. Passing a
+//! message there would turn every `%` in it (a unit, a value) into a format
+//! directive and read garbage from the stack, so the format is always the
+//! constant `"%s"` and the message travels as its argument.
+//!
+//! Categories (declared in the modelDescription as LogCategories):
+//! `logStatusError` is always on, since failing loudly is part of the
+//! contract; `logStatusWarning` is on by default; `logAll` (informational
+//! messages) follows the `loggingOn` flag. fmi2SetDebugLogging switches the
+//! latter two.
+
+use std::ffi::CString;
+
+use super::types::{fmi2CallbackFunctions, fmi2Status};
+
+/// A log category.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    /// Errors, always logged.
+    Error,
+    /// Warnings.
+    Warning,
+    /// Informational messages.
+    All,
+}
+
+/// Declared categories: name and description, in [`Category`] order.
+pub const CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusError",
+        "Errors: a call failed; the message names the variable, value and valid range",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: the call succeeded but something is doubtful",
+    ),
+    (
+        "logAll",
+        "Informational messages: initialization, model size, steps",
+    ),
+];
+
+impl Category {
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The declared name of the category.
+    pub fn name(self) -> &'static str {
+        CATEGORIES[self.index()].0
+    }
+
+    fn from_name(name: &str) -> Option<Category> {
+        [Category::Error, Category::Warning, Category::All]
+            .into_iter()
+            .find(|c| c.name() == name)
+    }
+}
+
+/// The host's callbacks and which categories are enabled.
+pub struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    instance_name: CString,
+    enabled: [bool; 3],
+}
+
+/// Turns text into a C string, replacing interior NULs, which C cannot carry.
+fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', "\u{FFFD}")).unwrap_or_default()
+}
+
+impl Logger {
+    /// A logger for `instance_name`; `logging_on` enables `logAll`.
+    pub fn new(callbacks: fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
+        Self {
+            callbacks,
+            instance_name: c_string(instance_name),
+            enabled: [true, true, logging_on],
+        }
+    }
+
+    /// The instance name given at instantiation.
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("")
+    }
+
+    /// Whether `category` is currently enabled.
+    pub fn is_enabled(&self, category: Category) -> bool {
+        self.enabled[category.index()]
+    }
+
+    /// fmi2SetDebugLogging: with no categories, switches warnings and
+    /// informational messages; otherwise only the named ones. Returns the
+    /// names that are not declared categories.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Vec<String> {
+        if categories.is_empty() {
+            self.enabled[Category::Warning.index()] = on;
+            self.enabled[Category::All.index()] = on;
+            return Vec::new();
+        }
+        let mut unknown = Vec::new();
+        for name in categories {
+            match Category::from_name(name) {
+                // Errors stay on: a silent failure is worse than a noisy log.
+                Some(Category::Error) => {}
+                Some(c) => self.enabled[c.index()] = on,
+                None => unknown.push(name.clone()),
+            }
+        }
+        unknown
+    }
+
+    /// Sends `message` to the host if its category is enabled.
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let category = c_string(category.name());
+        let message = c_string(message);
+        // SAFETY: the host gave us this logger in fmi2Instantiate and must keep
+        // it valid until fmi2FreeInstance. All string arguments are valid
+        // NUL-terminated strings that outlive the call, and the format "%s"
+        // consumes exactly the one string argument passed after it.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+
+    /// Logs an error.
+    pub fn error(&self, message: &str) {
+        self.log(fmi2Status::fmi2Error, Category::Error, message);
+    }
+
+    /// Logs a warning.
+    pub fn warning(&self, message: &str) {
+        self.log(fmi2Status::fmi2Warning, Category::Warning, message);
+    }
+
+    /// Logs an informational message.
+    pub fn info(&self, message: &str) {
+        self.log(fmi2Status::fmi2OK, Category::All, message);
+    }
+}
