@@ -1,0 +1,212 @@
+//! modelDescription.xml (FMI 2.0, Co-Simulation only) from the variable
+//! table. The output is deterministic (no generation date), so the committed
+//! file can be compared with a fresh generation by a test.
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use std::io;
+
+use track_subgrade::fmi2::logger::CATEGORIES;
+use track_subgrade::fmi2::variables::{
+    Causality, Initial, Kind, Start, Variability, VariableTable, UNITS,
+};
+use track_subgrade::fmi2::MODEL_IDENTIFIER;
+
+/// Communication step of the DefaultExperiment, s.
+pub const DEFAULT_STEP: f64 = 1e-3;
+/// Stop time of the DefaultExperiment, s.
+pub const DEFAULT_STOP: f64 = 1.0;
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn start_text(s: Start) -> String {
+    match s {
+        // Display of f64 is the shortest text that reads back exactly.
+        Start::Real(x) => format!("{x}"),
+        Start::Integer(i) => i.to_string(),
+        Start::Boolean(b) => b.to_string(),
+    }
+}
+
+/// The modelDescription.xml of an FMU with `wheels` wheels.
+pub fn generate(wheels: usize) -> io::Result<String> {
+    let table = VariableTable::new(wheels);
+    let guid = table.guid();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let generator = format!("fmu_build {}", env!("CARGO_PKG_VERSION"));
+    let description = format!(
+        "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
+    );
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", MODEL_IDENTIFIER),
+            ("guid", guid.as_str()),
+            ("description", description.as_str()),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationTool", generator.as_str()),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "true"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                ])
+                .write_empty()?;
+            unit_definitions(w)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", *name), ("description", *description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attributes(
+                    [
+                        ("startTime", "0".to_owned()),
+                        ("stopTime", format!("{DEFAULT_STOP}")),
+                        ("stepSize", format!("{DEFAULT_STEP}")),
+                    ]
+                    .iter()
+                    .map(|(k, v)| (*k, v.as_str())),
+                )
+                .write_empty()?;
+            model_variables(w, &table)?;
+            model_structure(w, &table)?;
+            Ok(())
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for u in UNITS {
+                let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
+                    .into_iter()
+                    .filter(|&(_, e)| e != 0)
+                    .map(|(k, e)| (k, e.to_string()))
+                    .collect();
+                w.create_element("Unit")
+                    .with_attribute(("name", u.name))
+                    .write_inner_content(|w| {
+                        w.create_element("BaseUnit")
+                            .with_attributes(exponents.iter().map(|(k, v)| (*k, v.as_str())))
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn model_variables(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result<()> {
+    w.create_element("ModelVariables")
+        .write_inner_content(|w| {
+            for v in &table.variables {
+                let vr = v.vr.to_string();
+                let mut attributes = vec![
+                    ("name", v.name.as_str()),
+                    ("valueReference", vr.as_str()),
+                    ("description", v.description.as_str()),
+                    ("causality", causality(v.causality)),
+                    ("variability", variability(v.variability)),
+                ];
+                match v.initial {
+                    Initial::Exact => attributes.push(("initial", "exact")),
+                    Initial::Calculated => attributes.push(("initial", "calculated")),
+                    Initial::Unspecified => {}
+                }
+                let start = v.start.map(start_text);
+                w.create_element("ScalarVariable")
+                    .with_attributes(attributes)
+                    .write_inner_content(|w| {
+                        let element = match v.kind {
+                            Kind::Real => "Real",
+                            Kind::Integer => "Integer",
+                            Kind::Boolean => "Boolean",
+                        };
+                        let mut type_attributes = Vec::new();
+                        if let Some(s) = &start {
+                            type_attributes.push(("start", s.as_str()));
+                        }
+                        if !v.unit.is_empty() {
+                            type_attributes.push(("unit", v.unit));
+                        }
+                        w.create_element(element)
+                            .with_attributes(type_attributes)
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn model_structure(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result<()> {
+    // Indices are 1-based positions in ModelVariables.
+    let index_of = |c: Causality| -> Vec<String> {
+        table
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == c)
+            .map(|(k, _)| (k + 1).to_string())
+            .collect()
+    };
+    let outputs = index_of(Causality::Output);
+    // Every output responds to every wheel force and position.
+    let inputs = index_of(Causality::Input).join(" ");
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            w.create_element("Outputs").write_inner_content(|w| {
+                for k in &outputs {
+                    w.create_element("Unknown")
+                        .with_attributes([("index", k.as_str()), ("dependencies", inputs.as_str())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            // No dependencies attribute: an initial output depends on all
+            // parameters and inputs, which is the meaning of its absence.
+            w.create_element("InitialUnknowns")
+                .write_inner_content(|w| {
+                    for k in &outputs {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", k.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}

@@ -1,0 +1,29 @@
+//! The committed modelDescription/modelDescription.xml must be what the
+//! variable table generates now: a changed variable without a regenerated
+//! file (`cargo run --release -p fmu_build`) fails here.
+
+use std::path::Path;
+
+#[test]
+fn committed_model_description_is_current() {
+    let fresh = fmu_build::model_description::generate(4).expect("generation");
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path).expect("modelDescription/modelDescription.xml");
+    assert!(
+        committed == fresh,
+        "{} is stale: regenerate it with `cargo run --release -p fmu_build`",
+        path.display()
+    );
+}
+
+#[test]
+fn every_wheel_count_describes_its_own_variables() {
+    for wheels in [2, 4, 6, 8] {
+        let xml = fmu_build::model_description::generate(wheels).expect("generation");
+        assert!(xml.contains(&format!("name=\"wheel[{wheels}].eta\"")));
+        assert!(!xml.contains(&format!("name=\"wheel[{}].x\"", wheels + 1)));
+        let html = fmu_build::documentation::generate(wheels);
+        assert!(html.contains(&format!("wheel[{wheels}].F")));
+    }
+}

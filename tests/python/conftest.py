@@ -1,0 +1,113 @@
+"""Shared fixtures for the fmpy tests of TrackSubgrade.fmu.
+
+The FMU is taken from $TRACK_FMU or target/fmu/TrackSubgrade.fmu (what
+`cargo run --release -p fmu_build` writes)."""
+
+import os
+import pathlib
+import shutil
+import tempfile
+from ctypes import byref
+
+import pytest
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackSubgrade.fmu"))
+
+# 250 km/h in m/s and the static wheel load of the paper's car, N.
+SPEED = 250 / 3.6
+WHEEL_LOAD = 68_700.0
+# A short track keeps the tests quick; the wheel starts well inside it.
+QUICK = {"track.length": 60.48, "mudPumping.start": 30.24, "monitor.x": 30.24}
+X0 = 20.0
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p fmu_build` first"
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def model(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipped(fmu_path):
+    directory = extract(fmu_path, unzipdir=tempfile.mkdtemp(prefix="track_fmu_"))
+    yield directory
+    shutil.rmtree(directory, ignore_errors=True)
+
+
+class Slave:
+    """An FMU2Slave with a logger that records (status, category, message)."""
+
+    def __init__(self, model, unzipped, name="slave"):
+        self.messages = []
+        self.vr = {v.name: v.valueReference for v in model.modelVariables}
+        self.outputs = [v.valueReference for v in model.modelVariables if v.causality == "output"]
+        self.fmu = FMU2Slave(
+            guid=model.guid,
+            unzipDirectory=unzipped,
+            modelIdentifier=model.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        # The proxy formats the printf-style message before Python sees it.
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(self.callbacks))
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=True)
+
+    def set(self, **values):
+        for name, value in values.items():
+            self.fmu.setReal([self.vr[name]], [value])
+
+    def set_named(self, values):
+        for name, value in values.items():
+            self.fmu.setReal([self.vr[name]], [value])
+
+    def get(self, name):
+        return self.fmu.getReal([self.vr[name]])[0]
+
+    def initialize(self, params=QUICK, x=X0, force=WHEEL_LOAD):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.set_named(params)
+        self.set_named({"wheel[1].x": x, "wheel[1].F": force})
+        self.fmu.exitInitializationMode()
+
+    def step(self, t, h):
+        """One step with wheel 1 moving at SPEED via its input derivative."""
+        self.fmu.setRealInputDerivatives([self.vr["wheel[1].x"]], [1], [SPEED])
+        self.fmu.doStep(t, h)
+        return self.fmu.getReal(self.outputs)
+
+    def errors(self):
+        return [m for s, c, m in self.messages if c == "logStatusError"]
+
+    def close(self):
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def slave(model, unzipped):
+    s = Slave(model, unzipped)
+    yield s
+    s.close()

@@ -1,0 +1,128 @@
+"""TrackSubgrade.fmu seen by fmpy: validation, simulation, FMU states,
+reset and error paths."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import fmi2LastSuccessfulTime
+from fmpy.validation import validate_fmu
+
+from conftest import QUICK, SPEED, WHEEL_LOAD, X0, Slave
+
+H = 1e-3
+
+
+def test_validate_fmu_reports_no_problems(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_model_description_contract(model):
+    cs = model.coSimulation
+    assert cs.modelIdentifier == "TrackSubgrade"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert cs.canInterpolateInputs
+    names = {v.name for v in model.modelVariables}
+    for name in ["wheel[1].x", "wheel[4].F", "wheel[4].z", "monitor.contact.p", "solver.dt"]:
+        assert name in names
+
+
+def test_simulate_one_wheel_at_250_kmh(fmu_path):
+    stop = 0.02
+    signals = np.array(
+        [(0.0, X0, WHEEL_LOAD), (stop, X0 + SPEED * stop, WHEEL_LOAD)],
+        dtype=[("time", np.float64), ("wheel[1].x", np.float64), ("wheel[1].F", np.float64)],
+    )
+    result = simulate_fmu(
+        fmu_path,
+        stop_time=stop,
+        output_interval=H,
+        start_values=QUICK,
+        input=signals,
+        output=["wheel[1].z", "monitor.rail.z"],
+    )
+    z = result["wheel[1].z"]
+    assert len(z) >= 20
+    assert np.all(np.isfinite(z))
+    # Downward load, downward positive: the rail goes down under the wheel,
+    # by less than a centimetre on an intact track.
+    assert np.all(z > 0) and np.all(z < 0.01)
+
+
+def test_get_set_state_gives_bitwise_identical_steps(slave):
+    slave.initialize()
+    slave.step(0.0, H)
+    state = slave.fmu.getFMUstate()
+    first = slave.step(H, H)
+    slave.fmu.setFMUstate(state)
+    again = slave.step(H, H)
+    assert first == again
+    slave.fmu.freeFMUstate(state)
+
+
+def test_serialized_state_continues_identically_in_a_new_instance(model, unzipped, slave):
+    slave.initialize()
+    slave.step(0.0, H)
+    state = slave.fmu.getFMUstate()
+    data = slave.fmu.serializeFMUstate(state)
+    slave.fmu.freeFMUstate(state)
+    reference = [slave.step(H * k, H) for k in range(1, 4)]
+
+    other = Slave(model, unzipped, name="other")
+    try:
+        other.initialize()
+        restored = other.fmu.deSerializeFMUstate(data)
+        other.fmu.setFMUstate(restored)
+        continued = [other.step(H * k, H) for k in range(1, 4)]
+        other.fmu.freeFMUstate(restored)
+    finally:
+        other.close()
+    assert continued == reference
+
+
+def test_reset_then_rerun_is_identical(slave):
+    slave.initialize()
+    first = [slave.step(H * k, H) for k in range(3)]
+    slave.fmu.reset()
+    slave.initialize()
+    again = [slave.step(H * k, H) for k in range(3)]
+    assert first == again
+
+
+def test_wheel_outside_the_track_with_force_fails_the_step(slave):
+    slave.initialize()
+    before = slave.step(0.0, H)
+    slave.set(**{"wheel[1].x": -5.0})
+    with pytest.raises(FMICallException):
+        slave.fmu.doStep(H, H)
+    assert any("wheel" in m for m in slave.errors()), slave.messages
+    assert slave.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(H)
+    assert slave.fmu.getReal(slave.outputs) == before
+
+
+def test_nan_input_is_rejected_by_name(slave):
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        slave.set(**{"wheel[1].F": math.nan})
+    assert any("wheel[1].F" in m and "not finite" in m for m in slave.errors()), slave.messages
+
+
+def test_bad_parameter_fails_initialization_with_a_message(slave):
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
+    slave.set(**{"slab.nu": 0.7})
+    with pytest.raises(FMICallException):
+        slave.fmu.exitInitializationMode()
+    assert any("slab.nu" in m and "0.5" in m for m in slave.errors()), slave.messages
+
+
+def test_garbage_serialized_state_is_rejected(slave):
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        slave.fmu.deSerializeFMUstate(b"\x00" * 100)
+    assert any("rejected serialized state" in m for m in slave.errors()), slave.messages
