@@ -22,8 +22,8 @@ fn initialized() -> Host {
     h.enter_init();
     for (name, value) in [
         ("track.length", 60.48),
-        ("mudPumping.start", 30.24),
-        ("monitor.x", 30.24),
+        ("mudPumping.start", 27.72),
+        ("monitor.x", 32.76),
         ("wheel[1].x", 20.0),
         ("wheel[1].F", 68_700.0),
     ] {
@@ -168,8 +168,8 @@ fn reset_then_rerun_is_identical() {
     h.enter_init();
     for (name, value) in [
         ("track.length", 60.48),
-        ("mudPumping.start", 30.24),
-        ("monitor.x", 30.24),
+        ("mudPumping.start", 27.72),
+        ("monitor.x", 32.76),
         ("wheel[1].x", 20.0),
         ("wheel[1].F", 68_700.0),
     ] {

@@ -27,7 +27,7 @@ FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackS
 SPEED = 250 / 3.6
 WHEEL_LOAD = 68_700.0
 # A short track keeps the tests quick; the wheel starts well inside it.
-QUICK = {"track.length": 60.48, "mudPumping.start": 30.24, "monitor.x": 30.24}
+QUICK = {"track.length": 60.48, "mudPumping.start": 27.72, "monitor.x": 32.76}
 X0 = 20.0
 
 
