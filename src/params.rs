@@ -599,8 +599,10 @@ mod tests {
 
     #[test]
     fn message_names_value_and_range() {
-        let mut p = TrackParams::default();
-        p.fastener_stiffness = -1.0;
+        let p = TrackParams {
+            fastener_stiffness: -1.0,
+            ..TrackParams::default()
+        };
         let text = p.validate().unwrap_err().to_string();
         assert!(text.contains("fastener.k"), "{text}");
         assert!(text.contains("-1e0"), "{text}");

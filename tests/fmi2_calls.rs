@@ -40,7 +40,7 @@ fn illegal_calls_in_initialization_mode() {
 #[test]
 fn illegal_calls_in_error_state() {
     let h = Host::new();
-    h.into_error_state();
+    h.fail_initialization();
     assert!(support::check_illegal_calls(&h, State::Error) > 5);
     // Reset is the way out.
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
@@ -238,7 +238,7 @@ fn non_finite_inputs_are_rejected_by_name_and_nothing_is_set() {
 #[test]
 fn out_of_range_parameter_fails_initialization_with_name_value_range() {
     let h = Host::new();
-    h.into_error_state();
+    h.fail_initialization();
     assert!(
         h.logged_error(&[
             "fmi2ExitInitializationMode",

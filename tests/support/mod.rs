@@ -164,7 +164,7 @@ impl Host {
     }
 
     /// Puts the instance into the error state with an invalid parameter.
-    pub fn into_error_state(&self) {
+    pub fn fail_initialization(&self) {
         self.enter_init();
         assert_eq!(self.set_real("fastener.k", -1.0), fmi2Status::fmi2OK);
         assert_eq!(
