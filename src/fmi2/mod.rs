@@ -3,6 +3,9 @@
 //! `instance` the Rust state behind an instance pointer; `variables` the one
 //! variable table that drives Get/Set and the generated modelDescription.
 
+// Every unsafe operation sits in an explicit block that states why it is sound.
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+
 pub mod exports;
 mod ffi;
 pub mod hash;

@@ -6,6 +6,7 @@
 use libc::c_int;
 
 use crate::fmi2::ffi::{out, slice, with_instance};
+use crate::fmi2::instance::Instance;
 use crate::fmi2::state_machine as sm;
 use crate::fmi2::types::*;
 
@@ -22,12 +23,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_DIRECTIONAL_DERIVATIVE, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         Err(
             "directional derivatives are not provided (providesDirectionalDerivative = false)"
                 .to_owned(),
         )
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_DIRECTIONAL_DERIVATIVE, body) }
 }
 
 /// Sets first time derivatives of inputs for the next step.
@@ -39,7 +42,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_REAL_INPUT_DERIVATIVES, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: the three arrays hold `nvr` elements by the FMI contract.
         let (vr, order, value) = unsafe {
             (
@@ -50,7 +53,9 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         };
         inst.set_input_derivatives(vr, order, value)
             .map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_REAL_INPUT_DERIVATIVES, body) }
 }
 
 /// Declined: `maxOutputDerivativeOrder` is 0.
@@ -62,9 +67,11 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_REAL_OUTPUT_DERIVATIVES, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".to_owned())
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_REAL_OUTPUT_DERIVATIVES, body) }
 }
 
 /// Advances from `currentCommunicationPoint` by `communicationStepSize`.
@@ -75,23 +82,23 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, sm::DO_STEP, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.do_step(currentCommunicationPoint, communicationStepSize)
             .map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::DO_STEP, body) }
 }
 
 /// Never legal: steps are synchronous, nothing is ever pending.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    with_instance(c, sm::CANCEL_STEP, |_| Ok(fmi2OK))
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> { Ok(fmi2OK) };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::CANCEL_STEP, body) }
 }
 
-fn not_available(
-    inst: &crate::fmi2::instance::Instance,
-    what: &str,
-    kind: c_int,
-) -> Result<fmi2Status, String> {
+fn not_available(inst: &Instance, what: &str, kind: c_int) -> Result<fmi2Status, String> {
     inst.logger.warning(&format!(
         "{what}: status kind {kind} is not available (steps are synchronous)"
     ));
@@ -105,11 +112,13 @@ pub unsafe extern "C" fn fmi2GetStatus(
     s: c_int,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_STATUS, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a writable status by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetStatus", s)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_STATUS, body) }
 }
 
 /// `fmi2LastSuccessfulTime`: end time of the last successful step.
@@ -119,7 +128,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     s: c_int,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_REAL_STATUS, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a writable Real by the FMI contract.
         let value = unsafe { out(value, "value")? };
         if s == fmi2LastSuccessfulTime {
@@ -128,7 +137,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         } else {
             not_available(inst, "fmi2GetRealStatus", s)
         }
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_REAL_STATUS, body) }
 }
 
 /// No Integer status kinds exist.
@@ -138,11 +149,13 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     s: c_int,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_INTEGER_STATUS, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a writable Integer by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetIntegerStatus", s)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_INTEGER_STATUS, body) }
 }
 
 /// `fmi2Terminated`: always false, the slave never asks to stop.
@@ -152,7 +165,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_BOOLEAN_STATUS, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a writable Boolean by the FMI contract.
         let value = unsafe { out(value, "value")? };
         if s == fmi2Terminated {
@@ -161,7 +174,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         } else {
             not_available(inst, "fmi2GetBooleanStatus", s)
         }
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_BOOLEAN_STATUS, body) }
 }
 
 /// No String status is available: nothing is ever pending.
@@ -171,9 +186,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     s: c_int,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_STRING_STATUS, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a writable string pointer by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetStringStatus", s)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_STRING_STATUS, body) }
 }

@@ -5,6 +5,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use crate::fmi2::ffi::{out, slice, slice_mut, with_instance};
+use crate::fmi2::instance::Instance;
 use crate::fmi2::serialize::SavedState;
 use crate::fmi2::state_machine as sm;
 use crate::fmi2::types::*;
@@ -40,21 +41,25 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_FMU_STATE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: the host passes a writable slot holding NULL or a state of ours.
         unsafe { store(out(FMUstate, "FMUstate")?, inst.save()) };
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_FMU_STATE, body) }
 }
 
 /// Restores a saved state (all or nothing); from the error state too.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, sm::SET_FMU_STATE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: NULL or a live state of ours by the FMI contract.
         let s = unsafe { saved(FMUstate)? };
         inst.load(s).map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_FMU_STATE, body) }
 }
 
 /// Frees a saved state and sets `*FMUstate` to NULL; NULL is ignored.
@@ -63,7 +68,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, sm::FREE_FMU_STATE, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: the host passes a writable slot holding NULL or a state of ours.
         let slot = unsafe { out(FMUstate, "FMUstate")? };
         if !slot.is_null() {
@@ -73,7 +78,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             *slot = std::ptr::null_mut();
         }
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::FREE_FMU_STATE, body) }
 }
 
 /// Size in bytes of the serialized form of a state.
@@ -83,12 +90,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, sm::SERIALIZED_FMU_STATE_SIZE, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a live state of ours and a writable size, by the contract.
         let (s, size) = unsafe { (saved(FMUstate)?, out(size, "size")?) };
         *size = s.to_bytes().len();
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SERIALIZED_FMU_STATE_SIZE, body) }
 }
 
 /// Writes the serialized form of a state into the host's buffer.
@@ -99,7 +108,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(c, sm::SERIALIZE_FMU_STATE, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a live state of ours and a buffer of `size` bytes.
         let (s, buffer) = unsafe {
             (
@@ -118,7 +127,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             *b = v as fmi2Byte;
         }
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SERIALIZE_FMU_STATE, body) }
 }
 
 /// Parses a serialized state into `*FMUstate` (allocated when NULL). Damaged
@@ -130,7 +141,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, sm::DESERIALIZE_FMU_STATE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: a buffer of `size` bytes and a writable slot, by the contract.
         let (bytes, slot) = unsafe {
             (
@@ -144,5 +155,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // SAFETY: the slot holds NULL or a state of ours.
         unsafe { store(slot, state) };
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::DESERIALIZE_FMU_STATE, body) }
 }

@@ -125,7 +125,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_DEBUG_LOGGING, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: `categories` holds `nCategories` strings by the FMI contract.
         let pointers = unsafe { slice(categories, nCategories, "categories[]")? };
         let mut names = Vec::with_capacity(pointers.len());
@@ -141,7 +141,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         } else {
             Err(format!("unknown log categories: {}", unknown.join(", ")))
         }
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_DEBUG_LOGGING, body) }
 }
 
 /// Sets the start time; tolerance and stop time are not used.
@@ -154,45 +156,55 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stopTimeDefined: fmi2Boolean,
     _stopTime: fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::SETUP_EXPERIMENT, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.setup_experiment(startTime).map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SETUP_EXPERIMENT, body) }
 }
 
 /// Enters initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, sm::ENTER_INITIALIZATION_MODE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.state = State::InitializationMode;
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::ENTER_INITIALIZATION_MODE, body) }
 }
 
 /// Validates the parameters, builds the model and solves the static
 /// equilibrium under the wheel inputs.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, sm::EXIT_INITIALIZATION_MODE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.exit_initialization().map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::EXIT_INITIALIZATION_MODE, body) }
 }
 
 /// Ends the simulation; values stay readable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    with_instance(c, sm::TERMINATE, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.state = State::Terminated;
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::TERMINATE, body) }
 }
 
 /// Returns to the freshly instantiated state with default parameters.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with_instance(c, sm::RESET, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         inst.reset();
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::RESET, body) }
 }
 
 /// Reads Real variables.
@@ -203,14 +215,16 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_REAL, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
             *v = inst.get_real(r)?;
         }
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_REAL, body) }
 }
 
 /// Reads Integer variables.
@@ -221,14 +235,16 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_INTEGER, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
             *v = inst.get_integer(r)?;
         }
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_INTEGER, body) }
 }
 
 /// Reads Boolean variables.
@@ -239,7 +255,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_BOOLEAN, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
@@ -250,7 +266,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
             };
         }
         Ok(fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_BOOLEAN, body) }
 }
 
 /// There are no String variables: only `nvr == 0` succeeds.
@@ -261,14 +279,16 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, sm::GET_STRING, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         match vr.first() {
             Some(r) => Err(format!("unknown String value reference {r}")),
             None => Ok(fmi2OK),
         }
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::GET_STRING, body) }
 }
 
 /// Sets Real parameters (before the end of initialization) and inputs;
@@ -280,11 +300,13 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_REAL, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         inst.set_reals(vr, value).map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_REAL, body) }
 }
 
 /// Sets Integer parameters. All or nothing.
@@ -295,11 +317,13 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_INTEGER, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         inst.set_integers(vr, value).map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_INTEGER, body) }
 }
 
 /// Sets Boolean parameters. All or nothing.
@@ -310,12 +334,14 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_BOOLEAN, |inst| {
+    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         let value: Vec<bool> = value.iter().map(|&b| b != fmi2False).collect();
         inst.set_booleans(vr, &value).map(|()| fmi2OK)
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_BOOLEAN, body) }
 }
 
 /// There are no String variables: only `nvr == 0` succeeds.
@@ -326,12 +352,14 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(c, sm::SET_STRING, |_| {
+    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         match vr.first() {
             Some(r) => Err(format!("unknown String value reference {r}")),
             None => Ok(fmi2OK),
         }
-    })
+    };
+    // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(c, sm::SET_STRING, body) }
 }
