@@ -73,6 +73,10 @@ fn build_library(root: &Path, wheels: usize) -> Result<PathBuf, String> {
 fn pack(fmu: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
     let file = fs::File::create(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipWriter::new(file);
+    // The model reads no resources yet; the folder is there so that the
+    // resource location a host passes points at something that exists.
+    zip.add_directory("resources/", SimpleFileOptions::default())
+        .map_err(|e| format!("resources/: {e}"))?;
     for (name, bytes) in files {
         let options = SimpleFileOptions::default().unix_permissions(0o644);
         zip.start_file(*name, options)

@@ -143,3 +143,54 @@ pub unsafe fn c_str(p: fmi2String) -> Option<String> {
     // SAFETY: non-NULL and NUL-terminated by the caller's contract.
     Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::logger::Logger;
+    use crate::fmi2::state_machine::{GET_REAL, SET_REAL};
+    use crate::fmi2::types::fmi2CallbackFunctions;
+
+    fn silent_instance() -> Box<Instance> {
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        Box::new(Instance::new(Logger::new(callbacks, "t", false), None))
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_and_only_freeing_is_left() {
+        let mut instance = silent_instance();
+        let c: fmi2Component = (&mut *instance as *mut Instance).cast();
+        // SAFETY: `c` points to a live instance used by this thread only.
+        let status = unsafe { with_instance(c, SET_REAL, |_| panic!("boom")) };
+        assert_eq!(status, fmi2Status::fmi2Fatal);
+        assert_eq!(instance.state, State::Fatal);
+        // SAFETY: as above.
+        let next = unsafe { with_instance(c, GET_REAL, |_| Ok(fmi2Status::fmi2OK)) };
+        assert_eq!(next, fmi2Status::fmi2Error);
+    }
+
+    #[test]
+    fn guard_returns_the_fallback_on_panic() {
+        assert_eq!(guard(7, || panic!("inside")), 7);
+        assert_eq!(guard(7, || 3), 3);
+    }
+
+    #[test]
+    fn empty_arrays_ignore_their_pointer() {
+        // SAFETY: n == 0 never dereferences.
+        let s: &[f64] = unsafe { slice(std::ptr::null(), 0, "x") }.unwrap_or(&[1.0]);
+        assert!(s.is_empty());
+        // SAFETY: a NULL pointer with n > 0 is rejected before any access.
+        let e = unsafe { slice::<f64>(std::ptr::null(), 2, "value[]") };
+        assert_eq!(
+            e,
+            Err("value[] is NULL but 2 values were announced".to_owned())
+        );
+    }
+}
