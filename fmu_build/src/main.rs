@@ -44,8 +44,7 @@ fn build_library(root: &Path, wheels: usize) -> Result<PathBuf, String> {
     command
         .current_dir(root)
         .args(["build", "--release", "--lib", "-p", "track_subgrade"]);
-    // The default feature set is what fmu_build itself links, so the default
-    // build reuses the artifacts instead of compiling the crate twice.
+    // `wheels-4` is the default feature; other counts replace it.
     if wheels != DEFAULT_WHEELS {
         command.args([
             "--no-default-features",
