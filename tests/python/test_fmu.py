@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import fmi2LastSuccessfulTime
+from fmpy.fmi2 import fmi2Error, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
 
 from conftest import QUICK, SPEED, WHEEL_LOAD, X0, Slave
@@ -96,8 +96,9 @@ def test_wheel_outside_the_track_with_force_fails_the_step(slave):
     slave.initialize()
     before = slave.step(0.0, H)
     slave.set(**{"wheel[1].x": -5.0})
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as failure:
         slave.fmu.doStep(H, H)
+    assert failure.value.status == fmi2Error
     assert any("wheel" in m for m in slave.errors()), slave.messages
     assert slave.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(H)
     assert slave.fmu.getReal(slave.outputs) == before
@@ -106,8 +107,9 @@ def test_wheel_outside_the_track_with_force_fails_the_step(slave):
 def test_nan_input_is_rejected_by_name(slave):
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as failure:
         slave.set(**{"wheel[1].F": math.nan})
+    assert failure.value.status == fmi2Error
     assert any("wheel[1].F" in m and "not finite" in m for m in slave.errors()), slave.messages
 
 
@@ -115,14 +117,16 @@ def test_bad_parameter_fails_initialization_with_a_message(slave):
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
     slave.set(**{"slab.nu": 0.7})
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as failure:
         slave.fmu.exitInitializationMode()
+    assert failure.value.status == fmi2Error
     assert any("slab.nu" in m and "0.5" in m for m in slave.errors()), slave.messages
 
 
 def test_garbage_serialized_state_is_rejected(slave):
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as failure:
         slave.fmu.deSerializeFMUstate(b"\x00" * 100)
+    assert failure.value.status == fmi2Error
     assert any("rejected serialized state" in m for m in slave.errors()), slave.messages
