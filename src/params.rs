@@ -322,6 +322,7 @@ macro_rules! real {
 }
 
 /// All Real parameters, in the order of the modelDescription.
+#[rustfmt::skip]
 pub const REAL_PARAMETERS: &[RealParameter] = &[
     real!(
         "track.length",
