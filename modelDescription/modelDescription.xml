@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{00dfeb34-7451-5460-893c-27d2dcfdf2a0}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{57bde21c-cb55-1b35-fbd7-5ee8ac6449af}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -227,7 +227,7 @@
       <Real start="0" unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="subgrade.width" valueReference="1028" description="Out-of-plane width of the subgrade (plane strain)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1" unit="m"/>
+      <Real start="7" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="subgrade.upper.thickness" valueReference="1029" description="Thickness of the upper layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.4" unit="m"/>
@@ -290,13 +290,13 @@
       <Real start="0.2" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.soilGrowth" valueReference="1049" description="Growth ratio of the subgrade element heights with depth" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.3" unit="1"/>
+      <Real start="1.5" unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.plateRows" valueReference="2001" description="Element rows through the thickness of the slab and of the base" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+      <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="irregularity.seed" valueReference="2002" description="Seed of the random track irregularity" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>

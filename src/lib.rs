@@ -7,20 +7,20 @@
 //! The physics modules know nothing of FMI; `fmi2` is the only module with C
 //! types and `unsafe`.
 
+pub mod assembly;
+pub mod coupled;
+pub mod elements;
 pub mod error;
+pub mod factor;
 pub mod fmi2;
+pub mod irregularity;
+pub mod mesh;
 pub mod model;
+pub mod newmark;
 pub mod params;
+pub mod sparse;
+pub mod vehicle;
 
 pub use error::ModelError;
 pub use model::{SectionResponse, TrackModel, TrackState, WheelLoad};
 pub use params::TrackParams;
-pub mod assembly;
-pub mod elements;
-pub mod factor;
-pub mod irregularity;
-pub mod mesh;
-pub mod newmark;
-pub mod sparse;
-pub mod vehicle;
-pub mod coupled;
