@@ -3,5 +3,7 @@
 //! `track_subgrade::fmi2::variables`, the same table that drives the
 //! binary's Get/Set, so the description cannot drift from the code.
 
+#![warn(missing_docs)]
+
 pub mod documentation;
 pub mod model_description;

@@ -5,6 +5,7 @@
 
 // Every unsafe operation sits in an explicit block that states why it is sound.
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+#![warn(missing_docs)]
 
 pub mod exports;
 mod ffi;
