@@ -130,3 +130,12 @@ def test_garbage_serialized_state_is_rejected(slave):
         slave.fmu.deSerializeFMUstate(b"\x00" * 100)
     assert failure.value.status == fmi2Error
     assert any("rejected serialized state" in m for m in slave.errors()), slave.messages
+
+
+def test_percent_signs_in_messages_reach_the_host_verbatim(slave):
+    # Passed as a printf format, "%n" would make the host's formatter write
+    # through a garbage pointer; the FMU must hand messages over as data.
+    with pytest.raises(FMICallException) as failure:
+        slave.fmu.setDebugLogging(True, ["log%s%n%d"])
+    assert failure.value.status == fmi2Error
+    assert any("log%s%n%d" in m for m in slave.errors()), slave.messages
