@@ -13,6 +13,14 @@ fi
 cargo fmt --check
 cargo clippy --all-targets -- -D warnings
 cargo test --release
+# The C boundary once more under valgrind, where installed: invalid reads,
+# writes and leaks behind the exported functions fail the run.
+if command -v valgrind > /dev/null; then
+    CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite" \
+        cargo test --release --test fmi2_calls --test fmi2_fmu_state --test fmi2_stepping -- --test-threads=2
+else
+    echo "valgrind not installed: skipping the memory check of the FMI boundary"
+fi
 cargo run --release -p fmu_build
 # fmu_build writes the FMU to <workspace>/target/fmu whatever CARGO_TARGET_DIR is.
 TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" .venv/bin/python -m pytest tests/python
