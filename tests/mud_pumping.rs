@@ -57,6 +57,7 @@ fn no_contact_pressure_inside_the_zone_and_the_load_goes_around_it() {
     // trapezoid rule on the kinks at the zone edges and the boundary springs
     // of the base ends.
     let total = total_contact_force(&model);
+    println!("contact carries {total:.1} N of {FORCE} N");
     assert!(
         (total - FORCE).abs() < 0.005 * FORCE,
         "contact carries {total} N"

@@ -1,0 +1,101 @@
+//! The monolithic vehicle-track reference (vehicle and track in one Newmark
+//! scheme, Hertz forces iterated each step) for the paper's reference case:
+//! the CRH2C car at a given speed passing a slab centre over a given
+//! mud-pumping length. Prints the peak responses.
+//!
+//! `cargo run --release --bin coupled_reference -- [mud m] [speed km/h]
+//! [irregularity 0|1] [track length m]`, defaults 6.3 250 1 100.8.
+
+use std::time::Instant;
+use track_subgrade::coupled::Coupled;
+use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::{TrackModel, TrackParams};
+
+fn arg(n: usize, default: f64) -> f64 {
+    match std::env::args().nth(n) {
+        Some(s) => s.parse().unwrap_or_else(|_| {
+            eprintln!("argument {n} = {s:?} is not a number");
+            std::process::exit(2)
+        }),
+        None => default,
+    }
+}
+
+fn main() {
+    let (mud, speed_kmh, irregularity, length) =
+        (arg(1, 6.3), arg(2, 250.0), arg(3, 1.0) > 0.5, arg(4, 100.8));
+    let centre = 5.04 * (length / 10.08).floor() + 2.52;
+    let p = TrackParams {
+        track_length: length,
+        monitor_x: centre,
+        mud_start: centre - 0.5 * mud,
+        mud_length: mud,
+        irregularity_enabled: irregularity,
+        ..TrackParams::default()
+    };
+    let speed = speed_kmh / 3.6;
+    let run = || -> Result<(), track_subgrade::ModelError> {
+        let vehicle = VehicleParams::default();
+        let static_load = vehicle.weight() / 4.0;
+        let mut system = Coupled::new(TrackModel::new(p.clone())?, vehicle, speed, centre - 30.0)?;
+        let steps = (60.0 / speed / p.dt).round() as usize;
+        let start = Instant::now();
+        let (mut f_max, mut f_min, mut body_a) = (0.0f64, f64::INFINITY, 0.0f64);
+        let mut peak = [0.0f64; 8];
+        let mut iterations = 0;
+        for _ in 0..steps {
+            let s = system.step()?;
+            for f in s.force {
+                f_max = f_max.max(f);
+                f_min = f_min.min(f);
+            }
+            body_a = body_a.max(s.body_acceleration.abs());
+            let r = s.section;
+            let values = [
+                r.rail_z,
+                r.slab_z,
+                r.base_z,
+                r.slab_a,
+                r.base_a,
+                r.subgrade_z,
+                r.subgrade_v,
+                r.subgrade_a,
+            ];
+            for (k, v) in values.into_iter().enumerate() {
+                peak[k] = peak[k].max(v.abs());
+            }
+            iterations += s.iterations;
+        }
+        println!("monolithic reference: mud pumping {mud} m, {speed_kmh} km/h, irregularity {irregularity}, track {length} m");
+        println!(
+            "  wheel-rail force max {:.1} kN, min {:.1} kN, reduction ratio of wheel load {:.3}",
+            f_max / 1e3,
+            f_min / 1e3,
+            1.0 - f_min / static_load
+        );
+        println!("  car body acceleration {body_a:.3} m/s2");
+        println!(
+            "  rail {:.3} mm, slab {:.3} mm, base {:.3} mm",
+            1e3 * peak[0],
+            1e3 * peak[1],
+            1e3 * peak[2]
+        );
+        println!("  slab {:.2} m/s2, base {:.2} m/s2", peak[3], peak[4]);
+        println!(
+            "  subgrade {:.4} mm, {:.3} mm/s, {:.3} m/s2",
+            1e3 * peak[5],
+            1e3 * peak[6],
+            peak[7]
+        );
+        println!(
+            "  {:.2} iterations per step, {:.1} s wall",
+            iterations as f64 / steps as f64,
+            start.elapsed().as_secs_f64()
+        );
+        Ok(())
+    };
+    if let Err(e) = run() {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}
