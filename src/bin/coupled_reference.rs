@@ -4,12 +4,20 @@
 //! mud-pumping length. Prints the peak responses.
 //!
 //! `cargo run --release --bin coupled_reference -- [mud m] [speed km/h]
-//! [irregularity 0|1] [track length m]`, defaults 6.3 250 1 100.8.
+//! [irregularity 0|1] [track length m] [approach m] [travel m]`, defaults
+//! 6.3 250 1 100.8 30 60: the car centre starts `approach` before the
+//! section and travels `travel`. The last line, `RESULT {...}`, gives the
+//! peaks as JSON for the co-simulation tests. Vehicle peaks (forces, car
+//! body) leave out the first `RUN_IN` m, where the car settles from the
+//! static start into rolling on the irregular rail.
 
 use std::time::Instant;
 use track_subgrade::coupled::Coupled;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
+
+/// Run-in distance excluded from the vehicle peaks, m.
+const RUN_IN: f64 = 20.0;
 
 fn arg(n: usize, default: f64) -> f64 {
     match std::env::args().nth(n) {
@@ -24,6 +32,7 @@ fn arg(n: usize, default: f64) -> f64 {
 fn main() {
     let (mud, speed_kmh, irregularity, length) =
         (arg(1, 6.3), arg(2, 250.0), arg(3, 1.0) > 0.5, arg(4, 100.8));
+    let (approach, travel) = (arg(5, 30.0), arg(6, 60.0));
     let centre = 5.04 * (length / 10.08).floor() + 2.52;
     let p = TrackParams {
         track_length: length,
@@ -37,19 +46,28 @@ fn main() {
     let run = || -> Result<(), track_subgrade::ModelError> {
         let vehicle = VehicleParams::default();
         let static_load = vehicle.weight() / 4.0;
-        let mut system = Coupled::new(TrackModel::new(p.clone())?, vehicle, speed, centre - 30.0)?;
-        let steps = (60.0 / speed / p.dt).round() as usize;
+        let mut system = Coupled::new(
+            TrackModel::new(p.clone())?,
+            vehicle,
+            speed,
+            centre - approach,
+        )?;
+        let steps = (travel / speed / p.dt).round() as usize;
         let start = Instant::now();
         let (mut f_max, mut f_min, mut body_a) = (0.0f64, f64::INFINITY, 0.0f64);
         let mut peak = [0.0f64; 8];
         let mut iterations = 0;
+        let mut rail_under_wheels = 0.0f64;
         for _ in 0..steps {
             let s = system.step()?;
-            for f in s.force {
-                f_max = f_max.max(f);
-                f_min = f_min.min(f);
+            if speed * s.time >= RUN_IN {
+                for f in s.force {
+                    f_max = f_max.max(f);
+                    f_min = f_min.min(f);
+                }
+                body_a = body_a.max(s.body_acceleration.abs());
             }
-            body_a = body_a.max(s.body_acceleration.abs());
+            rail_under_wheels = s.rail_z.iter().fold(rail_under_wheels, |m, z| m.max(*z));
             let r = s.section;
             let values = [
                 r.rail_z,
@@ -91,6 +109,10 @@ fn main() {
             "  {:.2} iterations per step, {:.1} s wall",
             iterations as f64 / steps as f64,
             start.elapsed().as_secs_f64()
+        );
+        println!(
+            "RESULT {{\"wheel_force_max\": {f_max:e}, \"rail_under_wheels_max\": {rail_under_wheels:e}, \"monitor_rail_max\": {:e}, \"body_acceleration_max\": {body_a:e}}}",
+            peak[0]
         );
         Ok(())
     };

@@ -1,0 +1,214 @@
+"""Co-simulation of VehicleCRH2C.fmu on TrackSubgrade.fmu with fmpy.
+
+The track is force-in, displacement-out; the vehicle is rail-in, force-out.
+Two schemes:
+
+- iterative (default, the paper's cross-iterative scheme): per
+  communication step both FMU states are saved, the track steps with the
+  guessed end-of-step forces, the vehicle steps on the resulting rail
+  displacement, and the guess is corrected (Aitken relaxation) and the step
+  repeated from the saved states until the forces agree;
+- explicit: each FMU steps once on the other's last outputs (forces one
+  step late).
+
+Inputs vary linearly over a step through first-order input derivatives, so
+with h equal to the internal step both FMUs compute the fixed point of the
+monolithic reference in src/coupled.rs.
+"""
+
+import dataclasses
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+WHEELS = 4
+MONITOR = [
+    "monitor.rail.z", "monitor.slab.z", "monitor.slab.a", "monitor.base.z", "monitor.base.a",
+    "monitor.subgrade.z", "monitor.subgrade.v", "monitor.subgrade.a", "monitor.contact.p",
+]
+
+
+class Slave:
+    """An FMU2Slave with its value references by name."""
+
+    def __init__(self, path, name):
+        md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def get(self, names):
+        return np.array(self.fmu.getReal(self.refs(names)))
+
+    def set(self, names, values):
+        self.fmu.setReal(self.refs(names), [float(v) for v in values])
+
+    def set_linear(self, names, start, end, h):
+        """Inputs that go from `start` to `end` over a step of `h` s."""
+        self.set(names, start)
+        slope = (np.asarray(end) - np.asarray(start)) / h
+        self.fmu.setRealInputDerivatives(self.refs(names), [1] * len(names), [float(s) for s in slope])
+
+    def initialize(self, parameters):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.set(list(parameters), list(parameters.values()))
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+@dataclasses.dataclass
+class Case:
+    """One run of the car over the track."""
+
+    mud_length: float = 0.0
+    speed_kmh: float = 250.0
+    irregularity: bool = True
+    track_length: float = 100.8
+    seed: int = 1
+    dt: float = 1e-4
+    # Car-centre start 30 m before the section and 60 m of travel, as in
+    # the monolithic reference.
+    approach: float = 30.0
+    travel: float = 60.0
+
+    @property
+    def monitor_x(self):
+        return 5.04 * np.floor(self.track_length / 10.08) + 2.52
+
+    def track_parameters(self):
+        return {
+            "track.length": self.track_length,
+            "monitor.x": self.monitor_x,
+            "mudPumping.start": self.monitor_x - 0.5 * self.mud_length,
+            "mudPumping.length": self.mud_length,
+            "solver.dt": self.dt,
+        }
+
+    def vehicle_parameters(self):
+        return {
+            "vehicle.speed": self.speed_kmh / 3.6,
+            "vehicle.startX": self.monitor_x - self.approach,
+            "solver.dt": self.dt,
+        }
+
+
+X = [f"wheel[{i + 1}].x" for i in range(WHEELS)]
+F = [f"wheel[{i + 1}].F" for i in range(WHEELS)]
+Z = [f"wheel[{i + 1}].z" for i in range(WHEELS)]
+ETA = [f"wheel[{i + 1}].eta" for i in range(WHEELS)]
+Z_RAIL = [f"wheel[{i + 1}].zRail" for i in range(WHEELS)]
+
+
+def start(track_fmu, vehicle_fmu, case, tolerance):
+    """Both FMUs initialized in a joint static equilibrium: the track is
+    re-initialized under the vehicle's static forces until they agree."""
+    track = Slave(track_fmu, "track")
+    vehicle = Slave(vehicle_fmu, "vehicle")
+    vehicle.initialize(case.vehicle_parameters())
+    vehicle.fmu.exitInitializationMode()
+    x = vehicle.get(X)
+    force = vehicle.get(F)
+    vehicle.fmu.reset()
+    weight = force.sum()
+    for _ in range(20):
+        track.initialize(case.track_parameters())
+        track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
+        track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
+        track.set(X + F, list(x) + list(force))
+        track.fmu.exitInitializationMode()
+        rail, eta = track.get(Z), track.get(ETA)
+        vehicle.initialize(case.vehicle_parameters())
+        vehicle.set(Z_RAIL + ETA, list(rail) + list(eta))
+        vehicle.fmu.exitInitializationMode()
+        new_force = vehicle.get(F)
+        if np.max(np.abs(new_force - force)) < tolerance * weight / WHEELS:
+            return track, vehicle, new_force
+        force = new_force
+        track.fmu.reset()
+        vehicle.fmu.reset()
+    raise RuntimeError("the joint static equilibrium did not converge")
+
+
+def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None, on_step=None):
+    """Runs `case`; returns a dict of time histories (numpy arrays)."""
+    h = h or case.dt
+    track, vehicle, force = start(track_fmu, vehicle_fmu, case, tolerance)
+    try:
+        steps = int(round(case.travel / (case.speed_kmh / 3.6) / h))
+        x = vehicle.get(X)
+        rail, eta = track.get(Z), track.get(ETA)
+        history = {name: np.empty(steps + 1) for name in MONITOR + ["body.a", "time", "iterations"]}
+        for i in range(WHEELS):
+            history[F[i]] = np.empty(steps + 1)
+            history[Z[i]] = np.empty(steps + 1)
+        scale = force.sum() / WHEELS
+
+        def record(n, t, iterations):
+            history["time"][n] = t
+            history["iterations"][n] = iterations
+            for name, value in zip(MONITOR, track.get(MONITOR)):
+                history[name][n] = value
+            history["body.a"][n] = vehicle.get(["body.a"])[0]
+            for i, (fi, zi) in enumerate(zip(force, track.get(Z))):
+                history[F[i]][n] = fi
+                history[Z[i]][n] = zi
+
+        record(0, 0.0, 0)
+        t = 0.0
+        for n in range(1, steps + 1):
+            speed = case.speed_kmh / 3.6
+            x_end = x + speed * h
+            if scheme == "explicit":
+                track.set_linear(X, x, x_end, h)
+                track.set(F, force)
+                track.fmu.doStep(t, h)
+                vehicle.set(Z_RAIL + ETA, list(rail) + list(eta))
+                vehicle.fmu.doStep(t, h)
+                new_force = vehicle.get(F)
+                iterations = 1
+            else:
+                saved_track, saved_vehicle = track.fmu.getFMUstate(), vehicle.fmu.getFMUstate()
+                guess, previous, relaxation = force.copy(), None, 0.5
+                for iterations in range(1, 101):
+                    track.set_linear(X, x, x_end, h)
+                    track.set_linear(F, force, guess, h)
+                    track.fmu.doStep(t, h)
+                    rail_end, eta_end = track.get(Z), track.get(ETA)
+                    vehicle.set_linear(Z_RAIL + ETA, list(rail) + list(eta), list(rail_end) + list(eta_end), h)
+                    vehicle.fmu.doStep(t, h)
+                    residual = vehicle.get(F) - guess
+                    if np.max(np.abs(residual)) < tolerance * scale:
+                        break
+                    if previous is not None:
+                        diff = residual - previous
+                        den = float(diff @ diff)
+                        if den > 0.0:
+                            relaxation = float(np.clip(-relaxation * (previous @ diff) / den, 0.05, 1.0))
+                    guess = guess + relaxation * residual
+                    previous = residual
+                    track.fmu.setFMUstate(saved_track)
+                    vehicle.fmu.setFMUstate(saved_vehicle)
+                else:
+                    raise RuntimeError(f"forces did not converge at t = {t + h} s")
+                track.fmu.freeFMUstate(saved_track)
+                vehicle.fmu.freeFMUstate(saved_vehicle)
+                new_force = guess
+            t = n * h
+            x = x_end
+            rail, eta = track.get(Z), track.get(ETA)
+            force = new_force
+            record(n, t, iterations)
+            if on_step:
+                on_step(n, steps)
+        return history
+    finally:
+        track.close()
+        vehicle.close()
