@@ -9,6 +9,7 @@ use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::Instance;
+use super::model::Fmu2Model;
 use super::logger::Category;
 use super::state_machine::{Call, State};
 use super::types::{fmi2Component, fmi2Status, fmi2String};
@@ -35,15 +36,15 @@ fn panic_text(payload: &(dyn Any + Send)) -> &str {
 /// # Safety
 /// `c` must be NULL or a pointer returned by fmi2Instantiate and not yet
 /// freed, used by one thread at a time (as the standard requires).
-pub unsafe fn with_instance(
+pub unsafe fn with_instance<M: Fmu2Model>(
     c: fmi2Component,
     call: Call,
-    body: impl FnOnce(&mut Instance) -> Result<fmi2Status, String>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, String>,
 ) -> fmi2Status {
     guard(fmi2Status::fmi2Fatal, || {
         // SAFETY: by this function's contract `c` is NULL or a live
         // `Box<Instance>` pointer that nobody else uses during the call.
-        let Some(instance) = (unsafe { c.cast::<Instance>().as_mut() }) else {
+        let Some(instance) = (unsafe { c.cast::<Instance<M>>().as_mut() }) else {
             return fmi2Status::fmi2Error;
         };
         if !call.allowed_in(instance.state) {
@@ -167,11 +168,11 @@ mod tests {
         let mut instance = silent_instance();
         let c: fmi2Component = (&mut *instance as *mut Instance).cast();
         // SAFETY: `c` points to a live instance used by this thread only.
-        let status = unsafe { with_instance(c, SET_REAL, |_| panic!("boom")) };
+        let status = unsafe { with_instance(c, SET_REAL, |_: &mut Instance| panic!("boom")) };
         assert_eq!(status, fmi2Status::fmi2Fatal);
         assert_eq!(instance.state, State::Fatal);
         // SAFETY: as above.
-        let next = unsafe { with_instance(c, GET_REAL, |_| Ok(fmi2Status::fmi2OK)) };
+        let next = unsafe { with_instance(c, GET_REAL, |_: &mut Instance| Ok(fmi2Status::fmi2OK)) };
         assert_eq!(next, fmi2Status::fmi2Error);
     }
 

@@ -1,112 +1,26 @@
-//! The Rust side of an FMU instance: parameters, the track model once built,
-//! wheel inputs and their time derivatives, the cache of outputs, and the
-//! simulation clock. Methods return `Err(message)` for anything the host
+//! The Rust side of an FMU instance, generic over its model: the state
+//! machine state, the logger, the simulation clock and the checks every
+//! model shares (value references, causality, variability, finite values,
+//! step arguments). Methods return `Err(message)` for anything the host
 //! should hear about; the exports log the message and return fmi2Error.
 //!
 //! Communication step `fmi2DoStep(t, h)`: n = ceil(h / solver.dt) equal
-//! substeps of h / n; over the step an input is u(t + tau) = u(t) + u' tau,
-//! with u' the derivative set by fmi2SetRealInputDerivatives (else 0). After
-//! a successful step the inputs hold their end values and the derivatives are
-//! cleared, so a master that sets nothing new continues without a jump.
+//! substeps of h / n; the model evaluates its inputs at the end of each
+//! substep, u(t + tau) = u(t) + u' tau with u' the derivative set by
+//! fmi2SetRealInputDerivatives (else 0). After a successful step the inputs
+//! hold their end values and the derivatives are cleared, so a master that
+//! sets nothing new continues without a jump.
 
 use std::path::PathBuf;
 
 use super::logger::Logger;
+use super::model::Fmu2Model;
 use super::state_machine::State;
-use super::variables::{Binding, Causality, Kind, Start, Variable, VariableTable, WHEELS};
-use crate::model::{SectionResponse, TrackModel, WheelLoad};
-use crate::params::{TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS};
+use super::track::TrackFmu;
+use super::variables::{Causality, Kind, Variable, VariableTable};
 
-/// Wheel inputs and their derivatives, per wheel (0-based).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Inputs {
-    /// Positions `wheel[i].x`, m.
-    pub x: Vec<f64>,
-    /// Forces `wheel[i].F`, N.
-    pub force: Vec<f64>,
-    /// d x / d t over the next step, m/s.
-    pub dx: Vec<f64>,
-    /// d F / d t over the next step, N/s.
-    pub dforce: Vec<f64>,
-}
-
-impl Inputs {
-    fn new(table: &VariableTable) -> Self {
-        let start = |binding: fn(usize) -> Binding, i| {
-            table
-                .variables
-                .iter()
-                .find(|v| v.binding == binding(i))
-                .and_then(|v| match v.start {
-                    Some(Start::Real(s)) => Some(s),
-                    _ => None,
-                })
-                .unwrap_or(0.0)
-        };
-        let n = table.wheels;
-        Self {
-            x: (0..n).map(|i| start(Binding::WheelX, i)).collect(),
-            force: (0..n).map(|i| start(Binding::WheelForce, i)).collect(),
-            dx: vec![0.0; n],
-            dforce: vec![0.0; n],
-        }
-    }
-
-    /// Wheel loads `tau` s after the start of the step.
-    fn loads(&self, tau: f64) -> Vec<WheelLoad> {
-        (0..self.x.len())
-            .map(|i| WheelLoad {
-                x: self.x[i] + self.dx[i] * tau,
-                force: self.force[i] + self.dforce[i] * tau,
-            })
-            .collect()
-    }
-
-    fn advance(&mut self, h: f64) {
-        for i in 0..self.x.len() {
-            self.x[i] += self.dx[i] * h;
-            self.force[i] += self.dforce[i] * h;
-        }
-        self.dx.iter_mut().for_each(|d| *d = 0.0);
-        self.dforce.iter_mut().for_each(|d| *d = 0.0);
-    }
-}
-
-/// Outputs as of the last successful computation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Outputs {
-    /// Rail displacement under each wheel, m.
-    pub z: Vec<f64>,
-    /// Rail velocity under each wheel, m/s.
-    pub v: Vec<f64>,
-    /// Irregularity under each wheel, m.
-    pub eta: Vec<f64>,
-    /// Monitoring-section responses.
-    pub section: SectionResponse,
-}
-
-impl Outputs {
-    fn zero(wheels: usize) -> Self {
-        Self {
-            z: vec![0.0; wheels],
-            v: vec![0.0; wheels],
-            eta: vec![0.0; wheels],
-            section: SectionResponse::default(),
-        }
-    }
-
-    fn evaluate(model: &TrackModel, x: &[f64]) -> Self {
-        Self {
-            z: x.iter().map(|&x| model.rail_displacement(x)).collect(),
-            v: x.iter().map(|&x| model.rail_velocity(x)).collect(),
-            eta: x.iter().map(|&x| model.irregularity(x)).collect(),
-            section: model.section(),
-        }
-    }
-}
-
-/// One FMU instance.
-pub struct Instance {
+/// One FMU instance of model `M` (the track unless said otherwise).
+pub struct Instance<M: Fmu2Model = TrackFmu> {
     /// State of the FMI state machine.
     pub state: State,
     /// Host logger.
@@ -114,15 +28,9 @@ pub struct Instance {
     /// Decoded resource directory, if the host gave a file URI.
     pub resource_dir: Option<PathBuf>,
     /// The variable table of this build.
-    pub table: VariableTable,
-    /// Parameter values (fixed once the model is built).
-    pub params: TrackParams,
-    /// The model, built at fmi2ExitInitializationMode.
-    pub model: Option<TrackModel>,
-    /// Wheel inputs.
-    pub inputs: Inputs,
-    /// Output cache.
-    pub outputs: Outputs,
+    pub table: VariableTable<M::Binding>,
+    /// Parameters, inputs, outputs and (once built) the model itself.
+    pub fmu: M,
     /// Start time from fmi2SetupExperiment, s.
     pub start_time: f64,
     /// Current communication time, s.
@@ -167,19 +75,16 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
     String::from_utf8(out).ok().map(PathBuf::from)
 }
 
-impl Instance {
+impl<M: Fmu2Model> Instance<M> {
     /// A freshly instantiated instance with default parameters.
     pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Self {
-        let table = VariableTable::new(WHEELS);
+        let table = M::table();
         Self {
             state: State::Instantiated,
             logger,
             resource_dir,
-            inputs: Inputs::new(&table),
-            outputs: Outputs::zero(table.wheels),
+            fmu: M::new(&table),
             table,
-            params: TrackParams::default(),
-            model: None,
             start_time: 0.0,
             time: 0.0,
             last_successful_time: 0.0,
@@ -189,10 +94,7 @@ impl Instance {
     /// fmi2Reset: back to the freshly instantiated state.
     pub fn reset(&mut self) {
         self.state = State::Instantiated;
-        self.params = TrackParams::default();
-        self.model = None;
-        self.inputs = Inputs::new(&self.table);
-        self.outputs = Outputs::zero(self.table.wheels);
+        self.fmu = M::new(&self.table);
         self.start_time = 0.0;
         self.time = 0.0;
         self.last_successful_time = 0.0;
@@ -209,28 +111,19 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode: builds the model and solves the static
-    /// equilibrium under the current wheel inputs. A failure leaves the
-    /// instance in the error state.
+    /// fmi2ExitInitializationMode: builds the model and solves its initial
+    /// equilibrium under the current inputs. A failure leaves the instance
+    /// in the error state.
     pub fn exit_initialization(&mut self) -> Result<(), String> {
-        let built = TrackModel::new(self.params.clone()).and_then(|mut model| {
-            model.equilibrate(&self.inputs.loads(0.0))?;
-            Ok(model)
-        });
-        match built {
-            Ok(model) => {
-                self.logger.info(&format!(
-                    "model built: {} degrees of freedom, static equilibrium solved",
-                    model.dof_count()
-                ));
-                self.outputs = Outputs::evaluate(&model, &self.inputs.x);
-                self.model = Some(model);
+        match self.fmu.build() {
+            Ok(info) => {
+                self.logger.info(&info);
                 self.state = State::StepComplete;
                 Ok(())
             }
             Err(e) => {
                 self.state = State::Error;
-                Err(format!("the track model could not be initialized: {e}"))
+                Err(e)
             }
         }
     }
@@ -249,10 +142,8 @@ impl Instance {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!("communicationStepSize = {h} s is not in (0, inf)"));
         }
-        let Some(model) = self.model.as_mut() else {
-            return Err("no model: fmi2ExitInitializationMode did not succeed".to_owned());
-        };
-        let dt = self.params.dt;
+        let before = self.fmu.checkpoint()?;
+        let dt = self.fmu.dt();
         // The small slack keeps h = 3 dt from becoming 4 substeps by rounding.
         let n = (h / dt - 1e-9).ceil().max(1.0);
         if n > 1e9 {
@@ -262,11 +153,9 @@ impl Instance {
         }
         let n = n as u64;
         let sub = h / n as f64;
-        let before = model.state();
         for k in 1..=n {
-            let loads = self.inputs.loads(k as f64 * sub);
-            if let Err(e) = model.step(sub, &loads) {
-                let rollback = match model.restore(&before) {
+            if let Err(e) = self.fmu.substep(k as f64 * sub, sub) {
+                let rollback = match self.fmu.rollback(&before) {
                     Ok(()) => String::new(),
                     Err(r) => format!(" (rolling back failed as well: {r})"),
                 };
@@ -277,14 +166,13 @@ impl Instance {
                 ));
             }
         }
-        self.inputs.advance(h);
-        self.outputs = Outputs::evaluate(model, &self.inputs.x);
+        self.fmu.finish_step(h);
         self.time = t + h;
         self.last_successful_time = self.time;
         Ok(())
     }
 
-    fn lookup(&self, vr: u32, kind: Kind) -> Result<&Variable, String> {
+    fn lookup(&self, vr: u32, kind: Kind) -> Result<&Variable<M::Binding>, String> {
         self.table
             .find(vr, kind)
             .ok_or_else(|| format!("unknown {kind:?} value reference {vr}"))
@@ -292,39 +180,30 @@ impl Instance {
 
     /// Reads a Real variable.
     pub fn get_real(&self, vr: u32) -> Result<f64, String> {
-        let o = &self.outputs;
-        Ok(match self.lookup(vr, Kind::Real)?.binding {
-            Binding::RealParameter(k) => (REAL_PARAMETERS[k].get)(&self.params),
-            Binding::WheelX(i) => self.inputs.x[i],
-            Binding::WheelForce(i) => self.inputs.force[i],
-            Binding::WheelZ(i) => o.z[i],
-            Binding::WheelV(i) => o.v[i],
-            Binding::WheelEta(i) => o.eta[i],
-            Binding::Monitor(m) => m.value(&o.section),
-            Binding::IntegerParameter(_) | Binding::BooleanParameter(_) => {
-                return Err(format!("value reference {vr} is not a Real"))
-            }
-        })
+        let binding = self.lookup(vr, Kind::Real)?.binding;
+        self.fmu
+            .get_real(binding)
+            .ok_or_else(|| format!("value reference {vr} is not a Real"))
     }
 
     /// Reads an Integer variable.
     pub fn get_integer(&self, vr: u32) -> Result<i32, String> {
-        match self.lookup(vr, Kind::Integer)?.binding {
-            Binding::IntegerParameter(k) => Ok((INTEGER_PARAMETERS[k].get)(&self.params)),
-            _ => Err(format!("value reference {vr} is not an Integer")),
-        }
+        let binding = self.lookup(vr, Kind::Integer)?.binding;
+        self.fmu
+            .get_integer(binding)
+            .ok_or_else(|| format!("value reference {vr} is not an Integer"))
     }
 
     /// Reads a Boolean variable.
     pub fn get_boolean(&self, vr: u32) -> Result<bool, String> {
-        match self.lookup(vr, Kind::Boolean)?.binding {
-            Binding::BooleanParameter(k) => Ok((BOOLEAN_PARAMETERS[k].get)(&self.params)),
-            _ => Err(format!("value reference {vr} is not a Boolean")),
-        }
+        let binding = self.lookup(vr, Kind::Boolean)?.binding;
+        self.fmu
+            .get_boolean(binding)
+            .ok_or_else(|| format!("value reference {vr} is not a Boolean"))
     }
 
     /// Checks that `vr` of `kind` may be set now; returns its binding.
-    fn settable(&self, vr: u32, kind: Kind) -> Result<Binding, String> {
+    fn settable(&self, vr: u32, kind: Kind) -> Result<M::Binding, String> {
         let v = self.lookup(vr, kind)?;
         match v.causality {
             Causality::Output => Err(format!("{} is an output and cannot be set", v.name)),
@@ -352,12 +231,7 @@ impl Instance {
             bindings.push(binding);
         }
         for (binding, &value) in bindings.into_iter().zip(values) {
-            match binding {
-                Binding::RealParameter(k) => (REAL_PARAMETERS[k].set)(&mut self.params, value),
-                Binding::WheelX(i) => self.inputs.x[i] = value,
-                Binding::WheelForce(i) => self.inputs.force[i] = value,
-                _ => {}
-            }
+            self.fmu.set_real(binding, value);
         }
         Ok(())
     }
@@ -370,9 +244,7 @@ impl Instance {
             .map(|&vr| self.settable(vr, Kind::Integer))
             .collect::<Result<Vec<_>, _>>()?;
         for (binding, &value) in bindings.into_iter().zip(values) {
-            if let Binding::IntegerParameter(k) = binding {
-                (INTEGER_PARAMETERS[k].set)(&mut self.params, value);
-            }
+            self.fmu.set_integer(binding, value);
         }
         Ok(())
     }
@@ -384,9 +256,7 @@ impl Instance {
             .map(|&vr| self.settable(vr, Kind::Boolean))
             .collect::<Result<Vec<_>, _>>()?;
         for (binding, &value) in bindings.into_iter().zip(values) {
-            if let Binding::BooleanParameter(k) = binding {
-                (BOOLEAN_PARAMETERS[k].set)(&mut self.params, value);
-            }
+            self.fmu.set_boolean(binding, value);
         }
         Ok(())
     }
@@ -416,11 +286,7 @@ impl Instance {
             checked.push((v.binding, value));
         }
         for (binding, value) in checked {
-            match binding {
-                Binding::WheelX(i) => self.inputs.dx[i] = value,
-                Binding::WheelForce(i) => self.inputs.dforce[i] = value,
-                _ => {}
-            }
+            self.fmu.set_derivative(binding, value);
         }
         Ok(())
     }

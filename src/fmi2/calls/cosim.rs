@@ -7,14 +7,14 @@ use libc::c_int;
 
 use crate::fmi2::ffi::{out, slice, with_instance};
 use crate::fmi2::instance::Instance;
+use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::state_machine as sm;
 use crate::fmi2::types::*;
 
 use fmi2Status::{fmi2Discard, fmi2OK};
 
 /// Declined: `providesDirectionalDerivative` is false.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Fmu2Model>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -23,7 +23,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         Err(
             "directional derivatives are not provided (providesDirectionalDerivative = false)"
                 .to_owned(),
@@ -34,15 +34,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 }
 
 /// Sets first time derivatives of inputs for the next step.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: the three arrays hold `nvr` elements by the FMI contract.
         let (vr, order, value) = unsafe {
             (
@@ -59,15 +58,14 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 }
 
 /// Declined: `maxOutputDerivativeOrder` is 0.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmu2Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".to_owned())
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
@@ -75,14 +73,13 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 }
 
 /// Advances from `currentCommunicationPoint` by `communicationStepSize`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Fmu2Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.do_step(currentCommunicationPoint, communicationStepSize)
             .map(|()| fmi2OK)
     };
@@ -91,14 +88,14 @@ pub unsafe extern "C" fn fmi2DoStep(
 }
 
 /// Never legal: steps are synchronous, nothing is ever pending.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> { Ok(fmi2OK) };
+pub unsafe fn fmi2CancelStep<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> { Ok(fmi2OK) };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
     unsafe { with_instance(c, sm::CANCEL_STEP, body) }
 }
 
-fn not_available(inst: &Instance, what: &str, kind: c_int) -> Result<fmi2Status, String> {
+fn not_available<M: Fmu2Model>(
+    inst: &Instance<M>, what: &str, kind: c_int) -> Result<fmi2Status, String> {
     inst.logger.warning(&format!(
         "{what}: status kind {kind} is not available (steps are synchronous)"
     ));
@@ -106,13 +103,12 @@ fn not_available(inst: &Instance, what: &str, kind: c_int) -> Result<fmi2Status,
 }
 
 /// No status kind applies: steps never pend.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Fmu2Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a writable status by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetStatus", s)
@@ -122,13 +118,12 @@ pub unsafe extern "C" fn fmi2GetStatus(
 }
 
 /// `fmi2LastSuccessfulTime`: end time of the last successful step.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Fmu2Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a writable Real by the FMI contract.
         let value = unsafe { out(value, "value")? };
         if s == fmi2LastSuccessfulTime {
@@ -143,13 +138,12 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 }
 
 /// No Integer status kinds exist.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Fmu2Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a writable Integer by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetIntegerStatus", s)
@@ -159,13 +153,12 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 }
 
 /// `fmi2Terminated`: always false, the slave never asks to stop.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Fmu2Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a writable Boolean by the FMI contract.
         let value = unsafe { out(value, "value")? };
         if s == fmi2Terminated {
@@ -180,13 +173,12 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 /// No String status is available: nothing is ever pending.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Fmu2Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a writable string pointer by the FMI contract.
         unsafe { out(value, "value")? };
         not_available(inst, "fmi2GetStringStatus", s)

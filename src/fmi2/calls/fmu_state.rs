@@ -6,6 +6,7 @@
 
 use crate::fmi2::ffi::{out, slice, slice_mut, with_instance};
 use crate::fmi2::instance::Instance;
+use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::serialize::SavedState;
 use crate::fmi2::state_machine as sm;
 use crate::fmi2::types::*;
@@ -17,9 +18,9 @@ use fmi2Status::fmi2OK;
 /// # Safety
 /// `state` must be NULL or a live pointer from this FMU's fmi2GetFMUstate or
 /// fmi2DeSerializeFMUstate.
-unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, String> {
+unsafe fn saved<'a, M: Fmu2Model>(state: fmi2FMUstate) -> Result<&'a SavedState<M>, String> {
     // SAFETY: NULL or a live `Box<SavedState>` pointer by the contract.
-    unsafe { state.cast::<SavedState>().as_ref() }.ok_or_else(|| "FMUstate is NULL".to_owned())
+    unsafe { state.cast::<SavedState<M>>().as_ref() }.ok_or_else(|| "FMUstate is NULL".to_owned())
 }
 
 /// Stores `value` in `*slot`, reusing the state already there if any (the
@@ -27,21 +28,20 @@ unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, String> {
 ///
 /// # Safety
 /// `*slot` must be NULL or a live pointer from this FMU.
-unsafe fn store(slot: &mut fmi2FMUstate, value: SavedState) {
+unsafe fn store<M: Fmu2Model>(slot: &mut fmi2FMUstate, value: SavedState<M>) {
     // SAFETY: NULL or a live, exclusively used `Box<SavedState>` pointer.
-    match unsafe { slot.cast::<SavedState>().as_mut() } {
+    match unsafe { slot.cast::<SavedState<M>>().as_mut() } {
         Some(existing) => *existing = value,
         None => *slot = Box::into_raw(Box::new(value)).cast(),
     }
 }
 
 /// Saves the complete instance state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: Fmu2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: the host passes a writable slot holding NULL or a state of ours.
         unsafe { store(out(FMUstate, "FMUstate")?, inst.save()) };
         Ok(fmi2OK)
@@ -51,11 +51,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 }
 
 /// Restores a saved state (all or nothing); from the error state too.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+pub unsafe fn fmi2SetFMUstate<M: Fmu2Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: NULL or a live state of ours by the FMI contract.
-        let s = unsafe { saved(FMUstate)? };
+        let s = unsafe { saved::<M>(FMUstate)? };
         inst.load(s).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
@@ -63,18 +62,17 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 /// Frees a saved state and sets `*FMUstate` to NULL; NULL is ignored.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: Fmu2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: the host passes a writable slot holding NULL or a state of ours.
         let slot = unsafe { out(FMUstate, "FMUstate")? };
         if !slot.is_null() {
             // SAFETY: a pointer from `Box::into_raw` in `store`, freed once:
             // the slot is cleared right after.
-            drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
+            drop(unsafe { Box::from_raw(slot.cast::<SavedState<M>>()) });
             *slot = std::ptr::null_mut();
         }
         Ok(fmi2OK)
@@ -84,15 +82,14 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 }
 
 /// Size in bytes of the serialized form of a state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Fmu2Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a live state of ours and a writable size, by the contract.
-        let (s, size) = unsafe { (saved(FMUstate)?, out(size, "size")?) };
+        let (s, size) = unsafe { (saved::<M>(FMUstate)?, out(size, "size")?) };
         *size = s.to_bytes().len();
         Ok(fmi2OK)
     };
@@ -101,18 +98,17 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 }
 
 /// Writes the serialized form of a state into the host's buffer.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Fmu2Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a live state of ours and a buffer of `size` bytes.
         let (s, buffer) = unsafe {
             (
-                saved(FMUstate)?,
+                saved::<M>(FMUstate)?,
                 slice_mut(serializedState, size, "serializedState")?,
             )
         };
@@ -134,14 +130,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// Parses a serialized state into `*FMUstate` (allocated when NULL). Damaged
 /// or foreign bytes are rejected with a message.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Fmu2Model>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: a buffer of `size` bytes and a writable slot, by the contract.
         let (bytes, slot) = unsafe {
             (
@@ -150,7 +145,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             )
         };
         let bytes: Vec<u8> = bytes.iter().map(|&b| b as u8).collect();
-        let state = SavedState::from_bytes(&bytes, inst.table.wheels, inst.table.fingerprint())
+        let state = SavedState::<M>::from_bytes(&bytes, &inst.table)
             .map_err(|e| format!("rejected serialized state: {e}"))?;
         // SAFETY: the slot holds NULL or a state of ours.
         unsafe { store(slot, state) };

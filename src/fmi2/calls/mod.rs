@@ -1,8 +1,9 @@
-//! The 34 functions of FMI 2.0 (common and Co-Simulation), exported with C
-//! linkage: instance life cycle and variable access here, FMU states in
-//! `fmu_state`, stepping and status queries in `cosim`. Each converts its arguments, checks pointers and the state mask
-//! (through [`with_instance`]) and delegates to [`Instance`]; nothing here
-//! computes anything.
+//! The 34 functions of FMI 2.0 (common and Co-Simulation), generic over the
+//! model: instance life cycle and variable access here, FMU states in
+//! `fmu_state`, stepping and status queries in `cosim`. Each converts its
+//! arguments, checks pointers and the state mask (through `with_instance`)
+//! and delegates to [`Instance`]; nothing here computes anything.
+//! `fmi2_functions!` turns them into `extern "C"` functions for one model.
 //!
 //! # Safety
 //! Every function has the contract of the FMI 2.0 standard: `c` is NULL or an
@@ -20,10 +21,10 @@ use libc::c_int;
 
 use crate::fmi2::ffi::{c_str, guard, slice, slice_mut, with_instance};
 use crate::fmi2::instance::{resource_path, Instance};
+use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::logger::Logger;
 use crate::fmi2::state_machine::{self as sm, State};
 use crate::fmi2::types::*;
-use crate::fmi2::variables::{VariableTable, WHEELS};
 
 use fmi2Status::fmi2OK;
 
@@ -34,21 +35,18 @@ pub use cosim::*;
 pub use fmu_state::*;
 
 /// Returns "default".
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+pub unsafe fn fmi2GetTypesPlatform() -> *const fmi2Char {
     TYPES_PLATFORM.as_ptr().cast()
 }
 
 /// Returns "2.0".
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+pub unsafe fn fmi2GetVersion() -> *const fmi2Char {
     VERSION.as_ptr().cast()
 }
 
 /// Creates a Co-Simulation instance; NULL (with a logged reason) on any
 /// mismatch. Model Exchange is not offered.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Fmu2Model>(
     instanceName: fmi2String,
     fmuType: c_int,
     fmuGUID: fmi2String,
@@ -87,7 +85,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 "fmuType = {fmuType}: only Co-Simulation (1) is offered, Model Exchange is not"
             ));
         }
-        let expected = VariableTable::new(WHEELS).guid();
+        let expected = M::table().guid();
         if guid.as_deref() != Some(expected.as_str()) {
             return fail(format!(
                 "fmuGUID = {} does not match this binary's {expected}: modelDescription.xml and binary differ",
@@ -100,32 +98,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 "fmi2Instantiate: fmuResourceLocation = {uri} is not a local file URI; resources are unavailable"
             ));
         }
-        Box::into_raw(Box::new(Instance::new(logger, resource_dir))).cast()
+        Box::into_raw(Box::new(Instance::<M>::new(logger, resource_dir))).cast()
     })
 }
 
 /// Frees the instance and everything it owns (not the FMU states, which
 /// belong to the host until fmi2FreeFMUstate).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Fmu2Model>(c: fmi2Component) {
     guard((), || {
         if !c.is_null() {
             // SAFETY: `c` came from `Box::into_raw` in fmi2Instantiate and the
             // host frees it once.
-            drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
+            drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
         }
     })
 }
 
 /// Switches log categories.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Fmu2Model>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: `categories` holds `nCategories` strings by the FMI contract.
         let pointers = unsafe { slice(categories, nCategories, "categories[]")? };
         let mut names = Vec::with_capacity(pointers.len());
@@ -147,8 +143,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// Sets the start time; tolerance and stop time are not used.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: Fmu2Model>(
     c: fmi2Component,
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -156,7 +151,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stopTimeDefined: fmi2Boolean,
     _stopTime: fmi2Real,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.setup_experiment(startTime).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
@@ -164,9 +159,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 }
 
 /// Enters initialization mode.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+pub unsafe fn fmi2EnterInitializationMode<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.state = State::InitializationMode;
         Ok(fmi2OK)
     };
@@ -176,9 +170,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 
 /// Validates the parameters, builds the model and solves the static
 /// equilibrium under the wheel inputs.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+pub unsafe fn fmi2ExitInitializationMode<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.exit_initialization().map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
@@ -186,9 +179,8 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 }
 
 /// Ends the simulation; values stay readable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+pub unsafe fn fmi2Terminate<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.state = State::Terminated;
         Ok(fmi2OK)
     };
@@ -197,9 +189,8 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 }
 
 /// Returns to the freshly instantiated state with default parameters.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+pub unsafe fn fmi2Reset<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         inst.reset();
         Ok(fmi2OK)
     };
@@ -208,14 +199,13 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 }
 
 /// Reads Real variables.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
@@ -228,14 +218,13 @@ pub unsafe extern "C" fn fmi2GetReal(
 }
 
 /// Reads Integer variables.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
@@ -248,14 +237,13 @@ pub unsafe extern "C" fn fmi2GetInteger(
 }
 
 /// Reads Boolean variables.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         for (v, &r) in value.iter_mut().zip(vr) {
@@ -272,14 +260,13 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 }
 
 /// There are no String variables: only `nvr == 0` succeeds.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
         match vr.first() {
@@ -293,14 +280,13 @@ pub unsafe extern "C" fn fmi2GetString(
 
 /// Sets Real parameters (before the end of initialization) and inputs;
 /// non-finite values are rejected. All or nothing.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         inst.set_reals(vr, value).map(|()| fmi2OK)
@@ -310,14 +296,13 @@ pub unsafe extern "C" fn fmi2SetReal(
 }
 
 /// Sets Integer parameters. All or nothing.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         inst.set_integers(vr, value).map(|()| fmi2OK)
@@ -327,14 +312,13 @@ pub unsafe extern "C" fn fmi2SetInteger(
 }
 
 /// Sets Boolean parameters. All or nothing.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    let body = |inst: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         let value: Vec<bool> = value.iter().map(|&b| b != fmi2False).collect();
@@ -345,14 +329,13 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 }
 
 /// There are no String variables: only `nvr == 0` succeeds.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| -> Result<fmi2Status, String> {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, _) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
         match vr.first() {

@@ -1,0 +1,77 @@
+//! What a model must provide to be served by the generic FMI 2.0 layer.
+//!
+//! The layer (instance life cycle, state machine, logger, panic boundary,
+//! argument and NaN checks, substep count, FMU-state framing and checksum)
+//! is written once; a model supplies its variable table, its parameters and
+//! inputs behind [`Fmu2Model::Binding`], the build at
+//! fmi2ExitInitializationMode, one substep, and the payload of its saved
+//! state. `fmi2_functions!` then generates the 34 C functions for it.
+
+use super::serialize::{Reader, Writer};
+use super::variables::VariableTable;
+
+/// A model behind an FMI 2.0 Co-Simulation FMU.
+pub trait Fmu2Model: Sized + 'static {
+    /// What a variable of the table reads or writes.
+    type Binding: Copy + std::fmt::Debug + PartialEq;
+    /// The model's part of a saved FMU state.
+    type Snapshot: Clone + std::fmt::Debug + PartialEq;
+    /// The model's dynamic state at the start of a step, for rolling back.
+    type Checkpoint;
+
+    /// `modelIdentifier` and `modelName` of the FMU.
+    const MODEL_IDENTIFIER: &'static str;
+    /// First eight bytes of a serialized state of this FMU.
+    const STATE_MAGIC: &'static [u8; 8];
+
+    /// The variable table of this build.
+    fn table() -> VariableTable<Self::Binding>;
+    /// A fresh model: default parameters, start values of the inputs.
+    fn new(table: &VariableTable<Self::Binding>) -> Self;
+
+    /// Reads a Real variable; `None` when the binding has another base type.
+    fn get_real(&self, binding: Self::Binding) -> Option<f64>;
+    /// Reads an Integer variable.
+    fn get_integer(&self, binding: Self::Binding) -> Option<i32>;
+    /// Reads a Boolean variable.
+    fn get_boolean(&self, binding: Self::Binding) -> Option<bool>;
+    /// Writes an already checked (settable, finite) Real.
+    fn set_real(&mut self, binding: Self::Binding, value: f64);
+    /// Writes an already checked Integer.
+    fn set_integer(&mut self, binding: Self::Binding, value: i32);
+    /// Writes an already checked Boolean.
+    fn set_boolean(&mut self, binding: Self::Binding, value: bool);
+    /// Sets the first time derivative of an input (unit of the input per s).
+    fn set_derivative(&mut self, binding: Self::Binding, value: f64);
+
+    /// Internal step `solver.dt`, s, as currently set.
+    fn dt(&self) -> f64;
+    /// fmi2ExitInitializationMode: checks the parameters, builds the model
+    /// and solves the initial equilibrium; returns an informational message.
+    fn build(&mut self) -> Result<String, String>;
+    /// The dynamic state before a step; `Err` when there is no model.
+    fn checkpoint(&self) -> Result<Self::Checkpoint, String>;
+    /// Puts the dynamic state back after a failed substep.
+    fn rollback(&mut self, checkpoint: &Self::Checkpoint) -> Result<(), String>;
+    /// One substep of `h` s ending `tau` s after the start of the
+    /// communication step (inputs are evaluated there).
+    fn substep(&mut self, tau: f64, h: f64) -> Result<(), String>;
+    /// After a successful communication step of `h` s: inputs take their
+    /// end values, derivatives are cleared, outputs are evaluated.
+    fn finish_step(&mut self, h: f64);
+
+    /// fmi2GetFMUstate: the model's part of the state.
+    fn snapshot(&self) -> Self::Snapshot;
+    /// Whether the snapshot holds a built model (then the instance resumes
+    /// in stepComplete).
+    fn snapshot_has_model(snapshot: &Self::Snapshot) -> bool;
+    /// fmi2SetFMUstate: all or nothing.
+    fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), String>;
+    /// Appends the snapshot's bytes.
+    fn write_snapshot(snapshot: &Self::Snapshot, w: &mut Writer);
+    /// Parses a snapshot written by [`Self::write_snapshot`].
+    fn read_snapshot(
+        r: &mut Reader<'_>,
+        table: &VariableTable<Self::Binding>,
+    ) -> Result<Self::Snapshot, String>;
+}
