@@ -60,7 +60,12 @@ pub struct Coupled {
 impl Coupled {
     /// Places the car centre at `start_x` m, running at `speed` m/s, in
     /// static equilibrium on the track.
-    pub fn new(track: TrackModel, vehicle: VehicleParams, speed: f64, start_x: f64) -> Result<Self, ModelError> {
+    pub fn new(
+        track: TrackModel,
+        vehicle: VehicleParams,
+        speed: f64,
+        start_x: f64,
+    ) -> Result<Self, ModelError> {
         vehicle.validate()?;
         let dt = track.params().dt;
         let (mass, damping, stiffness) = (vehicle.mass(), vehicle.damping(), vehicle.stiffness());
@@ -104,7 +109,10 @@ impl Coupled {
     }
 
     fn loads(x: &[f64; WHEELS], f: &[f64; WHEELS]) -> [WheelLoad; WHEELS] {
-        std::array::from_fn(|w| WheelLoad { x: x[w], force: f[w] })
+        std::array::from_fn(|w| WheelLoad {
+            x: x[w],
+            force: f[w],
+        })
     }
 
     /// Static equilibrium of vehicle and track together.
@@ -115,7 +123,9 @@ impl Coupled {
             self.track.equilibrate(&Self::loads(&x, &f))?;
             let q = vehicle::static_state(&self.vehicle, &self.rail_top(&x))?;
             let next = vehicle::contact_forces(&self.vehicle, &q, &self.rail_top(&x));
-            let change = (0..WHEELS).map(|w| (next[w] - f[w]).abs()).fold(0.0, f64::max);
+            let change = (0..WHEELS)
+                .map(|w| (next[w] - f[w]).abs())
+                .fold(0.0, f64::max);
             f = next;
             self.state.q = q;
             if change < self.tolerance * self.vehicle.weight() {
@@ -124,7 +134,9 @@ impl Coupled {
                 return Ok(());
             }
         }
-        Err(ModelError::Solver("coupled static equilibrium did not converge".into()))
+        Err(ModelError::Solver(
+            "coupled static equilibrium did not converge".into(),
+        ))
     }
 
     /// Vehicle Newmark step under contact forces `f` at the step's end.

@@ -20,6 +20,7 @@ pub mod newmark;
 pub mod params;
 pub mod sparse;
 pub mod vehicle;
+pub mod vehicle_dynamics;
 
 pub use error::ModelError;
 pub use model::{SectionResponse, TrackModel, TrackState, WheelLoad};

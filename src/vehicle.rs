@@ -122,7 +122,10 @@ impl VehicleParams {
             return Err(ModelError::parameter(
                 "vehicle.halfWheelbase",
                 self.half_wheelbase,
-                &format!("(0, vehicle.halfBogieDistance = {})", self.half_bogie_distance),
+                &format!(
+                    "(0, vehicle.halfBogieDistance = {})",
+                    self.half_bogie_distance
+                ),
             ));
         }
         Ok(())
@@ -173,12 +176,18 @@ impl VehicleParams {
 
     /// Suspension stiffness matrix, N/m (wheel-rail contact not included).
     pub fn stiffness(&self) -> Matrix {
-        self.springs().iter().map(|(b, k, _)| b * b.transpose() * *k).sum()
+        self.springs()
+            .iter()
+            .map(|(b, k, _)| b * b.transpose() * *k)
+            .sum()
     }
 
     /// Suspension damping matrix, N s/m.
     pub fn damping(&self) -> Matrix {
-        self.springs().iter().map(|(b, _, c)| b * b.transpose() * *c).sum()
+        self.springs()
+            .iter()
+            .map(|(b, _, c)| b * b.transpose() * *c)
+            .sum()
     }
 
     /// Gravity load on every translational dof, N.
@@ -224,8 +233,16 @@ pub fn static_state(p: &VehicleParams, rail_top: &[f64; WHEELS]) -> Result<Vecto
         for w in 0..WHEELS {
             let dz = q[6 + w] - rail_top[w];
             residual[6 + w] += hertz_force(dz, hz);
-            let slope = if dz > 0.0 { 1.5 * dz.sqrt() / hz.powf(1.5) } else { 0.0 };
-            tangent[(6 + w, 6 + w)] += if dz > 0.0 { slope.max(1e-3 * fallback) } else { fallback };
+            let slope = if dz > 0.0 {
+                1.5 * dz.sqrt() / hz.powf(1.5)
+            } else {
+                0.0
+            };
+            tangent[(6 + w, 6 + w)] += if dz > 0.0 {
+                slope.max(1e-3 * fallback)
+            } else {
+                fallback
+            };
         }
         let step = tangent
             .lu()
@@ -236,7 +253,9 @@ pub fn static_state(p: &VehicleParams, rail_top: &[f64; WHEELS]) -> Result<Vecto
             return Ok(q);
         }
     }
-    Err(ModelError::Solver("vehicle static equilibrium did not converge".into()))
+    Err(ModelError::Solver(
+        "vehicle static equilibrium did not converge".into(),
+    ))
 }
 
 /// Wheel-rail forces, N, of state `q` on rail tops `rail_top` m.
@@ -262,10 +281,15 @@ mod tests {
             bounce[i] = 1.0;
         }
         let lc = p.half_bogie_distance;
-        pitch.copy_from_slice(&[0.0, 1.0, lc, 1.0, -lc, 1.0, offsets[0], offsets[1], offsets[2], offsets[3]]);
+        pitch.copy_from_slice(&[
+            0.0, 1.0, lc, 1.0, -lc, 1.0, offsets[0], offsets[1], offsets[2], offsets[3],
+        ]);
         assert!((k * bounce).norm() < 1e-9 * k.norm());
         assert!((k * pitch).norm() < 1e-9 * k.norm());
-        let vertical: f64 = [0, 2, 4, 6, 7, 8, 9].iter().map(|&i| p.mass()[(i, i)]).sum();
+        let vertical: f64 = [0, 2, 4, 6, 7, 8, 9]
+            .iter()
+            .map(|&i| p.mass()[(i, i)])
+            .sum();
         assert!((vertical * GRAVITY - p.weight()).abs() < 1e-9 * p.weight());
     }
 

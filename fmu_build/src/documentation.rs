@@ -5,14 +5,16 @@
 
 use track_subgrade::fmi2::variables::{Causality, Start, VariableTable};
 
-fn escape(text: &str) -> String {
+/// Escapes text for HTML.
+pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
 
-fn table_of(table: &VariableTable, causality: Causality) -> String {
+/// An HTML table of the variables of `causality`.
+pub(crate) fn table_of<B>(table: &VariableTable<B>, causality: Causality) -> String {
     let mut rows = String::new();
     for v in table.variables.iter().filter(|v| v.causality == causality) {
         let start = match v.start {

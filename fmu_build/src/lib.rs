@@ -1,9 +1,10 @@
-//! Packaging of the TrackSubgrade FMU: the modelDescription.xml and the
-//! HTML documentation are generated from the variable table of
-//! `track_subgrade::fmi2::variables`, the same table that drives the
-//! binary's Get/Set, so the description cannot drift from the code.
+//! Packaging of the TrackSubgrade and VehicleCRH2C FMUs: the
+//! modelDescription.xml and the HTML documentation are generated from the
+//! variable tables of `track_subgrade::fmi2`, the same tables that drive
+//! the binaries' Get/Set, so the description cannot drift from the code.
 
 #![warn(missing_docs)]
 
 pub mod documentation;
 pub mod model_description;
+pub mod vehicle_documentation;

@@ -1,8 +1,10 @@
 //! `cargo run --release -p fmu_build [-- --wheels N]`: builds the
-//! track_subgrade cdylib in release mode for N wheels (default 4), writes
+//! track_fmu cdylib in release mode for N wheels (default 4), writes
 //! modelDescription/modelDescription.xml (for the default wheel count, the
 //! committed file) and packs `target/fmu/TrackSubgrade.fmu`
-//! (`TrackSubgrade-<N>wheels.fmu` for other counts).
+//! (`TrackSubgrade-<N>wheels.fmu` for other counts). Then builds the
+//! vehicle_fmu cdylib, writes modelDescription/VehicleCRH2C/modelDescription.xml
+//! and packs `target/fmu/VehicleCRH2C.fmu`.
 
 use std::fs;
 use std::io::Write;
@@ -37,15 +39,16 @@ fn parse_wheels() -> Result<usize, String> {
     }
 }
 
-/// Builds the cdylib and returns the path of the shared library.
-fn build_library(root: &Path, wheels: usize) -> Result<PathBuf, String> {
+/// Builds the cdylib of `package` and returns the path of the shared
+/// library; `wheels` applies to the track only.
+fn build_library(root: &Path, package: &str, wheels: usize) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let mut command = Command::new(cargo);
     command
         .current_dir(root)
-        .args(["build", "--release", "--lib", "-p", "track_subgrade"]);
+        .args(["build", "--release", "--lib", "-p", package]);
     // `wheels-4` is the default feature; other counts replace it.
-    if wheels != DEFAULT_WHEELS {
+    if package == "track_fmu" && wheels != DEFAULT_WHEELS {
         command.args([
             "--no-default-features",
             "--features",
@@ -66,7 +69,7 @@ fn build_library(root: &Path, wheels: usize) -> Result<PathBuf, String> {
     } else {
         root.join(target)
     };
-    Ok(target.join("release").join("libtrack_subgrade.so"))
+    Ok(target.join("release").join(format!("lib{package}.so")))
 }
 
 fn pack(fmu: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
@@ -87,16 +90,18 @@ fn pack(fmu: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
     Ok(())
 }
 
-fn run() -> Result<PathBuf, String> {
-    let wheels = parse_wheels()?;
-    let root = workspace_root();
-    let library = build_library(&root, wheels)?;
+fn write_committed(root: &Path, dir: &str, xml: &str) -> Result<(), String> {
+    let dir = root.join(dir);
+    fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())
+}
+
+fn track(root: &Path, wheels: usize) -> Result<PathBuf, String> {
+    let library = build_library(root, "track_fmu", wheels)?;
     let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let xml = fmu_build::model_description::generate(wheels).map_err(|e| e.to_string())?;
     if wheels == DEFAULT_WHEELS {
-        let dir = root.join("modelDescription");
-        fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-        fs::write(dir.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
+        write_committed(root, "modelDescription", &xml)?;
     }
     let html = fmu_build::documentation::generate(wheels);
     let out = root.join("target").join("fmu");
@@ -118,10 +123,38 @@ fn run() -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
+fn vehicle(root: &Path) -> Result<PathBuf, String> {
+    let library = build_library(root, "vehicle_fmu", DEFAULT_WHEELS)?;
+    let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let xml = fmu_build::model_description::generate_vehicle().map_err(|e| e.to_string())?;
+    write_committed(root, "modelDescription/VehicleCRH2C", &xml)?;
+    let html = fmu_build::vehicle_documentation::generate();
+    let out = root.join("target").join("fmu");
+    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let fmu = out.join("VehicleCRH2C.fmu");
+    pack(
+        &fmu,
+        &[
+            ("modelDescription.xml", xml.into_bytes()),
+            ("binaries/linux64/VehicleCRH2C.so", binary),
+            ("documentation/index.html", html.into_bytes()),
+        ],
+    )?;
+    Ok(fmu)
+}
+
+fn run() -> Result<Vec<PathBuf>, String> {
+    let wheels = parse_wheels()?;
+    let root = workspace_root();
+    Ok(vec![track(&root, wheels)?, vehicle(&root)?])
+}
+
 fn main() -> ExitCode {
     match run() {
-        Ok(fmu) => {
-            println!("wrote {}", fmu.display());
+        Ok(fmus) => {
+            for fmu in fmus {
+                println!("wrote {}", fmu.display());
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

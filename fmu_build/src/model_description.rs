@@ -8,9 +8,8 @@ use std::io;
 
 use track_subgrade::fmi2::logger::CATEGORIES;
 use track_subgrade::fmi2::variables::{
-    Causality, Initial, Kind, Start, Variability, VariableTable, UNITS,
+    Causality, Initial, Kind, Start, Variability, VariableTable,
 };
-use track_subgrade::fmi2::MODEL_IDENTIFIER;
 
 /// Communication step of the DefaultExperiment, s.
 pub const DEFAULT_STEP: f64 = 1e-3;
@@ -41,22 +40,35 @@ fn start_text(s: Start) -> String {
     }
 }
 
-/// The modelDescription.xml of an FMU with `wheels` wheels.
+/// The track FMU's modelDescription.xml for `wheels` wheels.
 pub fn generate(wheels: usize) -> io::Result<String> {
-    let table = VariableTable::new(wheels);
+    let description = format!(
+        "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
+    );
+    generate_for(&VariableTable::new(wheels), &description)
+}
+
+/// The vehicle FMU's modelDescription.xml.
+pub fn generate_vehicle() -> io::Result<String> {
+    generate_for(
+        &track_subgrade::fmi2::vehicle::variables::table(),
+        "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out",
+    )
+}
+
+/// The modelDescription.xml of the FMU with variable `table`.
+pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Result<String> {
+    let model_identifier = table.model;
     let guid = table.guid();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let generator = format!("fmu_build {}", env!("CARGO_PKG_VERSION"));
-    let description = format!(
-        "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
-    );
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", model_identifier),
             ("guid", guid.as_str()),
-            ("description", description.as_str()),
+            ("description", description),
             ("version", env!("CARGO_PKG_VERSION")),
             ("generationTool", generator.as_str()),
             ("variableNamingConvention", "structured"),
@@ -65,7 +77,7 @@ pub fn generate(wheels: usize) -> io::Result<String> {
         .write_inner_content(|w| {
             w.create_element("CoSimulation")
                 .with_attributes([
-                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("modelIdentifier", model_identifier),
                     ("canHandleVariableCommunicationStepSize", "true"),
                     ("canInterpolateInputs", "true"),
                     ("maxOutputDerivativeOrder", "0"),
@@ -75,7 +87,7 @@ pub fn generate(wheels: usize) -> io::Result<String> {
                     ("canNotUseMemoryManagementFunctions", "true"),
                 ])
                 .write_empty()?;
-            unit_definitions(w)?;
+            unit_definitions(w, table)?;
             w.create_element("LogCategories").write_inner_content(|w| {
                 for (name, description) in CATEGORIES {
                     w.create_element("Category")
@@ -104,10 +116,10 @@ pub fn generate(wheels: usize) -> io::Result<String> {
     Ok(text)
 }
 
-fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn unit_definitions<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
-            for u in UNITS {
+            for u in table.units {
                 let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
                     .into_iter()
                     .filter(|&(_, e)| e != 0)
@@ -127,7 +139,7 @@ fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn model_variables(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result<()> {
+fn model_variables<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
     w.create_element("ModelVariables")
         .write_inner_content(|w| {
             for v in &table.variables {
@@ -171,7 +183,7 @@ fn model_variables(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result
     Ok(())
 }
 
-fn model_structure(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result<()> {
+fn model_structure<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
     // Indices are 1-based positions in ModelVariables.
     let index_of = |c: Causality| -> Vec<String> {
         table
@@ -183,7 +195,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>, table: &VariableTable) -> io::Result
             .collect()
     };
     let outputs = index_of(Causality::Output);
-    // Every output responds to every wheel force and position.
+    // Every output responds to every input.
     let inputs = index_of(Causality::Input).join(" ");
     w.create_element("ModelStructure")
         .write_inner_content(|w| {

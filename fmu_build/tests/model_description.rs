@@ -27,3 +27,30 @@ fn every_wheel_count_describes_its_own_variables() {
         assert!(html.contains(&format!("wheel[{wheels}].F")));
     }
 }
+
+#[test]
+fn committed_vehicle_model_description_is_current() {
+    let fresh = fmu_build::model_description::generate_vehicle().expect("generation");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../modelDescription/VehicleCRH2C/modelDescription.xml");
+    let committed =
+        std::fs::read_to_string(&path).expect("modelDescription/VehicleCRH2C/modelDescription.xml");
+    assert!(
+        committed == fresh,
+        "{} is stale: regenerate it with `cargo run --release -p fmu_build`",
+        path.display()
+    );
+}
+
+#[test]
+fn vehicle_documentation_lists_every_variable() {
+    let html = fmu_build::vehicle_documentation::generate();
+    for v in track_subgrade::fmi2::vehicle::variables::table().variables {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{}",
+            v.name
+        );
+    }
+    assert!(html.contains("assumed"));
+}

@@ -37,7 +37,7 @@ macro_rules! fmi2_functions {
 
         #[doc = "Creates a Co-Simulation instance; NULL (with a logged reason) on any mismatch. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2Instantiate(instance_name: $crate::fmi2::types::fmi2String, fmu_type: ::libc::c_int, guid: $crate::fmi2::types::fmi2String, resource_location: $crate::fmi2::types::fmi2String, functions: *const $crate::fmi2::types::fmi2CallbackFunctions, visible: $crate::fmi2::types::fmi2Boolean, logging_on: $crate::fmi2::types::fmi2Boolean) -> $crate::fmi2::types::fmi2Component {
+        pub unsafe extern "C" fn fmi2Instantiate(instance_name: $crate::fmi2::types::fmi2String, fmu_type: ::std::ffi::c_int, guid: $crate::fmi2::types::fmi2String, resource_location: $crate::fmi2::types::fmi2String, functions: *const $crate::fmi2::types::fmi2CallbackFunctions, visible: $crate::fmi2::types::fmi2Boolean, logging_on: $crate::fmi2::types::fmi2Boolean) -> $crate::fmi2::types::fmi2Component {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2Instantiate::<$model>(instance_name, fmu_type, guid, resource_location, functions, visible, logging_on) }
         }
@@ -226,35 +226,35 @@ macro_rules! fmi2_functions {
 
         #[doc = "No status kind applies. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2GetStatus(c: $crate::fmi2::types::fmi2Component, s: ::libc::c_int, value: *mut $crate::fmi2::types::fmi2Status) -> $crate::fmi2::types::fmi2Status {
+        pub unsafe extern "C" fn fmi2GetStatus(c: $crate::fmi2::types::fmi2Component, s: ::std::ffi::c_int, value: *mut $crate::fmi2::types::fmi2Status) -> $crate::fmi2::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2GetStatus::<$model>(c, s, value) }
         }
 
         #[doc = "fmi2LastSuccessfulTime. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2GetRealStatus(c: $crate::fmi2::types::fmi2Component, s: ::libc::c_int, value: *mut $crate::fmi2::types::fmi2Real) -> $crate::fmi2::types::fmi2Status {
+        pub unsafe extern "C" fn fmi2GetRealStatus(c: $crate::fmi2::types::fmi2Component, s: ::std::ffi::c_int, value: *mut $crate::fmi2::types::fmi2Real) -> $crate::fmi2::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2GetRealStatus::<$model>(c, s, value) }
         }
 
         #[doc = "No Integer status kinds exist. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2GetIntegerStatus(c: $crate::fmi2::types::fmi2Component, s: ::libc::c_int, value: *mut $crate::fmi2::types::fmi2Integer) -> $crate::fmi2::types::fmi2Status {
+        pub unsafe extern "C" fn fmi2GetIntegerStatus(c: $crate::fmi2::types::fmi2Component, s: ::std::ffi::c_int, value: *mut $crate::fmi2::types::fmi2Integer) -> $crate::fmi2::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2GetIntegerStatus::<$model>(c, s, value) }
         }
 
         #[doc = "fmi2Terminated: always false. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2GetBooleanStatus(c: $crate::fmi2::types::fmi2Component, s: ::libc::c_int, value: *mut $crate::fmi2::types::fmi2Boolean) -> $crate::fmi2::types::fmi2Status {
+        pub unsafe extern "C" fn fmi2GetBooleanStatus(c: $crate::fmi2::types::fmi2Component, s: ::std::ffi::c_int, value: *mut $crate::fmi2::types::fmi2Boolean) -> $crate::fmi2::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2GetBooleanStatus::<$model>(c, s, value) }
         }
 
         #[doc = "No String status is available. See `fmi2::calls` for the contract."]
         $(#[$attr])*
-        pub unsafe extern "C" fn fmi2GetStringStatus(c: $crate::fmi2::types::fmi2Component, s: ::libc::c_int, value: *mut $crate::fmi2::types::fmi2String) -> $crate::fmi2::types::fmi2Status {
+        pub unsafe extern "C" fn fmi2GetStringStatus(c: $crate::fmi2::types::fmi2Component, s: ::std::ffi::c_int, value: *mut $crate::fmi2::types::fmi2String) -> $crate::fmi2::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
             unsafe { $crate::fmi2::calls::fmi2GetStringStatus::<$model>(c, s, value) }
         }

@@ -9,8 +9,8 @@ use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::Instance;
-use super::model::Fmu2Model;
 use super::logger::Category;
+use super::model::Fmu2Model;
 use super::state_machine::{Call, State};
 use super::types::{fmi2Component, fmi2Status, fmi2String};
 

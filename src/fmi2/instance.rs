@@ -115,7 +115,7 @@ impl<M: Fmu2Model> Instance<M> {
     /// equilibrium under the current inputs. A failure leaves the instance
     /// in the error state.
     pub fn exit_initialization(&mut self) -> Result<(), String> {
-        match self.fmu.build() {
+        match self.fmu.build(self.start_time) {
             Ok(info) => {
                 self.logger.info(&info);
                 self.state = State::StepComplete;

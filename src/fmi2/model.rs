@@ -47,8 +47,9 @@ pub trait Fmu2Model: Sized + 'static {
     /// Internal step `solver.dt`, s, as currently set.
     fn dt(&self) -> f64;
     /// fmi2ExitInitializationMode: checks the parameters, builds the model
-    /// and solves the initial equilibrium; returns an informational message.
-    fn build(&mut self) -> Result<String, String>;
+    /// and solves the initial equilibrium at `start_time` s (from
+    /// fmi2SetupExperiment); returns an informational message.
+    fn build(&mut self, start_time: f64) -> Result<String, String>;
     /// The dynamic state before a step; `Err` when there is no model.
     fn checkpoint(&self) -> Result<Self::Checkpoint, String>;
     /// Puts the dynamic state back after a failed substep.

@@ -95,7 +95,10 @@ pub unsafe fn fmi2CancelStep<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
 }
 
 fn not_available<M: Fmu2Model>(
-    inst: &Instance<M>, what: &str, kind: c_int) -> Result<fmi2Status, String> {
+    inst: &Instance<M>,
+    what: &str,
+    kind: c_int,
+) -> Result<fmi2Status, String> {
     inst.logger.warning(&format!(
         "{what}: status kind {kind} is not available (steps are synchronous)"
     ));

@@ -51,7 +51,10 @@ pub unsafe fn fmi2GetFMUstate<M: Fmu2Model>(
 }
 
 /// Restores a saved state (all or nothing); from the error state too.
-pub unsafe fn fmi2SetFMUstate<M: Fmu2Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: Fmu2Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+) -> fmi2Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: NULL or a live state of ours by the FMI contract.
         let s = unsafe { saved::<M>(FMUstate)? };

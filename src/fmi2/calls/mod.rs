@@ -21,8 +21,8 @@ use libc::c_int;
 
 use crate::fmi2::ffi::{c_str, guard, slice, slice_mut, with_instance};
 use crate::fmi2::instance::{resource_path, Instance};
-use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::logger::Logger;
+use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::state_machine::{self as sm, State};
 use crate::fmi2::types::*;
 

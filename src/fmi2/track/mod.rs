@@ -194,7 +194,7 @@ impl Fmu2Model for TrackFmu {
         self.params.dt
     }
 
-    fn build(&mut self) -> Result<String, String> {
+    fn build(&mut self, _start_time: f64) -> Result<String, String> {
         let model = TrackModel::new(self.params.clone())
             .and_then(|mut model| {
                 model.equilibrate(&self.inputs.loads(0.0))?;

@@ -1,0 +1,207 @@
+//! Time stepping of the half car of [`crate::vehicle`] on a prescribed
+//! rail: Newmark average acceleration (beta = 1/4, gamma = 1/2), the same
+//! form as the vehicle half of [`crate::coupled`],
+//!
+//! q+ = q_p + beta h^2 a+,  v+ = v_p + gamma h a+,
+//! q_p = q + h v + (1/2 - beta) h^2 a,  v_p = v + (1 - gamma) h a,
+//! (M + gamma h C + beta h^2 K) a+ = g - E F+ - C v_p - K q_p,
+//!
+//! where E puts the four wheel forces on the wheelset dofs. The end-of-step
+//! Hertz forces F+ = F_H(z_w+(F+) - r+) against the end-of-step rail top r+
+//! are solved implicitly by Newton on these four equations, so with the
+//! same step the result is exactly the vehicle side of the monolithic fixed
+//! point.
+
+use crate::error::ModelError;
+use crate::vehicle::{self, Matrix, Vector, VehicleParams, WHEELS};
+
+const BETA: f64 = 0.25;
+const GAMMA: f64 = 0.5;
+/// Newton tolerance on the wheel forces, relative to the static wheel load.
+const FORCE_TOLERANCE: f64 = 1e-11;
+const MAX_NEWTON: usize = 50;
+
+/// Displacement (m, rad), velocity and acceleration of the ten dofs, and
+/// the wheel-rail forces (N, on the rail, downward positive) that go with
+/// them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleMotion {
+    /// Displacements q, m and rad.
+    pub q: Vector,
+    /// Velocities, m/s and rad/s.
+    pub v: Vector,
+    /// Accelerations, m/s^2 and rad/s^2.
+    pub a: Vector,
+    /// Wheel-rail forces, N.
+    pub forces: [f64; WHEELS],
+}
+
+/// The vehicle's matrices and the effective matrix of the last step size.
+#[derive(Debug, Clone)]
+pub struct VehicleIntegrator {
+    params: VehicleParams,
+    mass: Matrix,
+    damping: Matrix,
+    stiffness: Matrix,
+    gravity: Vector,
+    hertz: f64,
+    /// Step size, s, of `effective_inverse`.
+    step: f64,
+    effective_inverse: Matrix,
+}
+
+impl VehicleIntegrator {
+    /// Checks the parameters and assembles the matrices.
+    pub fn new(params: VehicleParams) -> Result<Self, ModelError> {
+        params.validate()?;
+        Ok(Self {
+            mass: params.mass(),
+            damping: params.damping(),
+            stiffness: params.stiffness(),
+            gravity: params.gravity(),
+            hertz: params.hertz_coefficient(),
+            step: f64::NAN,
+            effective_inverse: Matrix::zeros(),
+            params,
+        })
+    }
+
+    /// The vehicle data.
+    pub fn params(&self) -> &VehicleParams {
+        &self.params
+    }
+
+    /// Static equilibrium on rail tops `rail_top` m (displacement plus
+    /// irregularity): zero velocity, the acceleration that goes with it.
+    pub fn equilibrium(&self, rail_top: &[f64; WHEELS]) -> Result<VehicleMotion, ModelError> {
+        let q = vehicle::static_state(&self.params, rail_top)?;
+        let forces = vehicle::contact_forces(&self.params, &q, rail_top);
+        let mut load = self.gravity - self.stiffness * q;
+        for w in 0..WHEELS {
+            load[6 + w] -= forces[w];
+        }
+        // M is diagonal and positive (validated).
+        let a = load.component_div(&self.mass.diagonal());
+        Ok(VehicleMotion {
+            q,
+            v: Vector::zeros(),
+            a,
+            forces,
+        })
+    }
+
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        if self.step == h {
+            return Ok(());
+        }
+        let effective = self.mass + self.damping * (GAMMA * h) + self.stiffness * (BETA * h * h);
+        self.effective_inverse = effective
+            .try_inverse()
+            .ok_or_else(|| ModelError::Solver("vehicle effective matrix is singular".into()))?;
+        self.step = h;
+        Ok(())
+    }
+
+    /// One step of `h` s from `m` to a rail whose top at the end of the
+    /// step is `rail_top` m; the forces of `m` start the Newton iteration.
+    pub fn step(
+        &mut self,
+        m: &VehicleMotion,
+        h: f64,
+        rail_top: &[f64; WHEELS],
+    ) -> Result<VehicleMotion, ModelError> {
+        self.prepare(h)?;
+        let q_pred = m.q + m.v * h + m.a * ((0.5 - BETA) * h * h);
+        let v_pred = m.v + m.a * ((1.0 - GAMMA) * h);
+        // Acceleration without contact forces, and the wheel displacements
+        // it gives; each N of wheel force j lowers wheel w by s[w][j] m.
+        let free = self.effective_inverse
+            * (self.gravity - self.damping * v_pred - self.stiffness * q_pred);
+        let bh2 = BETA * h * h;
+        let s: [[f64; WHEELS]; WHEELS] = std::array::from_fn(|w| {
+            std::array::from_fn(|j| bh2 * self.effective_inverse[(6 + w, 6 + j)])
+        });
+        let z_free: [f64; WHEELS] = std::array::from_fn(|w| q_pred[6 + w] + bh2 * free[6 + w]);
+        let scale = self.params.weight() / WHEELS as f64;
+        let mut f = m.forces.map(|x| x.max(0.0));
+        let mut converged = false;
+        for _ in 0..MAX_NEWTON {
+            let z: [f64; WHEELS] = std::array::from_fn(|w| {
+                z_free[w] - (0..WHEELS).map(|j| s[w][j] * f[j]).sum::<f64>()
+            });
+            let mut residual = nalgebra::SVector::<f64, WHEELS>::zeros();
+            let mut jacobian = nalgebra::SMatrix::<f64, WHEELS, WHEELS>::identity();
+            for w in 0..WHEELS {
+                let dz = z[w] - rail_top[w];
+                residual[w] = f[w] - vehicle::hertz_force(dz, self.hertz);
+                let slope = if dz > 0.0 {
+                    1.5 * dz.sqrt() / self.hertz.powf(1.5)
+                } else {
+                    0.0
+                };
+                for j in 0..WHEELS {
+                    jacobian[(w, j)] += slope * s[w][j];
+                }
+            }
+            if residual.amax() < FORCE_TOLERANCE * scale {
+                converged = true;
+                break;
+            }
+            let delta = jacobian
+                .lu()
+                .solve(&residual)
+                .ok_or_else(|| ModelError::Solver("vehicle contact Jacobian is singular".into()))?;
+            for w in 0..WHEELS {
+                f[w] -= delta[w];
+            }
+        }
+        if !converged || f.iter().any(|x| !x.is_finite()) {
+            return Err(ModelError::Solver(format!(
+                "the wheel-rail forces did not converge in {MAX_NEWTON} Newton iterations"
+            )));
+        }
+        let mut contact = Vector::zeros();
+        for w in 0..WHEELS {
+            contact[6 + w] = f[w];
+        }
+        let a = free - self.effective_inverse * contact;
+        Ok(VehicleMotion {
+            q: q_pred + a * bh2,
+            v: v_pred + a * (GAMMA * h),
+            a,
+            forces: f,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn equilibrium_is_kept_on_a_rigid_rail() {
+        let mut i = VehicleIntegrator::new(VehicleParams::default()).unwrap();
+        let m0 = i.equilibrium(&[0.0; WHEELS]).unwrap();
+        let mut m = m0;
+        for _ in 0..100 {
+            m = i.step(&m, 1e-4, &[0.0; WHEELS]).unwrap();
+        }
+        for w in 0..WHEELS {
+            assert!((m.forces[w] - m0.forces[w]).abs() < 1e-9 * m0.forces[w]);
+        }
+    }
+
+    #[test]
+    fn forces_match_hertz_at_the_end_of_the_step() {
+        let p = VehicleParams::default();
+        let mut i = VehicleIntegrator::new(p.clone()).unwrap();
+        let m0 = i.equilibrium(&[0.0; WHEELS]).unwrap();
+        let rail = [1e-4, 0.0, -5e-5, 2e-5];
+        let m = i.step(&m0, 1e-4, &rail).unwrap();
+        let hertz = vehicle::contact_forces(&p, &m.q, &rail);
+        for w in 0..WHEELS {
+            assert!((m.forces[w] - hertz[w]).abs() < 1e-9 * m0.forces[w]);
+        }
+        assert!(m.forces[0] < m0.forces[0], "a lower rail unloads the wheel");
+    }
+}
