@@ -23,4 +23,5 @@ else
 fi
 cargo run --release -p fmu_build
 # fmu_build writes the FMU to <workspace>/target/fmu whatever CARGO_TARGET_DIR is.
-TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" .venv/bin/python -m pytest tests/python
+TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" VEHICLE_FMU="$PWD/target/fmu/VehicleCRH2C.fmu" \
+    .venv/bin/python -m pytest tests/python
