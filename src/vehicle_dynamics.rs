@@ -199,8 +199,8 @@ mod tests {
         let rail = [1e-4, 0.0, -5e-5, 2e-5];
         let m = i.step(&m0, 1e-4, &rail).unwrap();
         let hertz = vehicle::contact_forces(&p, &m.q, &rail);
-        for w in 0..WHEELS {
-            assert!((m.forces[w] - hertz[w]).abs() < 1e-9 * m0.forces[w]);
+        for (f, h) in m.forces.iter().zip(hertz) {
+            assert!((f - h).abs() < 1e-9 * m0.forces[0]);
         }
         assert!(m.forces[0] < m0.forces[0], "a lower rail unloads the wheel");
     }

@@ -107,8 +107,8 @@ pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Resul
                     .map(|(k, v)| (*k, v.as_str())),
                 )
                 .write_empty()?;
-            model_variables(w, &table)?;
-            model_structure(w, &table)?;
+            model_variables(w, table)?;
+            model_structure(w, table)?;
             Ok(())
         })?;
     let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
