@@ -1,18 +1,15 @@
 //! Monolithic reference of the vehicle on the track: both in one Newmark
 //! average-acceleration scheme with the same step, the Hertz forces at the
 //! end of each step solved to a tight tolerance by fixed-point iteration
-//! with Aitken relaxation (track and vehicle restored and re-stepped until
-//! the forces agree). It is the yardstick for the co-simulation through
-//! the two FMUs.
-
-use nalgebra::SMatrix;
+//! with Aitken relaxation (the track restored and re-stepped until the
+//! forces agree). The vehicle is stepped by the same integrator as the
+//! vehicle FMU; this is the yardstick for the co-simulation of the two
+//! FMUs.
 
 use crate::error::ModelError;
 use crate::model::{SectionResponse, TrackModel, WheelLoad};
-use crate::vehicle::{self, Vector, VehicleParams, WHEELS};
-
-const BETA: f64 = 0.25;
-const GAMMA: f64 = 0.5;
+use crate::vehicle::{VehicleParams, WHEELS};
+use crate::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
 
 /// What one step produced.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,26 +30,14 @@ pub struct CoupledSample {
     pub iterations: usize,
 }
 
-/// Vehicle state (displacement, velocity, acceleration).
-#[derive(Debug, Clone, Copy)]
-struct VehicleState {
-    q: Vector,
-    v: Vector,
-    a: Vector,
-}
-
 /// The coupled vehicle-track system.
 pub struct Coupled {
     track: TrackModel,
-    vehicle: VehicleParams,
-    damping: SMatrix<f64, 10, 10>,
-    stiffness: SMatrix<f64, 10, 10>,
-    effective_inverse: SMatrix<f64, 10, 10>,
-    state: VehicleState,
+    vehicle: VehicleIntegrator,
+    motion: VehicleMotion,
     dt: f64,
     speed: f64,
     start_x: f64,
-    forces: [f64; WHEELS],
     /// Relative force tolerance of the iteration.
     pub tolerance: f64,
 }
@@ -66,28 +51,16 @@ impl Coupled {
         speed: f64,
         start_x: f64,
     ) -> Result<Self, ModelError> {
-        vehicle.validate()?;
+        let vehicle = VehicleIntegrator::new(vehicle)?;
         let dt = track.params().dt;
-        let (mass, damping, stiffness) = (vehicle.mass(), vehicle.damping(), vehicle.stiffness());
-        let effective = mass + damping * (GAMMA * dt) + stiffness * (BETA * dt * dt);
-        let effective_inverse = effective
-            .try_inverse()
-            .ok_or_else(|| ModelError::Solver("vehicle effective matrix is singular".into()))?;
+        let motion = vehicle.equilibrium(&[0.0; WHEELS])?;
         let mut coupled = Coupled {
             track,
             vehicle,
-            damping,
-            stiffness,
-            effective_inverse,
-            state: VehicleState {
-                q: Vector::zeros(),
-                v: Vector::zeros(),
-                a: Vector::zeros(),
-            },
+            motion,
             dt,
             speed,
             start_x,
-            forces: [0.0; WHEELS],
             tolerance: 1e-9,
         };
         coupled.equilibrate()?;
@@ -101,7 +74,7 @@ impl Coupled {
 
     fn wheel_x(&self, time: f64) -> [f64; WHEELS] {
         let centre = self.start_x + self.speed * time;
-        self.vehicle.wheel_offsets().map(|d| centre + d)
+        self.vehicle.params().wheel_offsets().map(|d| centre + d)
     }
 
     fn rail_top(&self, x: &[f64; WHEELS]) -> [f64; WHEELS] {
@@ -115,22 +88,22 @@ impl Coupled {
         })
     }
 
-    /// Static equilibrium of vehicle and track together.
+    /// Static equilibrium of vehicle and track together: the track under
+    /// the vehicle's static forces, the vehicle on the track's rail, until
+    /// the forces agree.
     fn equilibrate(&mut self) -> Result<(), ModelError> {
         let x = self.wheel_x(0.0);
-        let mut f = [self.vehicle.weight() / WHEELS as f64; WHEELS];
+        let scale = self.vehicle.params().weight() / WHEELS as f64;
         for _ in 0..50 {
+            let f = self.motion.forces;
             self.track.equilibrate(&Self::loads(&x, &f))?;
-            let q = vehicle::static_state(&self.vehicle, &self.rail_top(&x))?;
-            let next = vehicle::contact_forces(&self.vehicle, &q, &self.rail_top(&x));
+            self.motion = self.vehicle.equilibrium(&self.rail_top(&x))?;
             let change = (0..WHEELS)
-                .map(|w| (next[w] - f[w]).abs())
+                .map(|w| (self.motion.forces[w] - f[w]).abs())
                 .fold(0.0, f64::max);
-            f = next;
-            self.state.q = q;
-            if change < self.tolerance * self.vehicle.weight() {
-                self.track.equilibrate(&Self::loads(&x, &f))?;
-                self.forces = f;
+            if change < self.tolerance * scale {
+                self.track
+                    .equilibrate(&Self::loads(&x, &self.motion.forces))?;
                 return Ok(());
             }
         }
@@ -139,42 +112,27 @@ impl Coupled {
         ))
     }
 
-    /// Vehicle Newmark step under contact forces `f` at the step's end.
-    fn vehicle_step(&self, f: &[f64; WHEELS]) -> VehicleState {
-        let (s, dt) = (&self.state, self.dt);
-        let q_pred = s.q + s.v * dt + s.a * ((0.5 - BETA) * dt * dt);
-        let v_pred = s.v + s.a * ((1.0 - GAMMA) * dt);
-        let mut load = self.vehicle.gravity();
-        for w in 0..WHEELS {
-            load[6 + w] -= f[w];
-        }
-        let a = self.effective_inverse * (load - self.damping * v_pred - self.stiffness * q_pred);
-        VehicleState {
-            q: q_pred + a * (BETA * dt * dt),
-            v: v_pred + a * (GAMMA * dt),
-            a,
-        }
-    }
-
-    /// Advances one step.
+    /// Advances one step: the track steps under guessed end-of-step forces,
+    /// the vehicle steps on the rail top that results (its Hertz forces
+    /// solved implicitly), and the guess is corrected until the two agree.
     pub fn step(&mut self) -> Result<CoupledSample, ModelError> {
         let time = self.track.time() + self.dt;
         let x = self.wheel_x(time);
         let saved = self.track.state();
-        let mut f = self.forces;
+        let mut f = self.motion.forces;
         let mut previous_residual: Option<[f64; WHEELS]> = None;
         let mut relaxation = 0.5;
-        let scale = self.vehicle.weight() / WHEELS as f64;
+        let scale = self.vehicle.params().weight() / WHEELS as f64;
         for iteration in 1..=100 {
             self.track.restore(&saved)?;
             self.track.step(self.dt, &Self::loads(&x, &f))?;
-            let trial = self.vehicle_step(&f);
-            let hertz = vehicle::contact_forces(&self.vehicle, &trial.q, &self.rail_top(&x));
-            let residual: [f64; WHEELS] = std::array::from_fn(|w| hertz[w] - f[w]);
+            let trial = self
+                .vehicle
+                .step(&self.motion, self.dt, &self.rail_top(&x))?;
+            let residual: [f64; WHEELS] = std::array::from_fn(|w| trial.forces[w] - f[w]);
             let worst = residual.iter().fold(0.0f64, |m, r| m.max(r.abs()));
             if worst < self.tolerance * scale {
-                self.state = trial;
-                self.forces = f;
+                self.motion = VehicleMotion { forces: f, ..trial };
                 return Ok(CoupledSample {
                     time,
                     wheel_x: x,

@@ -167,10 +167,14 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
             speed = case.speed_kmh / 3.6
             x_end = x + speed * h
             if scheme == "explicit":
+                # Gauss-Seidel: the track steps under the vehicle's last
+                # forces, then the vehicle follows the rail to its new
+                # position.
                 track.set_linear(X, x, x_end, h)
                 track.set(F, force)
                 track.fmu.doStep(t, h)
-                vehicle.set(Z_RAIL + ETA, list(rail) + list(eta))
+                rail_end, eta_end = track.get(Z), track.get(ETA)
+                vehicle.set_linear(Z_RAIL + ETA, list(rail) + list(eta), list(rail_end) + list(eta_end), h)
                 vehicle.fmu.doStep(t, h)
                 new_force = vehicle.get(F)
                 iterations = 1
