@@ -9,6 +9,7 @@ if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+bash tests/install_cross_tools.sh
 
 cargo fmt --check
 cargo clippy --all-targets -- -D warnings

@@ -1,5 +1,6 @@
-//! `cargo run --release -p fmu_build [-- --wheels N]`: builds the
-//! track_fmu cdylib in release mode for N wheels (default 4), writes
+//! `cargo run --release -p fmu_build [-- --wheels N] [--linux-only]`:
+//! builds the track_fmu cdylib in release mode for N wheels (default 4),
+//! for Linux and, where the cross toolchain is installed, Windows; writes
 //! modelDescription/modelDescription.xml (for the default wheel count, the
 //! committed file) and packs `target/fmu/TrackSubgrade.fmu`
 //! (`TrackSubgrade-<N>wheels.fmu` for other counts). Then builds the
@@ -9,10 +10,13 @@
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
 use track_subgrade::fmi2::variables::SUPPORTED_WHEELS;
 use zip::write::SimpleFileOptions;
+
+mod platform;
+use platform::Platform;
 
 const DEFAULT_WHEELS: usize = 4;
 
@@ -21,58 +25,62 @@ fn workspace_root() -> PathBuf {
     manifest.parent().unwrap_or(manifest).to_path_buf()
 }
 
-fn parse_wheels() -> Result<usize, String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.as_slice() {
-        [] => Ok(DEFAULT_WHEELS),
-        [flag, n] if flag == "--wheels" => {
-            let n: usize = n
-                .parse()
-                .map_err(|_| format!("--wheels {n}: not a number"))?;
-            if SUPPORTED_WHEELS.contains(&n) {
-                Ok(n)
-            } else {
-                Err(format!("--wheels {n}: supported are {SUPPORTED_WHEELS:?}"))
-            }
-        }
-        _ => Err("usage: fmu_build [--wheels N]".to_owned()),
-    }
+/// Command-line options.
+struct Options {
+    wheels: usize,
+    platforms: Vec<Platform>,
 }
 
-/// Builds the cdylib of `package` and returns the path of the shared
-/// library; `wheels` applies to the track only.
-fn build_library(root: &Path, package: &str, wheels: usize) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let mut command = Command::new(cargo);
-    command
-        .current_dir(root)
-        .args(["build", "--release", "--lib", "-p", package]);
-    // `wheels-4` is the default feature; other counts replace it.
-    if package == "track_fmu" && wheels != DEFAULT_WHEELS {
-        command.args([
-            "--no-default-features",
-            "--features",
-            &format!("wheels-{wheels}"),
-        ]);
-    }
-    let status = command
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build failed: {status}"));
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    let target = if target.is_absolute() {
-        target
-    } else {
-        root.join(target)
+fn parse_options() -> Result<Options, String> {
+    let mut options = Options {
+        wheels: DEFAULT_WHEELS,
+        platforms: vec![Platform::Linux64, Platform::Win64],
     };
-    Ok(target.join("release").join(format!("lib{package}.so")))
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--wheels" => {
+                let n = args.next().unwrap_or_default();
+                let n: usize = n
+                    .parse()
+                    .map_err(|_| format!("--wheels {n}: not a number"))?;
+                if !SUPPORTED_WHEELS.contains(&n) {
+                    return Err(format!("--wheels {n}: supported are {SUPPORTED_WHEELS:?}"));
+                }
+                options.wheels = n;
+            }
+            "--linux-only" => options.platforms = vec![Platform::Linux64],
+            _ => return Err("usage: fmu_build [--wheels N] [--linux-only]".to_owned()),
+        }
+    }
+    if options.platforms.contains(&Platform::Win64) {
+        if let Some(reason) = platform::windows_unavailable() {
+            println!("fmu_build: no Windows binaries in the FMUs: {reason}");
+            options.platforms.retain(|p| *p == Platform::Linux64);
+        }
+    }
+    Ok(options)
 }
 
-fn pack(fmu: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
+/// The binaries of `package` for every platform, as (path in the FMU, bytes).
+fn binaries(
+    root: &Path,
+    package: &str,
+    id: &str,
+    features: Option<&str>,
+    platforms: &[Platform],
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    platforms
+        .iter()
+        .map(|&p| {
+            let library = platform::build(root, package, features, p)?;
+            let bytes = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+            Ok((p.fmu_path(id), bytes))
+        })
+        .collect()
+}
+
+fn pack(fmu: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
     let file = fs::File::create(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     // The model reads no resources yet; the folder is there so that the
@@ -81,7 +89,7 @@ fn pack(fmu: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
         .map_err(|e| format!("resources/: {e}"))?;
     for (name, bytes) in files {
         let options = SimpleFileOptions::default().unix_permissions(0o644);
-        zip.start_file(*name, options)
+        zip.start_file(name.as_str(), options)
             .map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
@@ -96,57 +104,62 @@ fn write_committed(root: &Path, dir: &str, xml: &str) -> Result<(), String> {
     fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())
 }
 
-fn track(root: &Path, wheels: usize) -> Result<PathBuf, String> {
-    let library = build_library(root, "track_fmu", wheels)?;
-    let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+fn track(root: &Path, options: &Options) -> Result<PathBuf, String> {
+    let wheels = options.wheels;
+    // `wheels-4` is the default feature; other counts replace it.
+    let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
+    let mut files = binaries(
+        root,
+        "track_fmu",
+        "TrackSubgrade",
+        features.as_deref(),
+        &options.platforms,
+    )?;
     let xml = fmu_build::model_description::generate(wheels).map_err(|e| e.to_string())?;
     if wheels == DEFAULT_WHEELS {
         write_committed(root, "modelDescription", &xml)?;
     }
     let html = fmu_build::documentation::generate(wheels);
-    let out = root.join("target").join("fmu");
-    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let name = if wheels == DEFAULT_WHEELS {
         "TrackSubgrade.fmu".to_owned()
     } else {
         format!("TrackSubgrade-{wheels}wheels.fmu")
     };
-    let fmu = out.join(name);
-    pack(
-        &fmu,
-        &[
-            ("modelDescription.xml", xml.into_bytes()),
-            ("binaries/linux64/TrackSubgrade.so", binary),
-            ("documentation/index.html", html.into_bytes()),
-        ],
-    )?;
+    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
+    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
+    let fmu = output_dir(root)?.join(name);
+    pack(&fmu, &files)?;
     Ok(fmu)
 }
 
-fn vehicle(root: &Path) -> Result<PathBuf, String> {
-    let library = build_library(root, "vehicle_fmu", DEFAULT_WHEELS)?;
-    let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
+    let mut files = binaries(
+        root,
+        "vehicle_fmu",
+        "VehicleCRH2C",
+        None,
+        &options.platforms,
+    )?;
     let xml = fmu_build::model_description::generate_vehicle().map_err(|e| e.to_string())?;
     write_committed(root, "modelDescription/VehicleCRH2C", &xml)?;
     let html = fmu_build::vehicle_documentation::generate();
-    let out = root.join("target").join("fmu");
-    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let fmu = out.join("VehicleCRH2C.fmu");
-    pack(
-        &fmu,
-        &[
-            ("modelDescription.xml", xml.into_bytes()),
-            ("binaries/linux64/VehicleCRH2C.so", binary),
-            ("documentation/index.html", html.into_bytes()),
-        ],
-    )?;
+    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
+    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
+    let fmu = output_dir(root)?.join("VehicleCRH2C.fmu");
+    pack(&fmu, &files)?;
     Ok(fmu)
 }
 
+fn output_dir(root: &Path) -> Result<PathBuf, String> {
+    let out = root.join("target").join("fmu");
+    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(out)
+}
+
 fn run() -> Result<Vec<PathBuf>, String> {
-    let wheels = parse_wheels()?;
+    let options = parse_options()?;
     let root = workspace_root();
-    Ok(vec![track(&root, wheels)?, vehicle(&root)?])
+    Ok(vec![track(&root, &options)?, vehicle(&root, &options)?])
 }
 
 fn main() -> ExitCode {
