@@ -91,7 +91,7 @@
     <ScalarVariable name="wheel[1].z" valueReference="102" description="Rail displacement under wheel 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[1].v" valueReference="103" description="Rail velocity under wheel 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].v" valueReference="103" description="Rail velocity at the position of wheel 1, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[1].eta" valueReference="104" description="Vertical track irregularity under wheel 1 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
@@ -106,7 +106,7 @@
     <ScalarVariable name="wheel[2].z" valueReference="112" description="Rail displacement under wheel 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[2].v" valueReference="113" description="Rail velocity under wheel 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].v" valueReference="113" description="Rail velocity at the position of wheel 2, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].eta" valueReference="114" description="Vertical track irregularity under wheel 2 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
@@ -121,7 +121,7 @@
     <ScalarVariable name="wheel[3].z" valueReference="122" description="Rail displacement under wheel 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[3].v" valueReference="123" description="Rail velocity under wheel 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[3].v" valueReference="123" description="Rail velocity at the position of wheel 3, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].eta" valueReference="124" description="Vertical track irregularity under wheel 3 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
@@ -136,7 +136,7 @@
     <ScalarVariable name="wheel[4].z" valueReference="132" description="Rail displacement under wheel 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[4].v" valueReference="133" description="Rail velocity under wheel 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[4].v" valueReference="133" description="Rail velocity at the position of wheel 4, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].eta" valueReference="134" description="Vertical track irregularity under wheel 4 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
@@ -310,27 +310,27 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="2" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="3" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="4" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="5" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="6" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="7" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="8" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="9" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="12" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="13" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="14" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="17" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="18" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="19" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="22" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="23" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="24" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="27" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="28" dependencies="10 11 15 16 20 21 25 26"/>
-      <Unknown index="29" dependencies="10 11 15 16 20 21 25 26"/>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>

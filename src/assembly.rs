@@ -258,12 +258,20 @@ pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
     let mut mass = Values::zeros(&pattern);
     let mut damping = Values::zeros(&pattern);
     let mut stiffness = Values::zeros(&pattern);
+    let mut defect = None;
     for_each_element(mesh, p, |e| {
         let n = e.dofs.len();
-        mass.add(&pattern, e.dofs, |i, j| e.mass[i * n + j]);
-        damping.add(&pattern, e.dofs, |i, j| e.damping[i * n + j]);
-        stiffness.add(&pattern, e.dofs, |i, j| e.stiffness[i * n + j]);
+        let added = mass
+            .add(&pattern, e.dofs, |i, j| e.mass[i * n + j])
+            .and_then(|()| damping.add(&pattern, e.dofs, |i, j| e.damping[i * n + j]))
+            .and_then(|()| stiffness.add(&pattern, e.dofs, |i, j| e.stiffness[i * n + j]));
+        if let Err(detail) = added {
+            defect.get_or_insert(detail);
+        }
     })?;
+    if let Some(detail) = defect {
+        return Err(ModelError::Solver(format!("assembly: {detail}")));
+    }
     Ok(System {
         pattern,
         mass,

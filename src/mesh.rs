@@ -83,6 +83,10 @@ pub struct Mesh {
 /// Halvings of the element length towards a mud-pumping zone edge.
 const EDGE_GRADING_LEVELS: u32 = 3;
 
+/// Closest approach of an optional column to another, as a fraction of the
+/// element length: half the finest grading step.
+const MIN_GAP_FRACTION: f64 = 1.0 / (2 << EDGE_GRADING_LEVELS) as f64;
+
 /// A slab's extent along the track and its fastener positions, m.
 struct SlabLayout {
     start: f64,
@@ -137,7 +141,7 @@ fn slab_layout(p: &TrackParams) -> Result<Vec<SlabLayout>, ModelError> {
 /// Element heights through a stack of layers: geometric growth by `growth`
 /// from `first`, rescaled within each layer so its boundaries are node rows.
 /// Returns (height, layer index) per element row.
-fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)> {
+pub(crate) fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)> {
     let mut rows = Vec::new();
     let mut h = first;
     for (layer, &t) in thicknesses.iter().enumerate() {
@@ -154,11 +158,31 @@ fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)
     rows
 }
 
-/// Node columns: every breakpoint, intervals split into equal parts no
-/// longer than `max_len` at the interval's middle.
-fn columns(breakpoints: &mut Vec<f64>, max_len: impl Fn(f64) -> f64) -> Vec<f64> {
-    breakpoints.sort_by(f64::total_cmp);
-    breakpoints.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+/// Node columns: every `mandatory` breakpoint (track ends, slab ends,
+/// fasteners), every `optional` one (zone edges and their grading) that is
+/// at least `min_gap` m from all others, and intervals split into equal
+/// parts no longer than `max_len` at the interval's middle. Dropping an
+/// optional point loses nothing but resolution (the zone integral is exact),
+/// where keeping it would make a sliver element whose stiffness ruins the
+/// factorization.
+fn columns(
+    mut mandatory: Vec<f64>,
+    mut optional: Vec<f64>,
+    min_gap: f64,
+    max_len: impl Fn(f64) -> f64,
+) -> Vec<f64> {
+    mandatory.sort_by(f64::total_cmp);
+    mandatory.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    optional.sort_by(f64::total_cmp);
+    let mut breakpoints = mandatory;
+    for x in optional {
+        let i = breakpoints.partition_point(|&b| b < x);
+        let clear_left = i == 0 || x - breakpoints[i - 1] >= min_gap;
+        let clear_right = i == breakpoints.len() || breakpoints[i] - x >= min_gap;
+        if clear_left && clear_right {
+            breakpoints.insert(i, x);
+        }
+    }
     let mut x = vec![breakpoints[0]];
     for pair in breakpoints.windows(2) {
         let len = pair[1] - pair[0];
@@ -206,30 +230,31 @@ impl Mesh {
     /// Generates the mesh; parameters must already be validated.
     pub fn generate(p: &TrackParams) -> Result<Mesh, ModelError> {
         let layout = slab_layout(p)?;
-        let mut breakpoints = vec![0.0, p.track_length];
+        let mut mandatory = vec![0.0, p.track_length];
+        for s in &layout {
+            mandatory.extend([s.start, s.end]);
+            mandatory.extend(&s.fasteners);
+        }
         // The edges of the mud-pumping zone are columns, with columns graded
         // towards them: the base bears on the subgrade there with a pressure
         // peak that uniform elements of the default length under-resolve by
         // several per cent in the deflection over the void.
         // A zone with full residual support changes nothing and refines nothing.
         let defect = p.mud_length > 0.0 && p.mud_residual < 1.0;
+        let mut optional = Vec::new();
         if defect {
             for edge in [p.mud_start, p.mud_end()] {
-                breakpoints.push(edge);
+                optional.push(edge);
                 for k in 1..=EDGE_GRADING_LEVELS {
                     let d = p.element_length * ((1 << k) - 1) as f64
                         / (1 << EDGE_GRADING_LEVELS) as f64;
-                    breakpoints.extend(
+                    optional.extend(
                         [edge - d, edge + d]
                             .iter()
                             .filter(|&&x| x > 0.0 && x < p.track_length),
                     );
                 }
             }
-        }
-        for s in &layout {
-            breakpoints.extend([s.start, s.end]);
-            breakpoints.extend(&s.fasteners);
         }
         // Over the zone the slab and base span the void as plates in strong
         // bending, and get elements of a quarter of the length.
@@ -242,7 +267,8 @@ impl Mesh {
                 p.element_length
             }
         };
-        let mut x = columns(&mut breakpoints, max_len);
+        let min_gap = MIN_GAP_FRACTION * p.element_length;
+        let mut x = columns(mandatory, optional, min_gap, max_len);
         insert_monitor_column(&mut x, p.monitor_x);
         let column_of = |xv: f64| -> usize { x.partition_point(|&c| c < xv - 1e-9) };
         let divisions = p.rail_divisions as usize;

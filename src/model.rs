@@ -13,7 +13,7 @@ use crate::error::ModelError;
 use crate::factor::{Factor, Symbolic};
 use crate::irregularity::Profile;
 use crate::mesh::{Block, Mesh, NodeDofs};
-use crate::newmark::{Kinematics, Newmark};
+use crate::newmark::{self, Kinematics, Newmark};
 use crate::params::TrackParams;
 
 /// A wheel acting on the rail.
@@ -267,7 +267,9 @@ impl TrackModel {
             return Err(ModelError::input("step size", dt, "(0, inf) s"));
         }
         self.load(wheels)?;
-        if (dt - self.integrator.dt()).abs() > 1e-12 * dt {
+        // A NaN (invalidated) factor step never counts as the same step.
+        let same_step = (dt - self.integrator.dt()).abs() <= 1e-12 * dt;
+        if !same_step {
             self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
         }
         self.integrator
@@ -387,16 +389,8 @@ impl TrackModel {
 }
 
 fn check_displacements(u: &[f64], time: f64) -> Result<(), ModelError> {
-    match u
-        .iter()
-        .find(|x| x.is_nan() || x.abs() > DISPLACEMENT_LIMIT)
-    {
-        Some(bad) => Err(ModelError::Diverged {
-            time,
-            detail: format!(
-                "a displacement of {bad:e} m exceeds the limit of {DISPLACEMENT_LIMIT} m"
-            ),
-        }),
+    match newmark::out_of_bounds(u.iter().copied(), DISPLACEMENT_LIMIT) {
+        Some(detail) => Err(ModelError::Diverged { time, detail }),
         None => Ok(()),
     }
 }

@@ -75,6 +75,9 @@ impl Newmark {
         symbolic: &Symbolic,
         dt: f64,
     ) -> Result<(), ModelError> {
+        // A failed refactorization leaves partly overwritten values: mark
+        // the factor as valid for no step, so the next step refactorizes.
+        self.dt = f64::NAN;
         self.effective
             .refactor(symbolic, &system.pattern, &effective_matrix(system, dt))?;
         self.dt = dt;
@@ -109,16 +112,9 @@ impl Newmark {
         }
         self.effective.solve_in_place(symbolic, &mut self.rhs);
         let bdt2 = BETA * dt * dt;
-        let bad = self
-            .u_pred
-            .iter()
-            .zip(&self.rhs)
-            .map(|(u, a)| u + bdt2 * a)
-            .find(|u| u.is_nan() || u.abs() > limit);
-        if let Some(u) = bad {
-            return Err(format!(
-                "a displacement of {u:e} m exceeds the limit of {limit} m"
-            ));
+        let new_u = self.u_pred.iter().zip(&self.rhs).map(|(u, a)| u + bdt2 * a);
+        if let Some(fault) = out_of_bounds(new_u, limit) {
+            return Err(fault);
         }
         for i in 0..state.u.len() {
             let a = self.rhs[i];
@@ -128,6 +124,12 @@ impl Newmark {
         }
         Ok(())
     }
+}
+
+/// The first displacement that is not finite or exceeds `limit` m, described.
+pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<String> {
+    u.find(|u| u.is_nan() || u.abs() > limit)
+        .map(|u| format!("a displacement of {u:e} m exceeds the limit of {limit} m"))
 }
 
 /// M + gamma dt C + beta dt^2 K.

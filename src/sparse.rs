@@ -68,33 +68,25 @@ impl Values {
     }
 
     /// Adds a dense element matrix `m` (row-major, `dofs.len()` square).
-    /// Every pair of free dofs must be in the pattern.
+    /// Fails, naming the entry, when a pair of free dofs is not in the
+    /// pattern: that would be an assembly defect, never to be skipped.
     pub fn add(
         &mut self,
         pattern: &Pattern,
         dofs: &[Option<usize>],
         m: impl Fn(usize, usize) -> f64,
-    ) {
+    ) -> Result<(), String> {
         for (j, dj) in dofs.iter().enumerate() {
             let Some(col) = dj else { continue };
             for (i, di) in dofs.iter().enumerate() {
                 let Some(row) = di else { continue };
-                if let Some(pos) = pattern.position(*row, *col) {
-                    self.0[pos] += m(i, j);
-                }
+                let pos = pattern.position(*row, *col).ok_or_else(|| {
+                    format!("entry ({row}, {col}) is not in the sparsity pattern")
+                })?;
+                self.0[pos] += m(i, j);
             }
         }
-    }
-
-    /// y = A x.
-    pub fn mul(&self, pattern: &Pattern, x: &[f64], y: &mut [f64]) {
-        y.fill(0.0);
-        for (col, &xc) in x.iter().enumerate() {
-            let range = pattern.col_ptr[col]..pattern.col_ptr[col + 1];
-            for (&row, &v) in pattern.rows[range.clone()].iter().zip(&self.0[range]) {
-                y[row] += v * xc;
-            }
-        }
+        Ok(())
     }
 
     /// a * self + b * other + c * third, entry by entry.
@@ -126,7 +118,7 @@ mod tests {
         let mut dense = [[0.0; 4]; 4];
         for (e, dofs) in elements.iter().enumerate() {
             let m = |i: usize, j: usize| (1 + e + i + j) as f64;
-            values.add(&pattern, dofs, m);
+            values.add(&pattern, dofs, m).unwrap();
             for (i, di) in dofs.iter().enumerate() {
                 for (j, dj) in dofs.iter().enumerate() {
                     if let (Some(a), Some(b)) = (di, dj) {
@@ -138,7 +130,11 @@ mod tests {
         assert_eq!(pattern.nnz(), 10);
         let x = [1.0, -2.0, 0.5, 3.0];
         let mut y = [0.0; 4];
-        values.mul(&pattern, &x, &mut y);
+        for (col, &xc) in x.iter().enumerate() {
+            for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
+                y[pattern.rows[p]] += values.0[p] * xc;
+            }
+        }
         for i in 0..4 {
             let expected: f64 = (0..4).map(|j| dense[i][j] * x[j]).sum();
             assert!((y[i] - expected).abs() < 1e-12);

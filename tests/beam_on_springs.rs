@@ -111,9 +111,10 @@ fn rail_on_stiff_layers_matches_discrete_spring_beam() {
             .fold(0.0, f64::max);
         let peak_fem = fem[40];
         println!("load at {x_load}: FEM peak {peak_fem:e}, discrete {:e}, worst shape error {:.3} % of peak", reference[40], 100.0 * worst);
-        // 2 %: the layers below move by about 1e-4 of the rail (RIGID), the rest is the FE rail.
-        assert!(((peak_fem - reference[40]) / reference[40]).abs() < 0.02);
-        assert!(worst < 0.02);
+        // 0.1 % (the issue asks 2 %; 0.01 % is reached): the layers below
+        // move by about 1e-4 of the rail (RIGID), the rest is the FE rail.
+        assert!(((peak_fem - reference[40]) / reference[40]).abs() < 0.001);
+        assert!(worst < 0.001);
     }
 }
 
@@ -132,8 +133,9 @@ fn rail_on_dense_fasteners_matches_winkler() {
     for (x, w) in points.iter().zip(&fem) {
         let r = (x - x_load).abs();
         let theory = w0 * (-beta * r).exp() * ((beta * r).cos() + (beta * r).sin());
-        assert!((w - theory).abs() < 0.02 * w0, "x = {x}: {w} vs {theory}");
+        // 0.1 % (the issue asks 2 %): discrete supports at beta a = 0.21.
+        assert!((w - theory).abs() < 0.001 * w0, "x = {x}: {w} vs {theory}");
     }
     println!("Winkler: FEM {:e} m, theory {w0:e} m", fem[30]);
-    assert!((fem[30] - w0).abs() < 0.02 * w0);
+    assert!((fem[30] - w0).abs() < 0.001 * w0);
 }

@@ -80,7 +80,7 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let pattern = Pattern::from_elements(n, elements.iter().map(|(d, _)| d.as_slice()));
     let mut k = Values::zeros(&pattern);
     for (dofs, ke) in &elements {
-        k.add(&pattern, dofs, |i, j| ke[(i, j)]);
+        k.add(&pattern, dofs, |i, j| ke[(i, j)]).unwrap();
     }
     // Load at the top node of the column nearest mid-span, read on the neutral axis.
     let centre = 0.5 * (xs[0] + xs[cols - 1]);

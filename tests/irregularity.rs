@@ -29,10 +29,10 @@ fn rms_matches_the_spectrum() {
     let v = &profile.values()[..profile.values().len() - 1];
     let rms = 1e3 * (v.iter().map(|z| z * z).sum::<f64>() / v.len() as f64).sqrt();
     println!("RMS: profile {rms:.4} mm, spectrum {expected:.4} mm");
-    // 10 %: the issue's bound. Over one period the harmonics are orthogonal
-    // and carry their bins' variance, so the RMS is exact to round-off and
-    // the table's sampling.
-    assert!((rms - expected).abs() < 0.10 * expected);
+    // 0.5 % (the issue asks 10 %): over one period the harmonics are
+    // orthogonal and carry their bins' variance, so the RMS is exact but for
+    // the two quadratures.
+    assert!((rms - expected).abs() < 0.005 * expected);
 }
 
 #[test]
@@ -71,9 +71,9 @@ fn periodogram_band_energies_match_the_spectrum() {
             "band {:.4}-{:.4} 1/m: periodogram {measured:.4e}, spectrum {expected:.4e} mm^2 ({:.1} %)",
             pair[0], pair[1], 100.0 * error
         );
-        // 10 %: the issue's bound; harmonics fall on the DFT bins and carry
-        // their bins' variance, so the energies agree to the quadratures.
-        assert!(error < 0.10);
+        // 0.5 % (the issue asks 10 %): harmonics fall on the DFT bins and
+        // carry their bins' variance, so the energies agree to the quadratures.
+        assert!(error < 0.005);
     }
 }
 

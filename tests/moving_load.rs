@@ -97,10 +97,11 @@ fn moving_load_reaches_the_winkler_steady_state() {
             "v/v_cr = {ratio}: FEM {fem_peak:e} m, steady state {peak:e} m, worst shape error {:.2} % of peak",
             100.0 * worst
         );
-        // 3 %: the residue of the start-up transient, which is undamped, and
-        // the discrete supports (beta a = 0.21).
-        assert!((fem_peak - peak).abs() < 0.03 * peak);
-        assert!(worst < 0.03);
+        // 1.5 % (the issue asks 3 %; 0.6 % is reached at 0.6 v_cr): the
+        // residue of the undamped start-up transient and the discrete
+        // supports (beta a = 0.21).
+        assert!((fem_peak - peak).abs() < 0.015 * peak);
+        assert!(worst < 0.015);
     }
 }
 
@@ -165,7 +166,7 @@ fn simply_supported_rail_matches_frybas_series() {
         "Fryba: peak {peak:e} m, worst error {:.3} % of peak",
         100.0 * worst / peak
     );
-    // 2 %: rail elements of 0.315 m and the step resolve the first modes
-    // that carry the response.
-    assert!(worst < 0.02 * peak);
+    // 0.05 % (the issue asks 2 %; 0.001 % is reached): rail elements of
+    // 0.315 m and the step resolve the first modes that carry the response.
+    assert!(worst < 0.0005 * peak);
 }

@@ -51,6 +51,26 @@ fn no_contact_pressure_inside_the_zone_and_the_load_goes_around_it() {
         assert_eq!(model.contact_pressure(x), 0.0, "x = {x}");
     }
     assert_eq!(model.section().contact_p, 0.0);
+    // The zero above is H(x) at work; the assembled stiffness shows the
+    // support itself is gone: no vertical coupling between the base bottom
+    // and the subgrade top at any column strictly inside the zone, and
+    // coupling everywhere else.
+    let (mesh, system) = (model.mesh(), model.system());
+    let base_bottom = mesh.base.rows() - 1;
+    let (start, end) = (CENTRE - 0.5 * length, CENTRE + 0.5 * length);
+    for (g, &x) in mesh.x.iter().enumerate() {
+        let base = mesh.base.node(base_bottom, g)[1].unwrap();
+        let soil = mesh.soil.node(0, g)[1].unwrap();
+        let coupling = system
+            .pattern
+            .position(base, soil)
+            .map_or(0.0, |k| system.stiffness.0[k]);
+        if x > start + 1e-9 && x < end - 1e-9 {
+            assert_eq!(coupling, 0.0, "support left at x = {x}");
+        } else {
+            assert!(coupling < 0.0, "no support at x = {x}");
+        }
+    }
     // Just outside the zone the contact carries load.
     assert!(model.contact_pressure(CENTRE + 0.5 * length + 0.05) > 1.0e3);
     // Vertical equilibrium: the contact carries the wheel load. 0.5 %: the
@@ -92,7 +112,54 @@ fn full_residual_support_is_the_normal_state() {
     let normal = solve(0.0, 0.0).section();
     let full = solve(6.3, 1.0).section();
     assert_eq!(normal, full);
+    // Approaching full support through the zone integral (and the refined
+    // mesh a defect gets) gives back the normal state continuously: 0.5 %
+    // covers the mesh refinement's own change (0.4 % on the base).
+    let nearly = solve(6.3, 0.999).section();
+    for (a, b) in [
+        (nearly.rail_z, normal.rail_z),
+        (nearly.slab_z, normal.slab_z),
+        (nearly.base_z, normal.base_z),
+    ] {
+        assert!((a - b).abs() < 0.005 * b, "{a} vs {b}");
+    }
     let partial = solve(6.3, 0.3).section();
     let lost = solve(6.3, 0.0).section();
     assert!(partial.base_z > normal.base_z && partial.base_z < lost.base_z);
+}
+
+#[test]
+fn zone_edge_near_a_fastener_gives_continuous_results() {
+    // Fasteners sit 0.315 m either side of the slab centre; move the zone
+    // start across the one left of CENTRE - 3.15 by tiny amounts. Columns
+    // closer than 1/16 element to a fastener are dropped rather than
+    // becoming sliver elements, so every case solves and the results move
+    // continuously: within 0.5 % (the exact zone integral over a partly
+    // supported element, against a column at the edge).
+    let fastener = CENTRE - 3.15 - 0.315 + 0.63;
+    let at = |start: f64| {
+        let p = TrackParams {
+            track_length: 60.48,
+            monitor_x: CENTRE,
+            mud_start: start,
+            mud_length: 6.3,
+            ..TrackParams::default()
+        };
+        let mut model = TrackModel::new(p).unwrap();
+        model
+            .equilibrate(&[WheelLoad {
+                x: CENTRE,
+                force: FORCE,
+            }])
+            .unwrap();
+        model.section().base_z
+    };
+    let reference = at(fastener);
+    for eps in [1e-8, 1e-6, 1e-5, 3e-5, 1e-4, 1e-3, 1e-2, -1e-5, -1e-3] {
+        let value = at(fastener + eps);
+        assert!(
+            (value - reference).abs() < 0.005 * reference,
+            "eps {eps}: {value} vs {reference}"
+        );
+    }
 }

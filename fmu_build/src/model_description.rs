@@ -195,8 +195,10 @@ fn model_structure<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::
             .collect()
     };
     let outputs = index_of(Causality::Output);
-    // Every output responds to every input.
-    let inputs = index_of(Causality::Input).join(" ");
+    // Outputs are the state at the end of the last step: an input set now
+    // acts only through the next step, so no output depends on an input
+    // directly, and a master sees no algebraic loop between the FMUs.
+    let inputs = String::new();
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {

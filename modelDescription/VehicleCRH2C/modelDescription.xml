@@ -157,21 +157,21 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="2" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="3" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="6" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="7" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="8" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="11" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="12" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="13" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="16" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="17" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="18" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="21" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="22" dependencies="4 5 9 10 14 15 19 20"/>
-      <Unknown index="23" dependencies="4 5 9 10 14 15 19 20"/>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>

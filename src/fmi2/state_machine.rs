@@ -120,7 +120,8 @@ calls! {
     GET_FMU_STATE = "fmi2GetFMUstate", ALIVE;
     // Setting a saved state is how a master recovers from a failed step.
     SET_FMU_STATE = "fmi2SetFMUstate", ALIVE;
-    FREE_FMU_STATE = "fmi2FreeFMUstate", ALIVE;
+    // States the host holds must stay freeable whatever became of the instance.
+    FREE_FMU_STATE = "fmi2FreeFMUstate", ALIVE | FATAL;
     SERIALIZED_FMU_STATE_SIZE = "fmi2SerializedFMUstateSize", ALIVE;
     SERIALIZE_FMU_STATE = "fmi2SerializeFMUstate", ALIVE;
     DESERIALIZE_FMU_STATE = "fmi2DeSerializeFMUstate", ALIVE;
@@ -148,7 +149,7 @@ mod tests {
         for call in ALL_CALLS {
             assert_eq!(
                 call.allowed_in(State::Fatal),
-                call.name == "fmi2FreeInstance",
+                call.name == "fmi2FreeInstance" || call.name == "fmi2FreeFMUstate",
                 "{}",
                 call.name
             );

@@ -8,6 +8,11 @@
 
 mod table;
 
+/// Largest model accepted, degrees of freedom: about 4 GB of factor, past
+/// which a host process would rather get an error than an out-of-memory
+/// abort.
+pub const MAX_DOFS: f64 = 2.0e6;
+
 pub use table::*;
 
 use crate::error::ModelError;
@@ -217,6 +222,26 @@ impl TrackParams {
         local >= 0.5 * self.slab_gap && local <= period - 0.5 * self.slab_gap
     }
 
+    /// Upper estimate of the degrees of freedom of the mesh: uniform columns
+    /// at `mesh.elementLength` plus the slab ends and gaps, times the node
+    /// rows of slab, base and subgrade, plus the rail.
+    pub fn estimated_dofs(&self) -> f64 {
+        let soil_rows = crate::mesh::graded_rows(
+            &[
+                self.upper.thickness,
+                self.bottom.thickness,
+                self.body.thickness,
+            ],
+            self.soil_top_height,
+            self.soil_growth,
+        )
+        .len();
+        let columns =
+            self.track_length / self.element_length + 3.0 * self.track_length / self.slab_period();
+        let rows = (soil_rows + 1 + 2 * (self.plate_rows as usize + 1)) as f64;
+        columns * (2.0 * rows + 2.0 * self.rail_divisions as f64)
+    }
+
     /// Checks every parameter; the first violation is returned.
     pub fn validate(&self) -> Result<(), ModelError> {
         for p in REAL_PARAMETERS {
@@ -280,6 +305,17 @@ impl TrackParams {
                 "mesh.soilTopHeight",
                 self.soil_top_height,
                 format!("(0, subgrade.upper.thickness = {}] m", self.upper.thickness),
+            );
+        }
+        let dofs = self.estimated_dofs();
+        if dofs > MAX_DOFS {
+            return fail(
+                "mesh.elementLength",
+                self.element_length,
+                format!(
+                    "values that keep the model under {MAX_DOFS:e} degrees of freedom (this mesh: about {dofs:.2e}; \
+                     mesh.soilTopHeight, mesh.soilGrowth, mesh.plateRows and track.length count too)"
+                ),
             );
         }
         if self.damping_f2 <= self.damping_f1 {
@@ -365,6 +401,15 @@ mod tests {
         rejects(|p| p.monitor_x = 5.04, "monitor.x");
         rejects(|p| p.element_length = 0.7, "mesh.elementLength");
         rejects(|p| p.plate_rows = 0, "mesh.plateRows");
+        rejects(|p| p.element_length = 0.01, "mesh.elementLength");
+        rejects(|p| p.soil_top_height = 0.001, "mesh.soilTopHeight");
+        rejects(
+            |p| {
+                p.track_length = 5000.0;
+                p.element_length = 0.05;
+            },
+            "mesh.elementLength",
+        );
     }
 
     #[test]

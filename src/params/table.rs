@@ -189,8 +189,8 @@ pub const REAL_PARAMETERS: &[RealParameter] = &[
     real!("damping.f1", "Hz", Range::POSITIVE, "Lower frequency at which the Rayleigh damping ratio holds", damping_f1),
     real!("damping.f2", "Hz", Range::POSITIVE, "Upper frequency at which the Rayleigh damping ratio holds", damping_f2),
     real!("boundary.virtualDepth", "m", Range::POSITIVE, "Virtual depth t of the boundary springs E/t", boundary_depth),
-    real!("mesh.elementLength", "m", Range::POSITIVE, "Largest element length of slab, base and subgrade along the track", element_length),
-    real!("mesh.soilTopHeight", "m", Range::POSITIVE, "Height of the top row of subgrade elements", soil_top_height),
+    real!("mesh.elementLength", "m", Range::open_above(0.02, true), "Largest element length of slab, base and subgrade along the track", element_length),
+    real!("mesh.soilTopHeight", "m", Range::open_above(0.01, true), "Height of the top row of subgrade elements", soil_top_height),
     real!("mesh.soilGrowth", "1", Range::closed(1.0, 2.0), "Growth ratio of the subgrade element heights with depth", soil_growth),
 ];
 

@@ -156,7 +156,7 @@ fn wheel_variables(i: usize) -> [Variable; 5] {
         input(0, "x", "m", format!("Position of wheel {n} along the track"), Binding::WheelX(i)),
         input(1, "F", "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive)"), Binding::WheelForce(i)),
         output(2, "z", "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::WheelZ(i)),
-        output(3, "v", "m/s", format!("Rail velocity under wheel {n} (downward positive)"), Binding::WheelV(i)),
+        output(3, "v", "m/s", format!("Rail velocity at the position of wheel {n}, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)"), Binding::WheelV(i)),
         output(4, "eta", "m", format!("Vertical track irregularity under wheel {n} (0 when irregularity.enabled is false)"), Binding::WheelEta(i)),
     ]
 }
