@@ -166,7 +166,18 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
         for n in range(1, steps + 1):
             speed = case.speed_kmh / 3.6
             x_end = x + speed * h
-            if scheme == "explicit":
+            if scheme == "jacobi":
+                # Both FMUs step at once on each other's outputs at t, as a
+                # plain fixed-step master (fmpy's SSP player, libcosim) does.
+                track.set(X, x)
+                track.set(F, force)
+                vehicle.set(Z_RAIL + ETA, list(rail) + list(eta))
+                track.fmu.doStep(t, h)
+                vehicle.fmu.doStep(t, h)
+                new_force = vehicle.get(F)
+                x_end = vehicle.get(X)
+                iterations = 1
+            elif scheme == "explicit":
                 # Gauss-Seidel: the track steps under the vehicle's last
                 # forces, then the vehicle follows the rail to its new
                 # position.

@@ -24,6 +24,8 @@ def main():
     parser.add_argument("--steps", default="1e-4,2e-4,3e-4,5e-4,1e-3,2e-3")
     parser.add_argument("--travel", type=float, default=10.0, help="m")
     parser.add_argument("--dt", type=float, default=1e-4, help="internal step of both FMUs, s")
+    parser.add_argument("--scheme", choices=["explicit", "jacobi"], default="explicit",
+                        help="Gauss-Seidel (track, then vehicle on the new rail) or Jacobi (both at once)")
     args = parser.parse_args()
     track, vehicle = (str(pathlib.Path(args.fmu_dir) / n) for n in ("TrackSubgrade.fmu", "VehicleCRH2C.fmu"))
     case = Case(mud_length=0.0, track_length=100.8, approach=10.0, travel=args.travel, dt=args.dt)
@@ -32,7 +34,7 @@ def main():
     print(f"{'h s':>8} {'stable':>7} {'max |F - F_iter| kN':>20} {'max F kN':>9}")
     for h in (float(s) for s in args.steps.split(",")):
         try:
-            history = run(track, vehicle, case, scheme="explicit", h=h)
+            history = run(track, vehicle, case, scheme=args.scheme, h=h)
             forces = np.array([history[name] for name in F])
             finite = bool(np.all(np.isfinite(forces)))
         except Exception as error:  # an FMU refusing a diverging step

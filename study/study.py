@@ -176,8 +176,10 @@ def write_outputs(results, out):
     for q, threshold in THRESHOLDS.items():
         unit, scale = units[q]
         worst = [max(r[q] * scale for r in with_irr if r["case"].mud_length == m) for m in lengths]
-        found = limiting_length(lengths, worst, threshold) if len(lengths) > 1 else None
-        limits[q] = "n/a" if len(lengths) < 2 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
+        # Interpolating between 0 and 6.3 m alone would mean nothing: the
+        # limits need the sweep of --full.
+        found = limiting_length(lengths, worst, threshold) if len(lengths) > 2 else None
+        limits[q] = "n/a" if len(lengths) < 3 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
     with open(out / "limits.csv", "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["quantity", "threshold", "unit", "model_limit_m", "paper_limit_m"])
