@@ -6,11 +6,12 @@ use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 const CENTRE: f64 = 30.24 + 2.52;
 const FORCE: f64 = 68.7e3;
 
-fn solve(length: f64, residual: f64) -> TrackModel {
+/// Static solution under one wheel at CENTRE with a zone from `start`.
+fn solve_from(start: f64, length: f64, residual: f64) -> TrackModel {
     let p = TrackParams {
         track_length: 60.48,
         monitor_x: CENTRE,
-        mud_start: CENTRE - 0.5 * length,
+        mud_start: start,
         mud_length: length,
         mud_residual: residual,
         ..TrackParams::default()
@@ -23,6 +24,11 @@ fn solve(length: f64, residual: f64) -> TrackModel {
         }])
         .unwrap();
     model
+}
+
+/// Static solution with a zone of `length` centred on CENTRE.
+fn solve(length: f64, residual: f64) -> TrackModel {
+    solve_from(CENTRE - 0.5 * length, length, residual)
 }
 
 /// Contact force per unit length, N/m, integrated over the track by the
@@ -137,23 +143,7 @@ fn zone_edge_near_a_fastener_gives_continuous_results() {
     // continuously: within 0.5 % (the exact zone integral over a partly
     // supported element, against a column at the edge).
     let fastener = CENTRE - 3.15 - 0.315 + 0.63;
-    let at = |start: f64| {
-        let p = TrackParams {
-            track_length: 60.48,
-            monitor_x: CENTRE,
-            mud_start: start,
-            mud_length: 6.3,
-            ..TrackParams::default()
-        };
-        let mut model = TrackModel::new(p).unwrap();
-        model
-            .equilibrate(&[WheelLoad {
-                x: CENTRE,
-                force: FORCE,
-            }])
-            .unwrap();
-        model.section().base_z
-    };
+    let at = |start: f64| solve_from(start, 6.3, 0.0).section().base_z;
     let reference = at(fastener);
     for eps in [1e-8, 1e-6, 1e-5, 3e-5, 1e-4, 1e-3, 1e-2, -1e-5, -1e-3] {
         let value = at(fastener + eps);
