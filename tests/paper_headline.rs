@@ -12,6 +12,7 @@
 //!   calibrated at all; the base spans the void as a unit-width 2D plate,
 //!   which DESIGN.md expects to come close to the paper, and the paper's
 //!   3.5 / 3.0 / 2.75 mm are read from a figure.
+//!
 //! The vehicle's numbers (wheel force 107 kN, car body 0.95 m/s2) are not
 //! asserted: the paper's irregularity profile is not given and a 1.22 mm
 //! RMS spectrum over 2 to 200 m gives far less (README, "Paper vs this
