@@ -192,17 +192,19 @@ fn two_instances_in_two_threads_match_one() {
 #[test]
 fn input_derivatives_match_explicit_inputs() {
     // One step of 4 internal steps with dx/dt = v against four steps of one
-    // internal step each with the position set explicitly.
+    // internal step each, with no derivative and the position held at its
+    // end-of-step value (where the Newmark step takes its load).
     let a = initialized();
     let dt = 1e-4;
     a.step(0.0, 4.0 * dt);
     let b = initialized();
     for k in 0..4 {
         assert_eq!(
-            b.set_real("wheel[1].x", 20.0 + SPEED * k as f64 * dt),
+            b.set_real("wheel[1].x", 20.0 + SPEED * (k + 1) as f64 * dt),
             fmi2OK
         );
-        b.step(k as f64 * dt, dt);
+        let s = unsafe { fmi2DoStep(b.c, k as f64 * dt, dt, fmi2False) };
+        assert_eq!(s, fmi2OK, "{:?}", b.messages());
     }
     for (x, y) in a.outputs().iter().zip(b.outputs()) {
         assert!((x - y).abs() <= 1e-9 * x.abs().max(1e-12), "{x} vs {y}");

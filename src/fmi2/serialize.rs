@@ -222,6 +222,15 @@ impl<M: Fmu2Model> SavedState<M> {
         let start_time = r.f64("start time")?;
         let time = r.f64("time")?;
         let last_successful_time = r.f64("last successful time")?;
+        for (name, t) in [
+            ("start time", start_time),
+            ("time", time),
+            ("last successful time", last_successful_time),
+        ] {
+            if !t.is_finite() {
+                return Err(format!("{name} = {t} in the state is not finite"));
+            }
+        }
         let model = M::read_snapshot(&mut r, table)?;
         if r.at != body.len() {
             return Err(format!(
