@@ -1,0 +1,89 @@
+//! Effect of the subgrade width and of the bottom boundary on the
+//! quasi-static passage of the paper's car (four 68.7 kN wheels, bogie
+//! centres 17.5 m apart, wheelbase 2.5 m) over a slab centre of a 100.8 m
+//! track, intact and over 6.3 m of mud pumping: peak rail, slab and base
+//! displacement, mm. Prints the table the README quotes.
+//!
+//! `cargo run --release --bin track_sensitivity`
+
+use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+
+fn car_peaks(base: &TrackParams, mud: f64) -> Result<[f64; 3], track_subgrade::ModelError> {
+    let centre = base.monitor_x;
+    let p = TrackParams {
+        mud_start: centre - 0.5 * mud,
+        mud_length: mud,
+        ..base.clone()
+    };
+    let mut model = TrackModel::new(p)?;
+    let mut peak = [0.0f64; 3];
+    for i in 0..=60 {
+        let car = centre - 15.0 + 0.5 * i as f64;
+        let wheels: Vec<WheelLoad> = [-10.0, -7.5, 7.5, 10.0]
+            .iter()
+            .map(|d| WheelLoad {
+                x: car + d,
+                force: 68.7e3,
+            })
+            .collect();
+        model.equilibrate(&wheels)?;
+        let s = model.section();
+        for (k, v) in [s.rail_z, s.slab_z, s.base_z].into_iter().enumerate() {
+            peak[k] = peak[k].max(v);
+        }
+    }
+    Ok(peak)
+}
+
+fn main() {
+    let default = TrackParams {
+        track_length: 100.8,
+        monitor_x: 50.4 + 2.52,
+        ..TrackParams::default()
+    };
+    let cases = [
+        ("default (width 7 m, fixed bottom)", default.clone()),
+        (
+            "absorbing bottom, t = 10 m",
+            TrackParams {
+                bottom_absorbing: true,
+                boundary_depth: 10.0,
+                ..default.clone()
+            },
+        ),
+        (
+            "absorbing bottom, t = 30 m",
+            TrackParams {
+                bottom_absorbing: true,
+                boundary_depth: 30.0,
+                ..default.clone()
+            },
+        ),
+        (
+            "width 1 m, fixed bottom",
+            TrackParams {
+                subgrade_width: 1.0,
+                ..default.clone()
+            },
+        ),
+    ];
+    println!("| case | rail, normal | slab, normal | base, normal | rail, 6.3 m | slab, 6.3 m | base, 6.3 m |");
+    println!("|---|---|---|---|---|---|---|");
+    for (label, p) in cases {
+        match (car_peaks(&p, 0.0), car_peaks(&p, 6.3)) {
+            (Ok(n), Ok(m)) => println!(
+                "| {label} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                1e3 * n[0],
+                1e3 * n[1],
+                1e3 * n[2],
+                1e3 * m[0],
+                1e3 * m[1],
+                1e3 * m[2]
+            ),
+            (Err(e), _) | (_, Err(e)) => {
+                eprintln!("{label}: {e}");
+                std::process::exit(1);
+            }
+        }
+    }
+}
