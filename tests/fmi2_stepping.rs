@@ -181,11 +181,15 @@ fn reset_then_rerun_is_identical() {
 }
 
 #[test]
-fn two_instances_in_two_threads_match_one() {
+fn instances_in_parallel_threads_match_one_alone() {
+    // 2 and then 16 threads, each with its own instance stepping at once:
+    // no shared state, so every thread's outputs are bitwise the lone run's.
     let alone = run(4);
-    let threads: Vec<_> = (0..2).map(|_| std::thread::spawn(|| run(4))).collect();
-    for t in threads {
-        assert_eq!(t.join().expect("thread"), alone);
+    for count in [2, 16] {
+        let threads: Vec<_> = (0..count).map(|_| std::thread::spawn(|| run(4))).collect();
+        for t in threads {
+            assert_eq!(t.join().expect("thread"), alone, "{count} threads");
+        }
     }
 }
 
