@@ -18,6 +18,7 @@ pub mod mesh;
 pub mod model;
 pub mod newmark;
 pub mod params;
+pub mod passage;
 pub mod sparse;
 pub mod vehicle;
 pub mod vehicle_dynamics;

@@ -8,6 +8,8 @@
 //! (rail and base +-5 %, slab +-10 %, whose model gap to the base is
 //! 0.1 mm where the paper's is 0.08 mm).
 
+use track_subgrade::passage::quasi_static_peaks;
+use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const CENTRE: f64 = 50.4 + 2.52;
@@ -21,22 +23,7 @@ fn car_passage_matches_the_papers_normal_state() {
         ..TrackParams::default()
     };
     let mut model = TrackModel::new(p).unwrap();
-    let mut peak = [0.0f64; 3];
-    for i in 0..=60 {
-        let car = CENTRE - 15.0 + 0.5 * i as f64;
-        let wheels: Vec<WheelLoad> = [-10.0, -7.5, 7.5, 10.0]
-            .iter()
-            .map(|d| WheelLoad {
-                x: car + d,
-                force: 68.7e3,
-            })
-            .collect();
-        model.equilibrate(&wheels).unwrap();
-        let s = model.section();
-        for (k, v) in [s.rail_z, s.slab_z, s.base_z].into_iter().enumerate() {
-            peak[k] = peak[k].max(v);
-        }
-    }
+    let peak = quasi_static_peaks(&mut model, &VehicleParams::default()).unwrap();
     model
         .equilibrate(&[WheelLoad {
             x: CENTRE,

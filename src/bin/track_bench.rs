@@ -9,7 +9,9 @@
 //! Run with `cargo run --release --bin track_bench`.
 
 use std::time::Instant;
-use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+use track_subgrade::passage::static_wheels;
+use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::{TrackModel, TrackParams};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -60,15 +62,8 @@ fn main() {
         let t = Instant::now();
         model.prepare_step(dt).expect("factorization");
         let factor_time = t.elapsed().as_secs_f64();
-        let car = |time: f64| -> Vec<WheelLoad> {
-            [-10.0, -7.5, 7.5, 10.0]
-                .iter()
-                .map(|d| WheelLoad {
-                    x: centre - 15.0 + speed * time + d,
-                    force: 68.7e3,
-                })
-                .collect()
-        };
+        let vehicle = VehicleParams::default();
+        let car = |time: f64| static_wheels(&vehicle, centre - 15.0 + speed * time);
         model.equilibrate(&car(0.0)).expect("static solve");
         let steps = 300;
         let mut times = Vec::with_capacity(steps);

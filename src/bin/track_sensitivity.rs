@@ -6,33 +6,17 @@
 //!
 //! `cargo run --release --bin track_sensitivity`
 
-use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+use track_subgrade::passage::quasi_static_peaks;
+use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::{TrackModel, TrackParams};
 
 fn car_peaks(base: &TrackParams, mud: f64) -> Result<[f64; 3], track_subgrade::ModelError> {
-    let centre = base.monitor_x;
     let p = TrackParams {
-        mud_start: centre - 0.5 * mud,
+        mud_start: base.monitor_x - 0.5 * mud,
         mud_length: mud,
         ..base.clone()
     };
-    let mut model = TrackModel::new(p)?;
-    let mut peak = [0.0f64; 3];
-    for i in 0..=60 {
-        let car = centre - 15.0 + 0.5 * i as f64;
-        let wheels: Vec<WheelLoad> = [-10.0, -7.5, 7.5, 10.0]
-            .iter()
-            .map(|d| WheelLoad {
-                x: car + d,
-                force: 68.7e3,
-            })
-            .collect();
-        model.equilibrate(&wheels)?;
-        let s = model.section();
-        for (k, v) in [s.rail_z, s.slab_z, s.base_z].into_iter().enumerate() {
-            peak[k] = peak[k].max(v);
-        }
-    }
-    Ok(peak)
+    quasi_static_peaks(&mut TrackModel::new(p)?, &VehicleParams::default())
 }
 
 fn main() {
