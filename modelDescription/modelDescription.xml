@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{57bde21c-cb55-1b35-fbd7-5ee8ac6449af}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{2bdd0bce-2cdf-5cef-d2fc-05457640c5b0}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -292,6 +292,9 @@
     <ScalarVariable name="mesh.soilGrowth" valueReference="1049" description="Growth ratio of the subgrade element heights with depth" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.5" unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.displacementLimit" valueReference="1050" description="Largest displacement accepted as a result; beyond it the static solve or the step fails as unphysical" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" unit="m"/>
+    </ScalarVariable>
     <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2"/>
     </ScalarVariable>
@@ -300,6 +303,9 @@
     </ScalarVariable>
     <ScalarVariable name="irregularity.seed" valueReference="2002" description="Seed of the random track irregularity" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxSubsteps" valueReference="2003" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="100000"/>
     </ScalarVariable>
     <ScalarVariable name="boundary.bottomAbsorbing" valueReference="3000" description="Bottom boundary: false = fixed bedrock, true = spring-dashpot (Lysmer-Kuhlemeyer dashpots, springs E/t)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>

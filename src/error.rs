@@ -31,6 +31,13 @@ pub enum ModelError {
         /// What was seen.
         detail: String,
     },
+    /// The static equilibrium under the initial forces is beyond physical
+    /// bounds: the track is (nearly) unsupported or the forces are far too
+    /// large.
+    Unsupported {
+        /// What was seen.
+        detail: String,
+    },
     /// The linear solver could not factorize or solve.
     Solver(String),
 }
@@ -69,6 +76,12 @@ impl fmt::Display for ModelError {
             Self::Diverged { time, detail } => {
                 write!(f, "the solution diverged at t = {time} s: {detail}")
             }
+            Self::Unsupported { detail } => write!(
+                f,
+                "the static equilibrium under the initial wheel forces is unphysical: {detail}; \
+                 the track is nearly unsupported (see fastener.k, ca.k, contact.k, mudPumping.*) \
+                 or the wheel forces are far too large"
+            ),
             Self::Solver(detail) => write!(f, "linear solver failure: {detail}"),
         }
     }

@@ -98,9 +98,6 @@ struct Monitor {
     support: f64,
 }
 
-/// Largest displacement accepted as physical, m; beyond it a step is a fault.
-const DISPLACEMENT_LIMIT: f64 = 1.0;
-
 /// A built track model.
 pub struct TrackModel {
     params: TrackParams,
@@ -252,7 +249,11 @@ impl TrackModel {
             Factor::new(&self.symbolic, &self.system.pattern, &self.system.stiffness)?;
         let mut u = self.force.clone();
         stiffness.solve_in_place(&self.symbolic, &mut u);
-        check_displacements(&u, self.time)?;
+        if let Some(detail) =
+            newmark::out_of_bounds(u.iter().copied(), self.params.displacement_limit)
+        {
+            return Err(ModelError::Unsupported { detail });
+        }
         self.state.u = u;
         self.state.v.fill(0.0);
         self.state.a.fill(0.0);
@@ -278,7 +279,7 @@ impl TrackModel {
                 &self.symbolic,
                 &mut self.state,
                 &self.force,
-                DISPLACEMENT_LIMIT,
+                self.params.displacement_limit,
             )
             .map_err(|detail| ModelError::Diverged {
                 time: self.time + dt,
@@ -385,12 +386,5 @@ impl TrackModel {
         self.state.v.copy_from_slice(&state.velocity);
         self.state.a.copy_from_slice(&state.acceleration);
         Ok(())
-    }
-}
-
-fn check_displacements(u: &[f64], time: f64) -> Result<(), ModelError> {
-    match newmark::out_of_bounds(u.iter().copied(), DISPLACEMENT_LIMIT) {
-        Some(detail) => Err(ModelError::Diverged { time, detail }),
-        None => Ok(()),
     }
 }

@@ -129,7 +129,7 @@ impl Newmark {
 /// The first displacement that is not finite or exceeds `limit` m, described.
 pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<String> {
     u.find(|u| u.is_nan() || u.abs() > limit)
-        .map(|u| format!("a displacement of {u:e} m exceeds the limit of {limit} m"))
+        .map(|u| format!("a displacement of {u:e} m exceeds solver.displacementLimit = {limit} m"))
 }
 
 /// M + gamma dt C + beta dt^2 K.

@@ -113,6 +113,9 @@ fn simply_supported_rail_matches_frybas_series() {
         mud_start: 0.0,
         fastener_stiffness: 1.0e-6,
         fastener_damping: 0.0,
+        // The free rail span deflects by about 0.1 m under the test force:
+        // far beyond a real track, and exactly what this case checks.
+        displacement_limit: 10.0,
         ..TrackParams::default()
     };
     p.dt = 5e-5;

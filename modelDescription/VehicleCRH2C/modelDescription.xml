@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2C" guid="{7667e189-0908-a73e-244f-ff280c6f0ddc}" description="CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2C" guid="{d6037f28-23af-c018-0048-e7ce12869803}" description="CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleCRH2C" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -153,6 +153,9 @@
     </ScalarVariable>
     <ScalarVariable name="vehicle.wheelRadius" valueReference="1014" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.43" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxSubsteps" valueReference="2000" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="100000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -142,16 +142,19 @@ impl<M: Fmu2Model> Instance<M> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!("communicationStepSize = {h} s is not in (0, inf)"));
         }
-        let before = self.fmu.checkpoint()?;
         let dt = self.fmu.dt();
         // The small slack keeps h = 3 dt from becoming 4 substeps by rounding.
         let n = (h / dt - 1e-9).ceil().max(1.0);
-        if n > 1e9 {
+        let max = self.fmu.max_substeps();
+        if n > max as f64 {
             return Err(format!(
-                "communicationStepSize = {h} s needs {n:e} substeps of solver.dt = {dt} s"
+                "communicationStepSize = {h} s needs {n:e} substeps of solver.dt = {dt} s, more than \
+                 solver.maxSubsteps = {max}; valid range (0, {}] s",
+                max as f64 * dt
             ));
         }
         let n = n as u64;
+        let before = self.fmu.checkpoint()?;
         let sub = h / n as f64;
         for k in 1..=n {
             if let Err(e) = self.fmu.substep(k as f64 * sub, sub) {

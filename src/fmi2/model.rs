@@ -46,6 +46,9 @@ pub trait Fmu2Model: Sized + 'static {
 
     /// Internal step `solver.dt`, s, as currently set.
     fn dt(&self) -> f64;
+    /// Parameter `solver.maxSubsteps`: the most substeps one communication
+    /// step may take.
+    fn max_substeps(&self) -> u64;
     /// fmi2ExitInitializationMode: checks the parameters, builds the model
     /// and solves the initial equilibrium at `start_time` s (from
     /// fmi2SetupExperiment); returns an informational message.

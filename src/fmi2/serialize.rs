@@ -18,7 +18,7 @@ use super::track::TrackFmu;
 use super::variables::VariableTable;
 
 /// Format version; bump on any layout change.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER: usize = 8 + 4 + 4 + 8;
 
 /// Everything needed to put an instance back where it was.

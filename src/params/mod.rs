@@ -93,6 +93,12 @@ pub struct TrackParams {
     pub monitor_x: f64,
     /// Internal time step, s.
     pub dt: f64,
+    /// Largest substep count of one communication step, -: a bound on the
+    /// wall time of one fmi2DoStep call.
+    pub max_substeps: i32,
+    /// Largest displacement accepted as a result, m: beyond it the linear
+    /// model is far outside its validity and a solve or step is a fault.
+    pub displacement_limit: f64,
     /// Rayleigh damping ratio of the continua, -.
     pub damping_ratio: f64,
     /// Lower frequency at which the Rayleigh damping ratio is met, Hz.
@@ -179,6 +185,8 @@ impl Default for TrackParams {
             },
             monitor_x: 249.48,
             dt: 1.0e-4,
+            max_substeps: 100_000,
+            displacement_limit: 0.1,
             damping_ratio: 0.02,
             damping_f1: 5.0,
             damping_f2: 200.0,
@@ -342,6 +350,34 @@ impl TrackParams {
                 ),
             );
         }
+        // The base is continuous, so a slab floats only where the base does:
+        // a zone with no support left that reaches a track end would leave
+        // base and slabs hanging on the model's artificial end boundary.
+        let margin = self.slab_period();
+        if self.mud_length > 0.0 && self.mud_residual == 0.0 {
+            let why =
+                "when mudPumping.residual = 0, so that the base rests on the subgrade at both ends";
+            if self.mud_start < margin || self.mud_start > self.track_length - margin {
+                return fail(
+                    "mudPumping.start",
+                    self.mud_start,
+                    format!(
+                        "[one slab period = {margin}, track.length - one slab period = {}] m {why}",
+                        self.track_length - margin
+                    ),
+                );
+            }
+            if self.mud_end() > self.track_length - margin {
+                return fail(
+                    "mudPumping.length",
+                    self.mud_length,
+                    format!(
+                        "[0, track.length - one slab period - mudPumping.start = {}] m {why}",
+                        self.track_length - margin - self.mud_start
+                    ),
+                );
+            }
+        }
         if self.monitor_x > self.track_length || !self.on_slab(self.monitor_x) {
             return fail(
                 "monitor.x",
@@ -397,6 +433,29 @@ mod tests {
         rejects(|p| p.slab_gap = 5.0, "slab.gap");
         rejects(|p| p.mud_start = 600.0, "mudPumping.start");
         rejects(|p| p.mud_length = 300.0, "mudPumping.length");
+        rejects(
+            |p| {
+                p.mud_start = 2.0;
+                p.mud_length = 6.3;
+            },
+            "mudPumping.start",
+        );
+        rejects(
+            |p| {
+                p.mud_start = 496.0;
+                p.mud_length = 1.0;
+            },
+            "mudPumping.start",
+        );
+        rejects(
+            |p| {
+                p.mud_start = 480.0;
+                p.mud_length = 16.0;
+            },
+            "mudPumping.length",
+        );
+        rejects(|p| p.max_substeps = 0, "solver.maxSubsteps");
+        rejects(|p| p.displacement_limit = 0.0, "solver.displacementLimit");
         rejects(|p| p.monitor_x = 700.0, "monitor.x");
         rejects(|p| p.monitor_x = 5.04, "monitor.x");
         rejects(|p| p.element_length = 0.7, "mesh.elementLength");

@@ -192,6 +192,8 @@ pub const REAL_PARAMETERS: &[RealParameter] = &[
     real!("mesh.elementLength", "m", Range::open_above(0.02, true), "Largest element length of slab, base and subgrade along the track", element_length),
     real!("mesh.soilTopHeight", "m", Range::open_above(0.01, true), "Height of the top row of subgrade elements", soil_top_height),
     real!("mesh.soilGrowth", "1", Range::closed(1.0, 2.0), "Growth ratio of the subgrade element heights with depth", soil_growth),
+    // Appended, not grouped: a parameter's value reference is 1000 + its index.
+    real!("solver.displacementLimit", "m", Range { min: 0.0, min_inclusive: false, max: 10.0, max_inclusive: true }, "Largest displacement accepted as a result; beyond it the static solve or the step fails as unphysical", displacement_limit),
 ];
 
 /// All Integer parameters.
@@ -219,6 +221,14 @@ pub const INTEGER_PARAMETERS: &[IntegerParameter] = &[
         max: i32::MAX,
         get: |p| p.irregularity_seed,
         set: |p, v| p.irregularity_seed = v,
+    },
+    IntegerParameter {
+        name: "solver.maxSubsteps",
+        description: "Largest number of substeps in one communication step; a longer step is refused before it starts",
+        min: 1,
+        max: i32::MAX,
+        get: |p| p.max_substeps,
+        set: |p, v| p.max_substeps = v,
     },
 ];
 

@@ -194,6 +194,10 @@ impl Fmu2Model for TrackFmu {
         self.params.dt
     }
 
+    fn max_substeps(&self) -> u64 {
+        u64::try_from(self.params.max_substeps).unwrap_or(0)
+    }
+
     fn build(&mut self, _start_time: f64) -> Result<String, String> {
         let model = TrackModel::new(self.params.clone())
             .and_then(|mut model| {

@@ -102,11 +102,12 @@ impl Fmu2Model for VehicleFmu {
             Binding::BodyZ => m.q[0],
             Binding::BodyA => m.a[0],
             Binding::BodyPitch => m.q[1],
+            Binding::MaxSubsteps => return None,
         })
     }
 
-    fn get_integer(&self, _binding: Binding) -> Option<i32> {
-        None
+    fn get_integer(&self, binding: Binding) -> Option<i32> {
+        (binding == Binding::MaxSubsteps).then_some(self.settings.max_substeps)
     }
 
     fn get_boolean(&self, _binding: Binding) -> Option<bool> {
@@ -122,7 +123,11 @@ impl Fmu2Model for VehicleFmu {
         }
     }
 
-    fn set_integer(&mut self, _binding: Binding, _value: i32) {}
+    fn set_integer(&mut self, binding: Binding, value: i32) {
+        if binding == Binding::MaxSubsteps {
+            self.settings.max_substeps = value;
+        }
+    }
 
     fn set_boolean(&mut self, _binding: Binding, _value: bool) {}
 
@@ -136,6 +141,10 @@ impl Fmu2Model for VehicleFmu {
 
     fn dt(&self) -> f64 {
         self.settings.dt
+    }
+
+    fn max_substeps(&self) -> u64 {
+        u64::try_from(self.settings.max_substeps).unwrap_or(0)
     }
 
     fn build(&mut self, start_time: f64) -> Result<String, String> {

@@ -15,6 +15,8 @@ pub struct VehicleSettings {
     pub start_x: f64,
     /// Internal step, s.
     pub dt: f64,
+    /// Largest substep count of one communication step, -.
+    pub max_substeps: i32,
 }
 
 impl Default for VehicleSettings {
@@ -24,6 +26,7 @@ impl Default for VehicleSettings {
             speed: 250.0 / 3.6,
             start_x: 219.48,
             dt: 1e-4,
+            max_substeps: 100_000,
         }
     }
 }
@@ -49,6 +52,13 @@ impl VehicleSettings {
         }
         if !(self.dt >= 1e-7 && self.dt <= 1e-2) {
             return Err(ModelError::parameter("solver.dt", self.dt, "[1e-07, 0.01]"));
+        }
+        if self.max_substeps < 1 {
+            return Err(ModelError::parameter(
+                "solver.maxSubsteps",
+                f64::from(self.max_substeps),
+                "[1, 2147483647]",
+            ));
         }
         Ok(())
     }

@@ -57,6 +57,7 @@ impl VehicleSnapshot {
     pub fn write(&self, w: &mut Writer) {
         let params: Vec<f64> = PARAMETERS.iter().map(|p| (p.get)(&self.settings)).collect();
         w.reals(&params);
+        w.u32(self.settings.max_substeps as u32);
         let i = &self.inputs;
         for v in [&i.z, &i.eta, &i.dz, &i.deta] {
             w.reals(v);
@@ -82,6 +83,7 @@ impl VehicleSnapshot {
         for p in PARAMETERS {
             (p.set)(&mut settings, r.f64(p.name)?);
         }
+        settings.max_substeps = r.u32("solver.maxSubsteps")? as i32;
         let inputs = RailInputs {
             z: fixed(r, "rail displacements")?,
             eta: fixed(r, "irregularities")?,

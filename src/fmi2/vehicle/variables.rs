@@ -1,7 +1,7 @@
 //! The vehicle FMU's variables. Value references: body outputs 1..=3;
 //! wheel i (1-based) at 100 + 10 (i - 1) + k with k = 0 zRail, 1 eta
 //! (inputs), 2 x, 3 F, 4 z (outputs); Real parameters 1000 + index in
-//! [`PARAMETERS`].
+//! [`PARAMETERS`]; the Integer parameter `solver.maxSubsteps` 2000.
 
 use super::settings::VehicleSettings;
 use crate::fmi2::variables::{
@@ -14,6 +14,8 @@ use crate::vehicle::WHEELS;
 pub enum Binding {
     /// Index into [`PARAMETERS`].
     Parameter(usize),
+    /// Integer parameter `solver.maxSubsteps`.
+    MaxSubsteps,
     /// Input `wheel[i].zRail`.
     RailZ(usize),
     /// Input `wheel[i].eta`.
@@ -151,6 +153,15 @@ pub fn table() -> VariableTable<Binding> {
             Binding::Parameter(k),
         )
     }));
+    variables.push(parameter(
+        "solver.maxSubsteps",
+        2000,
+        Kind::Integer,
+        "",
+        "Largest number of substeps in one communication step; a longer step is refused before it starts",
+        Start::Integer(defaults.max_substeps),
+        Binding::MaxSubsteps,
+    ));
     VariableTable::from_variables("VehicleCRH2C", WHEELS, UNITS, variables)
 }
 
@@ -167,7 +178,12 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), t.variables.len());
         for v in &t.variables {
-            assert!(UNITS.iter().any(|u| u.name == v.unit), "{}", v.name);
+            let dimensionless = v.unit.is_empty();
+            assert!(
+                dimensionless || UNITS.iter().any(|u| u.name == v.unit),
+                "{}",
+                v.name
+            );
         }
         assert_ne!(
             t.guid(),
