@@ -4,6 +4,11 @@
  * full precision, so that the two platforms' binaries can be compared.
  *
  * usage: fmu_host <library> <guid> <steps> <h> <output vr> [<vr>=<value> ...]
+ *
+ * With FMU_HOST_CYCLES=n in the environment the whole instantiate ..
+ * free cycle runs n times and the last one prints: built with
+ * -fsanitize=address, or run under valgrind, this is the leak check over
+ * many instance lifetimes.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -86,27 +91,31 @@ int main(int argc, char **argv) {
     LOAD(free_t, fmi2FreeInstance)
 
     fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
-    fmi2Component c = fmi2Instantiate("host", 1 /* fmi2CoSimulation */, argv[2], "file:///", &callbacks, 0, 0);
-    if (!c) return 4;
+    const char *cycles_text = getenv("FMU_HOST_CYCLES");
+    int cycles = cycles_text ? atoi(cycles_text) : 1;
     int steps = atoi(argv[3]);
     double h = atof(argv[4]);
     fmi2ValueReference out = (fmi2ValueReference)strtoul(argv[5], NULL, 10);
-    if (fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) || fmi2EnterInitializationMode(c)) return 5;
-    for (int k = 6; k < argc; ++k) {
-        char *eq = strchr(argv[k], '=');
-        if (!eq) return 2;
-        fmi2ValueReference vr = (fmi2ValueReference)strtoul(argv[k], NULL, 10);
-        double value = atof(eq + 1);
-        if (fmi2SetReal(c, &vr, 1, &value)) return 6;
+    for (int cycle = 1; cycle <= cycles; ++cycle) {
+        fmi2Component c = fmi2Instantiate("host", 1 /* fmi2CoSimulation */, argv[2], "file:///", &callbacks, 0, 0);
+        if (!c) return 4;
+        if (fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) || fmi2EnterInitializationMode(c)) return 5;
+        for (int k = 6; k < argc; ++k) {
+            char *eq = strchr(argv[k], '=');
+            if (!eq) return 2;
+            fmi2ValueReference vr = (fmi2ValueReference)strtoul(argv[k], NULL, 10);
+            double value = atof(eq + 1);
+            if (fmi2SetReal(c, &vr, 1, &value)) return 6;
+        }
+        if (fmi2ExitInitializationMode(c)) return 7;
+        for (int n = 0; n < steps; ++n) {
+            double value;
+            if (fmi2DoStep(c, n * h, h, 1) || fmi2GetReal(c, &out, 1, &value)) return 8;
+            if (cycle == cycles) printf("%.17e\n", value);
+        }
+        fmi2Terminate(c);
+        fmi2FreeInstance(c);
     }
-    if (fmi2ExitInitializationMode(c)) return 7;
-    for (int n = 0; n < steps; ++n) {
-        double value;
-        if (fmi2DoStep(c, n * h, h, 1) || fmi2GetReal(c, &out, 1, &value)) return 8;
-        printf("%.17e\n", value);
-    }
-    fmi2Terminate(c);
-    fmi2FreeInstance(c);
     close_library(lib);
     return 0;
 }
