@@ -2,9 +2,11 @@
 //! modelDescription.xml and the HTML documentation are generated from the
 //! variable tables of `track_subgrade::fmi2`, the same tables that drive
 //! the binaries' Get/Set, so the description cannot drift from the code.
+//! The SSP system file connecting the two is generated from the same tables.
 
 #![warn(missing_docs)]
 
 pub mod documentation;
 pub mod model_description;
+pub mod ssp;
 pub mod vehicle_documentation;

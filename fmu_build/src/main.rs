@@ -5,7 +5,8 @@
 //! committed file) and packs `target/fmu/TrackSubgrade.fmu`
 //! (`TrackSubgrade-<N>wheels.fmu` for other counts). Then builds the
 //! vehicle_fmu cdylib, writes modelDescription/VehicleCRH2C/modelDescription.xml
-//! and packs `target/fmu/VehicleCRH2C.fmu`.
+//! and packs `target/fmu/VehicleCRH2C.fmu`. For the default wheel count,
+//! finally packs both into `target/fmu/VehicleTrack.ssp` (SSP 1.0).
 
 use std::fs;
 use std::io::Write;
@@ -80,11 +81,13 @@ fn binaries(
         .collect()
 }
 
-fn pack(fmu: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
-    let file = fs::File::create(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+/// Zips `files` (path inside, bytes) into `archive`: an FMU or the SSP.
+fn pack(archive: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
+    let file = fs::File::create(archive).map_err(|e| format!("{}: {e}", archive.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    // The model reads no resources yet; the folder is there so that the
-    // resource location a host passes points at something that exists.
+    // An FMU's model reads no resources yet; the folder is there so that
+    // the resource location a host passes points at something that exists.
+    // In the SSP it holds the FMUs.
     zip.add_directory("resources/", SimpleFileOptions::default())
         .map_err(|e| format!("resources/: {e}"))?;
     for (name, bytes) in files {
@@ -94,7 +97,7 @@ fn pack(fmu: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
         zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
     zip.finish()
-        .map_err(|e| format!("{}: {e}", fmu.display()))?;
+        .map_err(|e| format!("{}: {e}", archive.display()))?;
     Ok(())
 }
 
@@ -150,6 +153,21 @@ fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
+/// The SSP archive: SystemStructure.ssd at the root, the FMUs where its
+/// components' `source` attributes point.
+fn system(root: &Path, track: &Path, vehicle: &Path) -> Result<PathBuf, String> {
+    use fmu_build::ssp;
+    let ssd = ssp::generate().map_err(|e| format!("SystemStructure.ssd: {e}"))?;
+    let mut files = vec![("SystemStructure.ssd".to_owned(), ssd.into_bytes())];
+    for (id, fmu) in [("TrackSubgrade", track), ("VehicleCRH2C", vehicle)] {
+        let bytes = fs::read(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        files.push((ssp::source(id), bytes));
+    }
+    let out = output_dir(root)?.join(format!("{}.ssp", ssp::SYSTEM_NAME));
+    pack(&out, &files)?;
+    Ok(out)
+}
+
 fn output_dir(root: &Path) -> Result<PathBuf, String> {
     let out = root.join("target").join("fmu");
     fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -159,7 +177,14 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
 fn run() -> Result<Vec<PathBuf>, String> {
     let options = parse_options()?;
     let root = workspace_root();
-    Ok(vec![track(&root, &options)?, vehicle(&root, &options)?])
+    let track = track(&root, &options)?;
+    let vehicle = vehicle(&root, &options)?;
+    // The vehicle has four wheels: only the default track matches it.
+    if options.wheels != DEFAULT_WHEELS {
+        return Ok(vec![track, vehicle]);
+    }
+    let ssp = system(&root, &track, &vehicle)?;
+    Ok(vec![track, vehicle, ssp])
 }
 
 fn main() -> ExitCode {

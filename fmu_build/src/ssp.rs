@@ -1,0 +1,412 @@
+//! SystemStructure.ssd (SSP 1.0) of `VehicleTrack.ssp`: the vehicle FMU on
+//! the track FMU, wheel by wheel. Connectors and connections are taken
+//! from the two variable tables (matched by what each variable is bound to,
+//! not by spelling), so the system cannot name a variable the FMUs lack.
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use std::io;
+
+use track_subgrade::fmi2::variables::{Binding as TrackBinding, Causality, Unit, VariableTable};
+use track_subgrade::fmi2::vehicle::variables::{self as vehicle, Binding as VehicleBinding};
+
+/// Name of the system and of the `.ssp` file (without extension).
+pub const SYSTEM_NAME: &str = "VehicleTrack";
+/// Element name of the track component.
+pub const TRACK: &str = "track";
+/// Element name of the vehicle component.
+pub const VEHICLE: &str = "vehicle";
+/// `solver.dt` bound in both FMUs and the communication step, s. Jacobi
+/// exchange (what fixed-step SSP players do) is stable only with both at
+/// 2.5e-5 s (README, "Coupling advice", measured by study/explicit_limit.py).
+pub const STEP: f64 = 2.5e-5;
+/// Stop time of the DefaultExperiment, s: the FMUs' own.
+pub const STOP: f64 = crate::model_description::DEFAULT_STOP;
+
+// libcosim matches elements by these literal prefixes (it resolves no
+// namespaces), so the prefixes must stay ssd, ssc, ssv and osp.
+const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+// libcosim reads its fixed step from this vendor annotation; SSP 1.0 itself
+// has no element for a step size.
+const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
+/// Parameters every component gets from the system: only the internal step,
+/// which makes the exchange stable. The case itself (track, defect, speed,
+/// start) keeps the FMUs' defaults, which put the car 30 m before the
+/// monitoring section of the 500 m track.
+const BINDINGS: &[(&str, f64)] = &[("solver.dt", STEP)];
+
+/// Path of an FMU inside the `.ssp` archive, from its model identifier.
+pub fn source(model_identifier: &str) -> String {
+    format!("resources/{model_identifier}.fmu")
+}
+
+/// One connection, output `start` of element `from` to input `end` of `to`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Connection {
+    /// Element whose output is read.
+    pub from: &'static str,
+    /// Output variable name.
+    pub start: String,
+    /// Element whose input is set.
+    pub to: &'static str,
+    /// Input variable name.
+    pub end: String,
+}
+
+fn name_of<B: PartialEq + std::fmt::Debug>(
+    table: &VariableTable<B>,
+    binding: B,
+) -> io::Result<String> {
+    table
+        .variables
+        .iter()
+        .find(|v| v.binding == binding)
+        .map(|v| v.name.clone())
+        .ok_or_else(|| {
+            io::Error::other(format!("{}: no variable bound to {binding:?}", table.model))
+        })
+}
+
+/// The four signals of every wheel: position and force from the vehicle to
+/// the track, rail displacement and irregularity back.
+pub fn connections(
+    track: &VariableTable<TrackBinding>,
+    vehicle: &VariableTable<VehicleBinding>,
+) -> io::Result<Vec<Connection>> {
+    if track.wheels != vehicle.wheels {
+        return Err(io::Error::other(format!(
+            "the track has {} wheels, the vehicle {}",
+            track.wheels, vehicle.wheels
+        )));
+    }
+    let mut all = Vec::with_capacity(4 * track.wheels);
+    for w in 0..track.wheels {
+        let down = [
+            (VehicleBinding::WheelX(w), TrackBinding::WheelX(w)),
+            (VehicleBinding::WheelForce(w), TrackBinding::WheelForce(w)),
+        ];
+        for (out, input) in down {
+            all.push(Connection {
+                from: VEHICLE,
+                start: name_of(vehicle, out)?,
+                to: TRACK,
+                end: name_of(track, input)?,
+            });
+        }
+        let up = [
+            (TrackBinding::WheelZ(w), VehicleBinding::RailZ(w)),
+            (TrackBinding::WheelEta(w), VehicleBinding::Eta(w)),
+        ];
+        for (out, input) in up {
+            all.push(Connection {
+                from: TRACK,
+                start: name_of(track, out)?,
+                to: VEHICLE,
+                end: name_of(vehicle, input)?,
+            });
+        }
+    }
+    Ok(all)
+}
+
+/// The SystemStructure.ssd of the vehicle on the track FMU with as many
+/// wheels (4, the default build).
+pub fn generate() -> io::Result<String> {
+    let vehicle = vehicle::table();
+    generate_for(&VariableTable::new(vehicle.wheels), &vehicle)
+}
+
+fn generate_for(
+    track: &VariableTable<TrackBinding>,
+    vehicle: &VariableTable<VehicleBinding>,
+) -> io::Result<String> {
+    let links = connections(track, vehicle)?;
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let generator = format!("fmu_build {}", env!("CARGO_PKG_VERSION"));
+    w.create_element("ssd:SystemStructureDescription")
+        .with_attributes([
+            ("xmlns:ssd", NS_SSD),
+            ("xmlns:ssc", NS_SSC),
+            ("xmlns:ssv", NS_SSV),
+            ("xmlns:osp", NS_OSP),
+            ("version", "1.0"),
+            ("name", SYSTEM_NAME),
+            ("generationTool", generator.as_str()),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:System")
+                .with_attributes([
+                    ("name", SYSTEM_NAME),
+                    (
+                        "description",
+                        "VehicleCRH2C car on the TrackSubgrade slab track, coupled wheel by wheel",
+                    ),
+                ])
+                .write_inner_content(|w| {
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        component(w, VEHICLE, vehicle)?;
+                        component(w, TRACK, track)
+                    })?;
+                    w.create_element("ssd:Connections")
+                        .write_inner_content(|w| {
+                            for c in &links {
+                                w.create_element("ssd:Connection")
+                                    .with_attributes([
+                                        ("startElement", c.from),
+                                        ("startConnector", c.start.as_str()),
+                                        ("endElement", c.to),
+                                        ("endConnector", c.end.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            units(w, track, vehicle)?;
+            default_experiment(w)
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// A component with a connector for every input and output of its FMU (a
+/// partner can observe any of them) and the system's parameter bindings.
+fn component<B>(w: &mut Writer<Vec<u8>>, name: &str, table: &VariableTable<B>) -> io::Result<()> {
+    for (parameter, _) in BINDINGS {
+        let v = table.by_name(parameter);
+        if v.map(|v| v.causality) != Some(Causality::Parameter) {
+            return Err(io::Error::other(format!(
+                "{}: no parameter {parameter}",
+                table.model
+            )));
+        }
+    }
+    let source = source(table.model);
+    w.create_element("ssd:Component")
+        .with_attributes([
+            ("name", name),
+            ("type", "application/x-fmu-sharedlibrary"),
+            ("source", source.as_str()),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:Connectors")
+                .write_inner_content(|w| {
+                    for v in &table.variables {
+                        let kind = match v.causality {
+                            Causality::Input => "input",
+                            Causality::Output => "output",
+                            Causality::Parameter => continue,
+                        };
+                        w.create_element("ssd:Connector")
+                            .with_attributes([("name", v.name.as_str()), ("kind", kind)])
+                            .write_inner_content(|w| {
+                                let real = w.create_element("ssc:Real");
+                                let real = if v.unit.is_empty() {
+                                    real
+                                } else {
+                                    real.with_attribute(("unit", v.unit))
+                                };
+                                real.write_empty()?;
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ssd:ParameterBindings")
+                .write_inner_content(|w| {
+                    w.create_element("ssd:ParameterBinding")
+                        .write_inner_content(|w| {
+                            w.create_element("ssd:ParameterValues")
+                                .write_inner_content(|w| parameter_set(w, name))?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn parameter_set(w: &mut Writer<Vec<u8>>, component: &str) -> io::Result<()> {
+    let set_name = format!("{component}.coupling");
+    w.create_element("ssv:ParameterSet")
+        .with_attributes([("version", "1.0"), ("name", set_name.as_str())])
+        .write_inner_content(|w| {
+            w.create_element("ssv:Parameters")
+                .write_inner_content(|w| {
+                    for (name, value) in BINDINGS {
+                        let value = format!("{value}");
+                        w.create_element("ssv:Parameter")
+                            .with_attribute(("name", *name))
+                            .write_inner_content(|w| {
+                                w.create_element("ssv:Real")
+                                    .with_attribute(("value", value.as_str()))
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn signal_units<B>(table: &VariableTable<B>) -> impl Iterator<Item = &'static str> + '_ {
+    table
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Parameter && !v.unit.is_empty())
+        .map(|v| v.unit)
+}
+
+/// The units the connectors name, with their SI exponents, from the
+/// tables' own unit definitions.
+fn units(
+    w: &mut Writer<Vec<u8>>,
+    track: &VariableTable<TrackBinding>,
+    vehicle: &VariableTable<VehicleBinding>,
+) -> io::Result<()> {
+    let mut used: Vec<Unit> = Vec::new();
+    let names = signal_units(track).map(|n| (n, track.units));
+    for (name, defined) in names.chain(signal_units(vehicle).map(|n| (n, vehicle.units))) {
+        if used.iter().any(|u| u.name == name) {
+            continue;
+        }
+        let unit = defined
+            .iter()
+            .find(|u| u.name == name)
+            .ok_or_else(|| io::Error::other(format!("unit {name} is not defined")))?;
+        used.push(*unit);
+    }
+    w.create_element("ssd:Units").write_inner_content(|w| {
+        for u in &used {
+            let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
+                .into_iter()
+                .filter(|&(_, e)| e != 0)
+                .map(|(k, e)| (k, e.to_string()))
+                .collect();
+            w.create_element("ssc:Unit")
+                .with_attribute(("name", u.name))
+                .write_inner_content(|w| {
+                    w.create_element("ssc:BaseUnit")
+                        .with_attributes(exponents.iter().map(|(k, v)| (*k, v.as_str())))
+                        .write_empty()?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let stop = format!("{STOP}");
+    let step = format!("{STEP}");
+    w.create_element("ssd:DefaultExperiment")
+        .with_attributes([("startTime", "0"), ("stopTime", stop.as_str())])
+        .write_inner_content(|w| {
+            w.create_element("ssd:Annotations")
+                .write_inner_content(|w| {
+                    w.create_element("ssc:Annotation")
+                        .with_attribute(("type", "com.opensimulationplatform"))
+                        .write_inner_content(|w| {
+                            w.create_element("osp:Algorithm").write_inner_content(|w| {
+                                w.create_element("osp:FixedStepAlgorithm")
+                                    .with_attribute(("baseStepSize", step.as_str()))
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn causality<B>(table: &VariableTable<B>, name: &str) -> Option<Causality> {
+        table.by_name(name).map(|v| v.causality)
+    }
+
+    #[test]
+    fn every_input_is_fed_by_one_output_of_the_other_fmu() {
+        let (track, vehicle) = (VariableTable::new(4), vehicle::table());
+        let links = connections(&track, &vehicle).expect("connections");
+        assert_eq!(links.len(), 16);
+        for c in &links {
+            let (from, to) = match c.from {
+                VEHICLE => (causality(&vehicle, &c.start), causality(&track, &c.end)),
+                _ => (causality(&track, &c.start), causality(&vehicle, &c.end)),
+            };
+            assert_eq!(
+                (from, to),
+                (Some(Causality::Output), Some(Causality::Input)),
+                "{c:?}"
+            );
+        }
+        // A plain master (fmpy's SSP player) needs every input connected,
+        // and an input may have only one source.
+        for (element, table) in [
+            (
+                TRACK,
+                track
+                    .variables
+                    .iter()
+                    .map(|v| (&v.name, v.causality))
+                    .collect::<Vec<_>>(),
+            ),
+            (
+                VEHICLE,
+                vehicle
+                    .variables
+                    .iter()
+                    .map(|v| (&v.name, v.causality))
+                    .collect(),
+            ),
+        ] {
+            for (name, c) in table {
+                if c == Causality::Input {
+                    let feeds = links
+                        .iter()
+                        .filter(|l| l.to == element && &l.end == name)
+                        .count();
+                    assert_eq!(feeds, 1, "{element}.{name}");
+                }
+            }
+        }
+        assert!(links.contains(&Connection {
+            from: TRACK,
+            start: "wheel[3].z".to_owned(),
+            to: VEHICLE,
+            end: "wheel[3].zRail".to_owned(),
+        }));
+    }
+
+    #[test]
+    fn a_track_with_other_wheels_is_refused() {
+        assert!(connections(&VariableTable::new(2), &vehicle::table()).is_err());
+    }
+
+    #[test]
+    fn the_description_binds_the_step_in_both_and_names_the_fmus() {
+        let ssd = generate().expect("ssd");
+        assert_eq!(ssd.matches("<ssv:Parameter name=\"solver.dt\">").count(), 2);
+        assert_eq!(ssd.matches("<ssv:Real value=\"0.000025\"/>").count(), 2);
+        assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.000025\"/>"));
+        assert!(ssd.contains("source=\"resources/TrackSubgrade.fmu\""));
+        assert!(ssd.contains("source=\"resources/VehicleCRH2C.fmu\""));
+        assert_eq!(ssd.matches("<ssd:Connection ").count(), 16);
+    }
+}
