@@ -1,7 +1,7 @@
 """Co-simulation of VehicleCRH2C.fmu on TrackSubgrade.fmu with fmpy.
 
 The track is force-in, displacement-out; the vehicle is rail-in, force-out.
-Two schemes:
+Three schemes:
 
 - iterative (default, the paper's cross-iterative scheme): per
   communication step both FMU states are saved, the track steps with the
@@ -9,11 +9,18 @@ Two schemes:
   displacement, and the guess is corrected (Aitken relaxation) and the step
   repeated from the saved states until the forces agree;
 - explicit: each FMU steps once on the other's last outputs (forces one
-  step late).
+  step late);
+- jacobi: both FMUs step at once on each other's outputs at the start of
+  the step, inputs held, as fixed-step SSP players do.
 
 Inputs vary linearly over a step through first-order input derivatives, so
 with h equal to the internal step both FMUs compute the fixed point of the
 monolithic reference in src/coupled.rs.
+
+Both FMUs start in a joint static equilibrium, unless `run(start=...)` asks
+for the start of an SSP player (target/fmu/VehicleTrack.ssp), so that its
+run can be reproduced step for step: "separate" as libcosim starts,
+"separate_zero" as fmpy's SSP player does (see `run`).
 """
 
 import dataclasses
@@ -107,7 +114,7 @@ ETA = [f"wheel[{i + 1}].eta" for i in range(WHEELS)]
 Z_RAIL = [f"wheel[{i + 1}].zRail" for i in range(WHEELS)]
 
 
-def start(track_fmu, vehicle_fmu, case, tolerance):
+def start_in_equilibrium(track_fmu, vehicle_fmu, case, tolerance):
     """Both FMUs initialized in a joint static equilibrium: the track is
     re-initialized under the vehicle's static forces until they agree."""
     track = Slave(track_fmu, "track")
@@ -137,10 +144,53 @@ def start(track_fmu, vehicle_fmu, case, tolerance):
     raise RuntimeError("the joint static equilibrium did not converge")
 
 
-def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None, on_step=None):
-    """Runs `case`; returns a dict of time histories (numpy arrays)."""
+def start_separately(track_fmu, vehicle_fmu, case):
+    """Each FMU initialized on its own, its inputs at their start value 0,
+    as an SSP player does: the vehicle settles on a rigid, smooth rail (its
+    static wheel loads), the track stays unloaded. The track's wheels are
+    put where the vehicle's are, as libcosim passes them while both are in
+    initialization mode (the vehicle knows its positions then; forces and
+    rail displacements read 0 until the exit). Unloaded, the track's state
+    does not depend on the positions; only its irregularity output does."""
+    vehicle = Slave(vehicle_fmu, "vehicle")
+    vehicle.initialize(case.vehicle_parameters())
+    vehicle.fmu.exitInitializationMode()
+    track = Slave(track_fmu, "track")
+    track.initialize(case.track_parameters())
+    track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
+    track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
+    track.set(X, vehicle.get(X))
+    track.fmu.exitInitializationMode()
+    return track, vehicle, vehicle.get(F)
+
+
+STARTS = ("equilibrium", "separate", "separate_zero")
+
+
+def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None, on_step=None,
+        start="equilibrium"):
+    """Runs `case`; returns a dict of time histories (numpy arrays).
+
+    `start` (the last two with scheme "jacobi" only, the exchange of the
+    players they reproduce):
+    - "equilibrium": the joint static equilibrium;
+    - "separate": each FMU initialized on its own (`start_separately`); the
+      first step exchanges the outputs after initialization, as libcosim
+      does;
+    - "separate_zero": the same, but every input is 0 in the first step, as
+      in fmpy's SSP player, whose connector values start at 0 and are
+      updated only after each step (its track runs its first step unloaded
+      at x = 0, its vehicle on a rigid rail).
+    """
+    if start not in STARTS:
+        raise ValueError(f"start = {start!r}: one of {STARTS}")
+    if start != "equilibrium" and scheme != "jacobi":
+        raise ValueError(f"start = {start!r} reproduces an SSP player, whose exchange is scheme 'jacobi'")
     h = h or case.dt
-    track, vehicle, force = start(track_fmu, vehicle_fmu, case, tolerance)
+    if start == "equilibrium":
+        track, vehicle, force = start_in_equilibrium(track_fmu, vehicle_fmu, case, tolerance)
+    else:
+        track, vehicle, force = start_separately(track_fmu, vehicle_fmu, case)
     try:
         steps = int(round(case.travel / (case.speed_kmh / 3.6) / h))
         x = vehicle.get(X)
@@ -162,6 +212,8 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
                 history[Z[i]][n] = zi
 
         record(0, 0.0, 0)
+        if start == "separate_zero":
+            x, force, rail, eta = (np.zeros(WHEELS) for _ in range(4))
         t = 0.0
         for n in range(1, steps + 1):
             speed = case.speed_kmh / 3.6

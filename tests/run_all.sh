@@ -24,6 +24,7 @@ else
     echo "valgrind not installed: skipping the memory check of the FMI boundary"
 fi
 cargo run --release -p fmu_build
-# fmu_build writes the FMU to <workspace>/target/fmu whatever CARGO_TARGET_DIR is.
+# fmu_build writes the FMUs and the SSP to <workspace>/target/fmu whatever
+# CARGO_TARGET_DIR is.
 TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" VEHICLE_FMU="$PWD/target/fmu/VehicleCRH2C.fmu" \
-    .venv/bin/python -m pytest tests/python
+    VEHICLE_TRACK_SSP="$PWD/target/fmu/VehicleTrack.ssp" .venv/bin/python -m pytest tests/python
