@@ -144,27 +144,33 @@ def start_in_equilibrium(track_fmu, vehicle_fmu, case, tolerance):
     raise RuntimeError("the joint static equilibrium did not converge")
 
 
-def start_separately(track_fmu, vehicle_fmu, case):
-    """Each FMU initialized on its own, its inputs at their start value 0,
-    as an SSP player does: the vehicle settles on a rigid, smooth rail (its
-    static wheel loads), the track stays unloaded. The track's wheels are
-    put where the vehicle's are, as libcosim passes them while both are in
-    initialization mode (the vehicle knows its positions then; forces and
-    rail displacements read 0 until the exit). Unloaded, the track's state
-    does not depend on the positions; only its irregularity output does."""
+def start_separately(track_fmu, vehicle_fmu, case, passes):
+    """Each FMU initialized on its own inputs, as an SSP player does: both
+    in initialization mode, the outputs passed between them `passes` times
+    (each pass reads all outputs, then sets all inputs; in initialization
+    mode the FMUs give their static state), then both leave it. With no
+    pass the vehicle settles on a rigid, smooth rail and the track stays
+    unloaded, with its wheels put where the vehicle's are."""
     vehicle = Slave(vehicle_fmu, "vehicle")
     vehicle.initialize(case.vehicle_parameters())
-    vehicle.fmu.exitInitializationMode()
     track = Slave(track_fmu, "track")
     track.initialize(case.track_parameters())
     track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
     track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
     track.set(X, vehicle.get(X))
+    for _ in range(passes):
+        x, force, rail, eta = vehicle.get(X), vehicle.get(F), track.get(Z), track.get(ETA)
+        track.set(X + F, list(x) + list(force))
+        vehicle.set(Z_RAIL + ETA, list(rail) + list(eta))
+    vehicle.fmu.exitInitializationMode()
     track.fmu.exitInitializationMode()
     return track, vehicle, vehicle.get(F)
 
 
 STARTS = ("equilibrium", "separate", "separate_zero")
+# Passes of the outputs between the FMUs in initialization mode: libcosim
+# makes two, fmpy's SSP player none.
+INIT_PASSES = {"separate": 2, "separate_zero": 0}
 
 
 def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None, on_step=None,
@@ -174,13 +180,14 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
     `start` (the last two with scheme "jacobi" only, the exchange of the
     players they reproduce):
     - "equilibrium": the joint static equilibrium;
-    - "separate": each FMU initialized on its own (`start_separately`); the
-      first step exchanges the outputs after initialization, as libcosim
-      does;
-    - "separate_zero": the same, but every input is 0 in the first step, as
-      in fmpy's SSP player, whose connector values start at 0 and are
-      updated only after each step (its track runs its first step unloaded
-      at x = 0, its vehicle on a rigid rail).
+    - "separate": as libcosim starts (`start_separately` with two passes
+      in initialization mode, which reach the joint static equilibrium);
+      the first step exchanges the outputs after initialization;
+    - "separate_zero": as fmpy's SSP player starts: nothing passed in
+      initialization mode, and every input 0 in the first step, since its
+      connector values start at 0 and are updated only after each step
+      (its track runs its first step unloaded at x = 0, its vehicle on a
+      rigid rail).
     """
     if start not in STARTS:
         raise ValueError(f"start = {start!r}: one of {STARTS}")
@@ -190,7 +197,7 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
     if start == "equilibrium":
         track, vehicle, force = start_in_equilibrium(track_fmu, vehicle_fmu, case, tolerance)
     else:
-        track, vehicle, force = start_separately(track_fmu, vehicle_fmu, case)
+        track, vehicle, force = start_separately(track_fmu, vehicle_fmu, case, INIT_PASSES[start])
     try:
         steps = int(round(case.travel / (case.speed_kmh / 3.6) / h))
         x = vehicle.get(X)

@@ -235,3 +235,47 @@ fn a_failed_step_keeps_the_last_good_outputs_and_can_be_rolled_back() {
     h.step(H, H);
     unsafe { fmi2FreeFMUstate(h.c, &mut state) };
 }
+
+#[test]
+fn outputs_are_the_static_state_already_in_initialization_mode() {
+    let h = Host::new();
+    h.enter_init();
+    for (name, value) in [
+        ("track.length", 60.48),
+        ("mudPumping.start", 27.72),
+        ("monitor.x", 32.76),
+        ("wheel[1].x", 20.0),
+    ] {
+        assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
+    }
+    assert_eq!(h.get_real("wheel[1].z"), 0.0, "unloaded");
+    assert_eq!(h.set_real("wheel[1].F", 68_700.0), fmi2OK);
+    let during = h.outputs();
+    assert!(
+        h.get_real("wheel[1].z") > 0.5e-3,
+        "the load is seen before the exit"
+    );
+    assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
+    assert_eq!(
+        h.outputs(),
+        during,
+        "the exit gives what initialization mode showed"
+    );
+}
+
+#[test]
+fn outputs_in_initialization_mode_warn_while_the_parameters_are_invalid() {
+    let h = Host::new();
+    h.enter_init();
+    assert_eq!(h.set_real("fastener.k", -1.0), fmi2OK);
+    let r = [vr("wheel[1].z")];
+    let mut z = f64::NAN;
+    let status = unsafe { fmi2GetReal(h.c, r.as_ptr(), 1, &mut z) };
+    assert_eq!(status, track_subgrade::fmi2::types::fmi2Status::fmi2Warning);
+    assert_eq!(z, 0.0, "the last value is kept");
+    assert!(
+        h.messages().iter().any(|m| m.text.contains("fastener.k")),
+        "{:?}",
+        h.messages()
+    );
+}

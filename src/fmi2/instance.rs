@@ -181,6 +181,23 @@ impl<M: Fmu2Model> Instance<M> {
             .ok_or_else(|| format!("unknown {kind:?} value reference {vr}"))
     }
 
+    /// Whether `vr` is an output.
+    pub fn is_output(&self, vr: u32) -> bool {
+        self.table
+            .find(vr, Kind::Real)
+            .is_some_and(|v| v.causality == Causality::Output)
+    }
+
+    /// In initialization mode, recomputes the outputs from the parameters
+    /// and inputs set so far; elsewhere nothing. On failure the outputs keep
+    /// their last values and the reason is returned.
+    pub fn refresh_initial_outputs(&mut self) -> Result<(), String> {
+        if self.state != State::InitializationMode {
+            return Ok(());
+        }
+        self.fmu.initial_outputs()
+    }
+
     /// Reads a Real variable.
     pub fn get_real(&self, vr: u32) -> Result<f64, String> {
         let binding = self.lookup(vr, Kind::Real)?.binding;

@@ -49,6 +49,10 @@ pub trait Fmu2Model: Sized + 'static {
     /// Parameter `solver.maxSubsteps`: the most substeps one communication
     /// step may take.
     fn max_substeps(&self) -> u64;
+    /// In initialization mode: brings the outputs up to date with the
+    /// parameters and inputs set so far (the static state), so that a
+    /// master can pass them on before fmi2ExitInitializationMode.
+    fn initial_outputs(&mut self) -> Result<(), String>;
     /// fmi2ExitInitializationMode: checks the parameters, builds the model
     /// and solves the initial equilibrium at `start_time` s (from
     /// fmi2SetupExperiment); returns an informational message.

@@ -13,7 +13,7 @@ use std::ptr;
 use std::sync::OnceLock;
 
 use track_subgrade::fmi2::exports::*;
-use track_subgrade::fmi2::types::fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK};
+use track_subgrade::fmi2::types::fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK, fmi2Warning};
 use track_subgrade::fmi2::types::*;
 use track_subgrade::fmi2::variables::{Causality, VariableTable, WHEELS};
 use track_subgrade::params::{
@@ -110,8 +110,8 @@ impl Instance {
         t
     }
 
-    /// Every output; asserts that each is finite.
-    fn assert_outputs_finite(&self) {
+    /// Every output, with the status of the read.
+    fn outputs(&self) -> (fmi2Status, Vec<f64>) {
         let refs: Vec<u32> = table()
             .variables
             .iter()
@@ -121,7 +121,13 @@ impl Instance {
         let mut values = vec![f64::NAN; refs.len()];
         // SAFETY: matching lengths.
         let s = unsafe { fmi2GetReal(self.0, refs.as_ptr(), refs.len(), values.as_mut_ptr()) };
-        assert_eq!(s, fmi2OK);
+        (Self::checked(s), values)
+    }
+
+    /// Every output; asserts that the read succeeds and each is finite.
+    fn assert_outputs_finite(&self) {
+        let (status, values) = self.outputs();
+        assert_eq!(status, fmi2OK);
         assert!(
             values.iter().all(|v| v.is_finite()),
             "non-finite output: {values:?}"
@@ -308,6 +314,14 @@ pub fn parameter_set(data: &[u8]) -> bool {
     if valid && params.estimated_dofs() > MAX_BUILT_DOFS {
         return false;
     }
+    // In initialization mode the outputs are the static state of the set so
+    // far, or their last values with a warning while it cannot be built.
+    let (status, values) = i.outputs();
+    assert!(status == fmi2OK || status == fmi2Warning, "{status:?}");
+    assert!(
+        values.iter().all(|v| v.is_finite()),
+        "non-finite output: {values:?}"
+    );
     let status = i.exit_init();
     if !valid {
         assert_eq!(

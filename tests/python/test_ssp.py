@@ -20,15 +20,18 @@ ssp_loader and fixed_step_algorithm), confirmed by the runs here:
 - libcosim applies the first parameter set of each component's
   ParameterBindings as initial values and takes its step from the
   osp:FixedStepAlgorithm annotation. In initialization mode it passes
-  outputs between the FMUs twice (the vehicle's positions; forces and rail
-  displacements read 0 until fmi2ExitInitializationMode), and after the exit
-  once more, so the first step sees the outputs of the initialization.
+  outputs between the FMUs twice, and after the exit once more, so the first
+  step sees the outputs of the initialization. In initialization mode the
+  FMUs give their static state (the vehicle its wheel loads on the rail it
+  is given, the track its displacement under the forces it is given), so the
+  two passes reach the joint static equilibrium.
   coupling.run(start="separate") does the same.
 
-Both starts put the car at full load on an unloaded track, so the wheels
-first drop onto the rail: up to 526 kN under libcosim, and 5.5 MN under
-fmpy, whose vehicle meets in its second step the irregularity at x = 0 under
-all four wheels. The physical checks skip the first RUN_IN metres.
+fmpy's start puts the car at full load on an unloaded track, so the wheels
+first drop onto the rail: up to 5.5 MN, as its vehicle meets in its second
+step the irregularity at x = 0 under all four wheels. Its physical checks
+skip the first RUN_IN metres. libcosim's run is in equilibrium from the
+first step.
 """
 
 import os
@@ -68,8 +71,9 @@ STEP = 2.5e-5  # s, solver.dt and communication step: the stable Jacobi setting
 CASE = Case(mud_length=0.0, irregularity=True, track_length=60.48, dt=STEP, approach=10.0, travel=10.0)
 STEPS = round(CASE.travel / (CASE.speed_kmh / 3.6) / STEP)
 STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
-# m of travel: by then the drop of the start has decayed to the wheel-load
-# variation of the irregularity (61 to 76 kN here, as from an equilibrium start).
+# m of travel: by then the drop of fmpy's start has decayed to the wheel-load
+# variation of the irregularity (61.7 to 76 kN here, as libcosim's run from
+# the joint equilibrium shows from the first step).
 RUN_IN = 5.0
 TRACK_SIGNALS = Z + MONITOR
 VEHICLE_SIGNALS = F + ["body.a"]
@@ -124,8 +128,8 @@ def report(importer, diffs):
           f"{diffs[worst][0]:.3e} abs, {diffs[worst][1]:.3e} of its peak")
 
 
-def assert_physical(signals, time):
-    rolling = time * CASE.speed_kmh / 3.6 >= RUN_IN
+def assert_physical(signals, time, run_in):
+    rolling = time * CASE.speed_kmh / 3.6 >= run_in
     force = np.array([signals[n][rolling] for n in F])
     rail = np.array([signals[n][rolling] for n in Z])
     assert abs(force.mean() - STATIC) < 0.02 * STATIC, "the four wheels carry the car's weight"
@@ -208,7 +212,7 @@ def test_fmpy_ssp_player_repeats_the_jacobi_coupling(ssp, references):
         np.testing.assert_array_equal(values, reference[name][1:], err_msg=name)
     # The start matters: libcosim's start gives another run.
     assert differences(signals, references["separate"])["wheel[1].F"][1] > 1e-2
-    assert_physical(signals, reference["time"][1:])
+    assert_physical(signals, reference["time"][1:], RUN_IN)
 
 
 def run_libcosim(ssp):
@@ -250,8 +254,8 @@ def test_libcosim_runs_the_ssp_like_the_jacobi_coupling(ssp, references):
     bitwise equal once fmpy is given those steps). The Newmark
     coefficients follow h, so the runs part by round-off that grows over
     the steps and is largest, relative to the peak, in the accelerations
-    (second differences): measured at most 2.1e-11 of a signal's peak
-    (monitor.base.a; wheel forces 1.8e-12) over the 5760 steps. 1e-9 of
+    (second differences): measured at most 1.6e-10 of a signal's peak
+    (monitor.base.a; wheel forces 1.2e-12) over the 5760 steps. 1e-9 of
     the peak covers that with room for another libm; a different exchange
     or start differs by far more (1e-2 of the peak and above, asserted)."""
     signals, dt, end = run_libcosim(ssp)
@@ -263,4 +267,5 @@ def test_libcosim_runs_the_ssp_like_the_jacobi_coupling(ssp, references):
     for name, (_, relative) in diffs.items():
         assert relative < 1e-9, f"{name}: {relative:.3e} of its peak"
     assert differences(signals, references["separate_zero"])["wheel[1].F"][1] > 1e-2
-    assert_physical(signals, reference["time"][1:])
+    # Started in equilibrium: physical from the first step on.
+    assert_physical(signals, reference["time"][1:], 0.0)

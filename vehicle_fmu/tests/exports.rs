@@ -198,3 +198,29 @@ fn one_substep_matches_the_integrator() {
     let m1 = i.step(&m0, 1e-4, &rail).unwrap();
     assert_eq!(s.forces(), m1.forces);
 }
+
+#[test]
+fn forces_are_the_static_ones_already_in_initialization_mode() {
+    let s = Slave::new();
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(s.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(s.c), fmi2OK);
+    }
+    // A master passes these to the track before either leaves
+    // initialization mode; they must be what the exit gives.
+    let during = s.forces();
+    assert!(
+        during
+            .iter()
+            .all(|f| (f - WHEEL_LOAD).abs() < 1e-6 * WHEEL_LOAD),
+        "{during:?}"
+    );
+    assert_eq!(s.set("wheel[1].zRail", 1e-3), fmi2OK);
+    let sunk = s.forces();
+    assert!(
+        sunk[0] < during[0],
+        "a wheel over a lower rail carries less: {sunk:?}"
+    );
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    assert_eq!(s.forces(), sunk);
+}

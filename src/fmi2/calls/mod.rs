@@ -26,7 +26,7 @@ use crate::fmi2::model::Fmu2Model;
 use crate::fmi2::state_machine::{self as sm, State};
 use crate::fmi2::types::*;
 
-use fmi2Status::fmi2OK;
+use fmi2Status::{fmi2OK, fmi2Warning};
 
 mod cosim;
 mod fmu_state;
@@ -208,10 +208,19 @@ pub unsafe fn fmi2GetReal<M: Fmu2Model>(
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, String> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        let mut status = fmi2OK;
+        if vr.iter().any(|&r| inst.is_output(r)) {
+            if let Err(e) = inst.refresh_initial_outputs() {
+                inst.logger.warning(&format!(
+                    "fmi2GetReal: the outputs cannot be computed yet in initialization mode and keep their last values: {e}"
+                ));
+                status = fmi2Warning;
+            }
+        }
         for (v, &r) in value.iter_mut().zip(vr) {
             *v = inst.get_real(r)?;
         }
-        Ok(fmi2OK)
+        Ok(status)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
     unsafe { with_instance(c, sm::GET_REAL, body) }

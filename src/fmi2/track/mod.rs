@@ -110,6 +110,10 @@ pub struct TrackFmu {
     pub inputs: Inputs,
     /// Output cache.
     pub outputs: Outputs,
+    /// The model that gave the outputs in initialization mode, and the
+    /// inputs it was solved for; fmi2ExitInitializationMode takes it over
+    /// when the parameters have not changed since.
+    initial: Option<(TrackModel, Inputs)>,
 }
 
 impl Fmu2Model for TrackFmu {
@@ -130,6 +134,7 @@ impl Fmu2Model for TrackFmu {
             model: None,
             inputs: Inputs::new(table),
             outputs: Outputs::zero(table.wheels),
+            initial: None,
         }
     }
 
@@ -198,8 +203,30 @@ impl Fmu2Model for TrackFmu {
         u64::try_from(self.params.max_substeps).unwrap_or(0)
     }
 
+    fn initial_outputs(&mut self) -> Result<(), String> {
+        let (mut model, solved_for) = match self.initial.take() {
+            Some((model, inputs)) if *model.params() == self.params => (model, Some(inputs)),
+            _ => (
+                TrackModel::new(self.params.clone()).map_err(|e| e.to_string())?,
+                None,
+            ),
+        };
+        if solved_for.as_ref() != Some(&self.inputs) {
+            model
+                .equilibrate(&self.inputs.loads(0.0))
+                .map_err(|e| e.to_string())?;
+            self.outputs = Outputs::evaluate(&model, &self.inputs.x);
+        }
+        self.initial = Some((model, self.inputs.clone()));
+        Ok(())
+    }
+
     fn build(&mut self, _start_time: f64) -> Result<String, String> {
-        let model = TrackModel::new(self.params.clone())
+        let built = match self.initial.take() {
+            Some((model, _)) if *model.params() == self.params => Ok(model),
+            _ => TrackModel::new(self.params.clone()),
+        };
+        let model = built
             .and_then(|mut model| {
                 model.equilibrate(&self.inputs.loads(0.0))?;
                 Ok(model)

@@ -147,6 +147,16 @@ impl Fmu2Model for VehicleFmu {
         u64::try_from(self.settings.max_substeps).unwrap_or(0)
     }
 
+    fn initial_outputs(&mut self) -> Result<(), String> {
+        self.settings.validate().map_err(|e| e.to_string())?;
+        let integrator =
+            VehicleIntegrator::new(self.settings.vehicle.clone()).map_err(|e| e.to_string())?;
+        self.dynamics.motion = integrator
+            .equilibrium(&self.inputs.rail_top(0.0))
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
     fn build(&mut self, start_time: f64) -> Result<String, String> {
         let fail =
             |e: crate::ModelError| format!("the vehicle model could not be initialized: {e}");
