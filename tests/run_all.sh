@@ -23,6 +23,9 @@ if command -v valgrind > /dev/null; then
 else
     echo "valgrind not installed: skipping the memory check of the FMI boundary"
 fi
+# Coverage-guided fuzzing, only where nightly Rust and cargo-fuzz are
+# installed (it says so otherwise); tests/fuzz_corpus.rs ran the same bodies.
+FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash tests/fuzz.sh
 cargo run --release -p fmu_build
 # fmu_build writes the FMUs and the SSP to <workspace>/target/fmu whatever
 # CARGO_TARGET_DIR is.

@@ -8,8 +8,11 @@ binary 1000 times in one process.
   not instrumented: its out-of-bounds accesses are for valgrind, below,
   and for the Rust tests.
 - Under valgrind (where installed) with the plain host: definite or
-  indirect leaks and invalid accesses fail the run. Valgrind is about 50
-  times slower, so it runs 100 lifetimes."""
+  indirect leaks and invalid reads or writes, in the library's code too,
+  fail the run (about 3 minutes for the track).
+
+A copy of the host that skips fmi2FreeInstance makes LeakSanitizer report
+the instances as leaked: the check can fail."""
 
 import os
 import pathlib
@@ -81,4 +84,4 @@ def test_no_leak_under_valgrind(fmu_path, tmp_path, which):
     valgrind = ["valgrind", "-q", "--error-exitcode=9", "--leak-check=full",
                 "--errors-for-leak-kinds=definite,indirect"]
     run_host(valgrind + [str(host)], extract_library(fmu, name, tmp_path), host_arguments(fmu, values, output),
-             CYCLES // 10)
+             CYCLES)
