@@ -16,17 +16,19 @@ const H: f64 = 1e-3;
 /// 250 km/h in m/s.
 const SPEED: f64 = 250.0 / 3.6;
 
-/// A short track so that debug builds stay quick; wheel 1 loaded at 20 m.
+/// A short track so that debug builds stay quick, wheel 1 at 20 m.
+const SHORT_TRACK: [(&str, f64); 4] = [
+    ("track.length", 60.48),
+    ("mudPumping.start", 27.72),
+    ("monitor.x", 32.76),
+    ("wheel[1].x", 20.0),
+];
+
+/// The short track with wheel 1 loaded.
 fn initialized() -> Host {
     let h = Host::new();
     h.enter_init();
-    for (name, value) in [
-        ("track.length", 60.48),
-        ("mudPumping.start", 27.72),
-        ("monitor.x", 32.76),
-        ("wheel[1].x", 20.0),
-        ("wheel[1].F", 68_700.0),
-    ] {
+    for (name, value) in SHORT_TRACK.into_iter().chain([("wheel[1].F", 68_700.0)]) {
         assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
     }
     let status = unsafe { fmi2ExitInitializationMode(h.c) };
@@ -240,12 +242,7 @@ fn a_failed_step_keeps_the_last_good_outputs_and_can_be_rolled_back() {
 fn outputs_are_the_static_state_already_in_initialization_mode() {
     let h = Host::new();
     h.enter_init();
-    for (name, value) in [
-        ("track.length", 60.48),
-        ("mudPumping.start", 27.72),
-        ("monitor.x", 32.76),
-        ("wheel[1].x", 20.0),
-    ] {
+    for (name, value) in SHORT_TRACK {
         assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
     }
     assert_eq!(h.get_real("wheel[1].z"), 0.0, "unloaded");

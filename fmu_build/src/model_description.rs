@@ -8,7 +8,7 @@ use std::io;
 
 use track_subgrade::fmi2::logger::CATEGORIES;
 use track_subgrade::fmi2::variables::{
-    Causality, Initial, Kind, Start, Variability, VariableTable,
+    Causality, Initial, Kind, Start, Unit, Variability, VariableTable,
 };
 
 /// Communication step of the DefaultExperiment, s.
@@ -117,25 +117,36 @@ pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Resul
 }
 
 fn unit_definitions<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for u in table.units {
-                let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
-                    .into_iter()
-                    .filter(|&(_, e)| e != 0)
-                    .map(|(k, e)| (k, e.to_string()))
-                    .collect();
-                w.create_element("Unit")
-                    .with_attribute(("name", u.name))
-                    .write_inner_content(|w| {
-                        w.create_element("BaseUnit")
-                            .with_attributes(exponents.iter().map(|(k, v)| (*k, v.as_str())))
-                            .write_empty()?;
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+    write_units(w, ["UnitDefinitions", "Unit", "BaseUnit"], table.units)
+}
+
+/// Writes `units` with their SI exponents as `tags` = [container, unit,
+/// base unit] elements: FMI 2.0 and SSP 1.0 (with its prefixes) use the
+/// same structure under different names.
+pub fn write_units<'a>(
+    w: &mut Writer<Vec<u8>>,
+    tags: [&str; 3],
+    units: impl IntoIterator<Item = &'a Unit>,
+) -> io::Result<()> {
+    let [container, unit, base] = tags;
+    w.create_element(container).write_inner_content(|w| {
+        for u in units {
+            let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
+                .into_iter()
+                .filter(|&(_, e)| e != 0)
+                .map(|(k, e)| (k, e.to_string()))
+                .collect();
+            w.create_element(unit)
+                .with_attribute(("name", u.name))
+                .write_inner_content(|w| {
+                    w.create_element(base)
+                        .with_attributes(exponents.iter().map(|(k, v)| (*k, v.as_str())))
+                        .write_empty()?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 

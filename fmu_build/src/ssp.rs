@@ -84,11 +84,10 @@ pub fn connections(
     }
     let mut all = Vec::with_capacity(4 * track.wheels);
     for w in 0..track.wheels {
-        let down = [
+        for (out, input) in [
             (VehicleBinding::WheelX(w), TrackBinding::WheelX(w)),
             (VehicleBinding::WheelForce(w), TrackBinding::WheelForce(w)),
-        ];
-        for (out, input) in down {
+        ] {
             all.push(Connection {
                 from: VEHICLE,
                 start: name_of(vehicle, out)?,
@@ -96,11 +95,10 @@ pub fn connections(
                 end: name_of(track, input)?,
             });
         }
-        let up = [
+        for (out, input) in [
             (TrackBinding::WheelZ(w), VehicleBinding::RailZ(w)),
             (TrackBinding::WheelEta(w), VehicleBinding::Eta(w)),
-        ];
-        for (out, input) in up {
+        ] {
             all.push(Connection {
                 from: TRACK,
                 start: name_of(track, out)?,
@@ -285,25 +283,7 @@ fn units(
             .ok_or_else(|| io::Error::other(format!("unit {name} is not defined")))?;
         used.push(*unit);
     }
-    w.create_element("ssd:Units").write_inner_content(|w| {
-        for u in &used {
-            let exponents: Vec<(&str, String)> = [("kg", u.kg), ("m", u.m), ("s", u.s)]
-                .into_iter()
-                .filter(|&(_, e)| e != 0)
-                .map(|(k, e)| (k, e.to_string()))
-                .collect();
-            w.create_element("ssc:Unit")
-                .with_attribute(("name", u.name))
-                .write_inner_content(|w| {
-                    w.create_element("ssc:BaseUnit")
-                        .with_attributes(exponents.iter().map(|(k, v)| (*k, v.as_str())))
-                        .write_empty()?;
-                    Ok(())
-                })?;
-        }
-        Ok(())
-    })?;
-    Ok(())
+    crate::model_description::write_units(w, ["ssd:Units", "ssc:Unit", "ssc:BaseUnit"], &used)
 }
 
 fn default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
