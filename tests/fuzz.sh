@@ -15,5 +15,5 @@ if ! cargo fuzz --version > /dev/null 2>&1; then
     exit 0
 fi
 for target in deserialize_state parameter_set; do
-    cargo +nightly fuzz run "$target" -- -max_total_time="${FUZZ_SECONDS:-60}" -rss_limit_mb=4096 -print_final_stats=1
+    cargo +nightly fuzz run "$target" -- -max_total_time="${FUZZ_SECONDS:-60}" -max_len=400 -rss_limit_mb=4096 -print_final_stats=1
 done

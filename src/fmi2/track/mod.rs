@@ -110,10 +110,10 @@ pub struct TrackFmu {
     pub inputs: Inputs,
     /// Output cache.
     pub outputs: Outputs,
-    /// The model that gave the outputs in initialization mode, and the
-    /// inputs it was solved for; fmi2ExitInitializationMode takes it over
-    /// when the parameters have not changed since.
-    initial: Option<(TrackModel, Inputs)>,
+    /// The model built for outputs in initialization mode, and the inputs
+    /// its static state was solved for; fmi2ExitInitializationMode takes it
+    /// over when the parameters have not changed since.
+    initial: Option<(TrackModel, Option<Inputs>)>,
 }
 
 impl Fmu2Model for TrackFmu {
@@ -205,20 +205,24 @@ impl Fmu2Model for TrackFmu {
 
     fn initial_outputs(&mut self) -> Result<(), String> {
         let (mut model, solved_for) = match self.initial.take() {
-            Some((model, inputs)) if *model.params() == self.params => (model, Some(inputs)),
+            Some((model, inputs)) if *model.params() == self.params => (model, inputs),
             _ => (
                 TrackModel::new(self.params.clone()).map_err(|e| e.to_string())?,
                 None,
             ),
         };
-        if solved_for.as_ref() != Some(&self.inputs) {
-            model
-                .equilibrate(&self.inputs.loads(0.0))
-                .map_err(|e| e.to_string())?;
+        if solved_for.as_ref() == Some(&self.inputs) {
+            self.initial = Some((model, solved_for));
+            return Ok(());
+        }
+        let solved = model.equilibrate(&self.inputs.loads(0.0));
+        if solved.is_ok() {
             self.outputs = Outputs::evaluate(&model, &self.inputs.x);
         }
-        self.initial = Some((model, self.inputs.clone()));
-        Ok(())
+        // Kept even when the inputs fail, so that the next read does not
+        // rebuild it.
+        self.initial = Some((model, solved.is_ok().then(|| self.inputs.clone())));
+        solved.map_err(|e| e.to_string())
     }
 
     fn build(&mut self, _start_time: f64) -> Result<String, String> {
