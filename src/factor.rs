@@ -24,13 +24,7 @@ pub struct Symbolic {
 impl Symbolic {
     /// Analyses `pattern` (fill-reducing ordering and elimination tree).
     pub fn analyse(pattern: &Pattern) -> Result<Symbolic, ModelError> {
-        let view = SymbolicSparseColMatRef::new_checked(
-            pattern.n,
-            pattern.n,
-            &pattern.col_ptr,
-            None,
-            &pattern.rows,
-        );
+        let view = structure(pattern);
         let inner = factorize_symbolic_cholesky(
             view,
             Side::Lower,
@@ -82,13 +76,7 @@ impl Factor {
         pattern: &Pattern,
         values: &Values,
     ) -> Result<(), ModelError> {
-        let view = SymbolicSparseColMatRef::new_checked(
-            pattern.n,
-            pattern.n,
-            &pattern.col_ptr,
-            None,
-            &pattern.rows,
-        );
+        let view = structure(pattern);
         let matrix = SparseColMatRef::new(view, &values.0);
         let scratch = symbolic
             .inner
@@ -120,4 +108,15 @@ impl Factor {
             MemStack::new(&mut self.workspace),
         );
     }
+}
+
+/// faer's view of the pattern (both triangles; the factorization reads the lower one).
+fn structure(pattern: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
+    SymbolicSparseColMatRef::new_checked(
+        pattern.n,
+        pattern.n,
+        &pattern.col_ptr,
+        None,
+        &pattern.rows,
+    )
 }

@@ -4,6 +4,8 @@
 //! wavelengths of 2 to 200 m, with uniformly random phases from a seeded
 //! generator so that a run is reproducible.
 
+use crate::splitmix::SplitMix64;
+
 /// Lower band limit, 1/m (200 m wavelength).
 pub const F_MIN: f64 = 1.0 / 200.0;
 /// Upper band limit, 1/m (2 m wavelength).
@@ -37,21 +39,6 @@ pub fn integral(a: f64, b: f64) -> f64 {
         .map(|i| spectrum(a + (i as f64 + 0.5) * h))
         .sum::<f64>()
         * h
-}
-
-/// SplitMix64: a small, fully specified generator, so profiles are the same
-/// on every platform.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 /// A generated profile, tabulated along the track.

@@ -20,6 +20,7 @@ pub mod newmark;
 pub mod params;
 pub mod passage;
 pub mod sparse;
+pub mod splitmix;
 pub mod vehicle;
 pub mod vehicle_dynamics;
 

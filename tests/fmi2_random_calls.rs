@@ -14,17 +14,14 @@ use support::{vr, Host};
 use track_subgrade::fmi2::exports::*;
 use track_subgrade::fmi2::types::*;
 use track_subgrade::fmi2::variables::{Kind, VariableTable, WHEELS};
+use track_subgrade::splitmix::SplitMix64;
 
-/// SplitMix64, for reproducible sequences without a dependency.
-struct Rng(u64);
+/// Reproducible choices from the library's generator.
+struct Rng(SplitMix64);
 
 impl Rng {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn below(&mut self, n: usize) -> usize {
@@ -93,7 +90,7 @@ fn random_call_sequences_always_answer_with_a_status() {
     let mut calls = 0;
     let count = sequences();
     for seed in 0..count {
-        let mut rng = Rng(seed);
+        let mut rng = Rng(SplitMix64(seed));
         let host = Host::new();
         small_track(&host);
         let mut states: Vec<fmi2FMUstate> = Vec::new();

@@ -5,16 +5,14 @@
 
 mod fuzz_cases;
 
-/// SplitMix64: a seeded, reproducible byte source.
-struct Bytes(u64);
+use track_subgrade::splitmix::SplitMix64;
+
+/// A seeded, reproducible byte source.
+struct Bytes(SplitMix64);
 
 impl Bytes {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn fill(&mut self, max_len: u64) -> Vec<u8> {
@@ -29,7 +27,7 @@ fn cases() -> usize {
 
 #[test]
 fn deserialize_never_crashes_and_accepts_only_what_steps() {
-    let mut rng = Bytes(1);
+    let mut rng = Bytes(SplitMix64(1));
     let n = cases();
     let mut accepted = 0;
     for _ in 0..n {
@@ -52,7 +50,7 @@ fn deserialize_never_crashes_and_accepts_only_what_steps() {
 
 #[test]
 fn parameter_sets_are_accepted_exactly_when_valid() {
-    let mut rng = Bytes(2);
+    let mut rng = Bytes(SplitMix64(2));
     let n = cases();
     let mut built = 0;
     for _ in 0..n {

@@ -37,15 +37,15 @@ pub(crate) fn table_of<B>(table: &VariableTable<B>, causality: Causality) -> Str
     )
 }
 
-/// The HTML documentation of an FMU with `wheels` wheels.
-pub fn generate(wheels: usize) -> String {
-    let t = VariableTable::new(wheels);
+/// A whole HTML page titled `title` around `body`, in the style both FMUs'
+/// documentation shares.
+pub fn page(title: &str, body: &str) -> String {
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
-<title>TrackSubgrade FMU</title>
+<title>{title}</title>
 <style>
 body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; line-height: 1.4; }}
 table {{ border-collapse: collapse; }}
@@ -53,7 +53,19 @@ td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertic
 </style>
 </head>
 <body>
-<h1>TrackSubgrade: slab track on a layered subgrade with mud pumping</h1>
+{body}</body>
+</html>
+"#
+    )
+}
+
+/// The HTML documentation of an FMU with `wheels` wheels.
+pub fn generate(wheels: usize) -> String {
+    let t = VariableTable::new(wheels);
+    page(
+        "TrackSubgrade FMU",
+        &format!(
+            r#"<h1>TrackSubgrade: slab track on a layered subgrade with mud pumping</h1>
 <p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>, {wheels} wheels). A 2D
 finite-element model of one rail of a CRTS I slab track: Euler-Bernoulli rail
 on discrete fasteners, finite slabs with gaps, CA mortar, concrete base,
@@ -126,12 +138,11 @@ only.</li>
 <p>The model follows "Numerical Analysis of Vibration Responses in High-Speed
 Railways considering Mud Pumping Defect", <i>Shock and Vibration</i>, 2019.
 Please cite that paper for the model and this FMU for the implementation.</p>
-</body>
-</html>
 "#,
-        guid = t.guid(),
-        inputs = table_of(&t, Causality::Input),
-        outputs = table_of(&t, Causality::Output),
-        parameters = table_of(&t, Causality::Parameter),
+            guid = t.guid(),
+            inputs = table_of(&t, Causality::Input),
+            outputs = table_of(&t, Causality::Output),
+            parameters = table_of(&t, Causality::Parameter),
+        ),
     )
 }

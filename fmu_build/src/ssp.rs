@@ -84,28 +84,39 @@ pub fn connections(
     }
     let mut all = Vec::with_capacity(4 * track.wheels);
     for w in 0..track.wheels {
-        for (out, input) in [
-            (VehicleBinding::WheelX(w), TrackBinding::WheelX(w)),
-            (VehicleBinding::WheelForce(w), TrackBinding::WheelForce(w)),
-        ] {
-            all.push(Connection {
-                from: VEHICLE,
-                start: name_of(vehicle, out)?,
-                to: TRACK,
-                end: name_of(track, input)?,
-            });
-        }
-        for (out, input) in [
-            (TrackBinding::WheelZ(w), VehicleBinding::RailZ(w)),
-            (TrackBinding::WheelEta(w), VehicleBinding::Eta(w)),
-        ] {
-            all.push(Connection {
-                from: TRACK,
-                start: name_of(track, out)?,
-                to: VEHICLE,
-                end: name_of(vehicle, input)?,
-            });
-        }
+        let (v, t) = (|b| name_of(vehicle, b), |b| name_of(track, b));
+        let wheel = [
+            (
+                VEHICLE,
+                v(VehicleBinding::WheelX(w))?,
+                TRACK,
+                t(TrackBinding::WheelX(w))?,
+            ),
+            (
+                VEHICLE,
+                v(VehicleBinding::WheelForce(w))?,
+                TRACK,
+                t(TrackBinding::WheelForce(w))?,
+            ),
+            (
+                TRACK,
+                t(TrackBinding::WheelZ(w))?,
+                VEHICLE,
+                v(VehicleBinding::RailZ(w))?,
+            ),
+            (
+                TRACK,
+                t(TrackBinding::WheelEta(w))?,
+                VEHICLE,
+                v(VehicleBinding::Eta(w))?,
+            ),
+        ];
+        all.extend(wheel.map(|(from, start, to, end)| Connection {
+            from,
+            start,
+            to,
+            end,
+        }));
     }
     Ok(all)
 }

@@ -1,27 +1,17 @@
 //! documentation/index.html of the vehicle FMU: the model, every variable,
 //! the assumed data and how to couple it with the track FMU.
 
-use crate::documentation::table_of;
+use crate::documentation::{page, table_of};
 use track_subgrade::fmi2::variables::Causality;
 use track_subgrade::fmi2::vehicle::variables::table;
 
 /// The HTML documentation of VehicleCRH2C.fmu.
 pub fn generate() -> String {
     let t = table();
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>VehicleCRH2C FMU</title>
-<style>
-body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; line-height: 1.4; }}
-table {{ border-collapse: collapse; }}
-td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
-</style>
-</head>
-<body>
-<h1>VehicleCRH2C: the CRH2C car as a 10-DOF half car</h1>
+    page(
+        "VehicleCRH2C FMU",
+        &format!(
+            r#"<h1>VehicleCRH2C: the CRH2C car as a 10-DOF half car</h1>
 <p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>). One rail side of
 the CRH2C car of "Numerical Analysis of Vibration Responses in High-Speed
 Railways considering Mud Pumping Defect" (Shock and Vibration, 2019): car
@@ -89,12 +79,11 @@ lose contact (force 0) but the rail is not pulled up.</li>
 <li>Non-finite inputs are rejected by <code>fmi2SetReal</code>; a step whose
 contact forces do not converge fails with fmi2Error and rolls back.</li>
 </ul>
-</body>
-</html>
 "#,
-        guid = t.guid(),
-        inputs = table_of(&t, Causality::Input),
-        outputs = table_of(&t, Causality::Output),
-        parameters = table_of(&t, Causality::Parameter),
+            guid = t.guid(),
+            inputs = table_of(&t, Causality::Input),
+            outputs = table_of(&t, Causality::Output),
+            parameters = table_of(&t, Causality::Parameter),
+        ),
     )
 }

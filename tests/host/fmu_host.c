@@ -114,7 +114,9 @@ int main(int argc, char **argv) {
             if (cycle == cycles) printf("%.17e\n", value);
         }
         fmi2Terminate(c);
+#ifndef FMU_HOST_LEAK_INSTANCES /* defined only to show that the leak check bites */
         fmi2FreeInstance(c);
+#endif
     }
     close_library(lib);
     return 0;

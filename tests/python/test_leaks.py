@@ -11,8 +11,8 @@ binary 1000 times in one process.
   indirect leaks and invalid reads or writes, in the library's code too,
   fail the run (about 3 minutes for the track).
 
-A copy of the host that skips fmi2FreeInstance makes LeakSanitizer report
-the instances as leaked: the check can fail."""
+The host built with -DFMU_HOST_LEAK_INSTANCES skips fmi2FreeInstance, and
+LeakSanitizer must then report the instances: the check can fail."""
 
 import os
 import pathlib
@@ -67,12 +67,27 @@ def run_host(command, library, arguments, cycles, env=None):
 @pytest.mark.parametrize("which", [0, 1], ids=["track", "vehicle"])
 def test_no_leak_under_address_sanitizer(fmu_path, tmp_path, which):
     fmu, name, values, output = cases(fmu_path)[which]
-    host = tmp_path / "fmu_host_asan"
-    subprocess.run(["gcc", "-g", "-O1", "-fsanitize=address", "-fno-omit-frame-pointer", "-o", str(host),
-                    str(HOST / "fmu_host.c"), "-ldl"], check=True)
+    host = build_asan_host(tmp_path)
     out = run_host([str(host)], extract_library(fmu, name, tmp_path), host_arguments(fmu, values, output), CYCLES,
                    env={"ASAN_OPTIONS": "detect_leaks=1:halt_on_error=1"})
     assert "Sanitizer" not in out.stderr, out.stderr[-4000:]
+
+
+def build_asan_host(directory, *defines):
+    host = directory / "fmu_host_asan"
+    subprocess.run(["gcc", "-g", "-O1", "-fsanitize=address", "-fno-omit-frame-pointer", *defines, "-o", str(host),
+                    str(HOST / "fmu_host.c"), "-ldl"], check=True)
+    return host
+
+
+def test_address_sanitizer_reports_instances_that_are_not_freed(fmu_path, tmp_path):
+    fmu, name, values, output = cases(fmu_path)[0]
+    host = build_asan_host(tmp_path, "-DFMU_HOST_LEAK_INSTANCES")
+    out = subprocess.run([str(host), extract_library(fmu, name, tmp_path)] + host_arguments(fmu, values, output),
+                         capture_output=True, text=True, timeout=600,
+                         env={**os.environ, "FMU_HOST_CYCLES": "3", "ASAN_OPTIONS": "detect_leaks=1"})
+    assert out.returncode != 0
+    assert "LeakSanitizer: detected memory leaks" in out.stderr, out.stderr[-2000:]
 
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind not installed")

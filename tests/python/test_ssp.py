@@ -212,6 +212,7 @@ def test_fmpy_ssp_player_repeats_the_jacobi_coupling(ssp, references):
         np.testing.assert_array_equal(values, reference[name][1:], err_msg=name)
     # The start matters: libcosim's start gives another run.
     assert differences(signals, references["separate"])["wheel[1].F"][1] > 1e-2
+    print(f"fmpy's start: wheel loads up to {max(signals[n].max() for n in F) / 1e6:.1f} MN")
     assert_physical(signals, reference["time"][1:], RUN_IN)
 
 
@@ -268,4 +269,28 @@ def test_libcosim_runs_the_ssp_like_the_jacobi_coupling(ssp, references):
         assert relative < 1e-9, f"{name}: {relative:.3e} of its peak"
     assert differences(signals, references["separate_zero"])["wheel[1].F"][1] > 1e-2
     # Started in equilibrium: physical from the first step on.
+    force = np.array([signals[n] for n in F])
+    print(f"libcosim wheel loads from the first step: {force.min() / 1e3:.1f} to {force.max() / 1e3:.1f} kN")
     assert_physical(signals, reference["time"][1:], 0.0)
+
+
+def test_libcosim_starts_the_ssp_as_shipped_in_equilibrium(ssp):
+    """The SSP with nothing changed (500 m intact track, no irregularity,
+    250 km/h): libcosim's two passes in initialization mode give the joint
+    static equilibrium, so the wheel loads stay near the static load from
+    the first step. Measured 66.7 to 70.2 kN over the first 3 m (the load
+    moving over discrete fasteners at speed); 5 % asserted."""
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_ssp_file(ssp)
+    vehicle = next(s.index for s in execution.slave_infos() if s.name.decode() == "vehicle")
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(vehicle)}
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    steps = round(3.0 / (250 / 3.6) / STEP)
+    force = np.empty((steps, len(F)))
+    for k in range(steps):
+        assert execution.step(step_count=1)
+        force[k] = observer.last_real_values(slave_index=vehicle, variable_references=[refs[n] for n in F])
+    print(f"SSP as shipped, libcosim: wheel loads {force.min() / 1e3:.1f} to {force.max() / 1e3:.1f} kN "
+          f"over the first 3 m")
+    assert np.all(np.abs(force - STATIC) < 0.05 * STATIC)
