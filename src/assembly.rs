@@ -144,7 +144,7 @@ fn for_each_element(
         }
     }
     // Base-subgrade contact with the mud-pumping zone.
-    let zone = Zone::mud_pumping(p);
+    let zone = p.mud_pumping.zone();
     let contact_width = p.base_width.min(p.subgrade_width);
     let base_bottom = mesh.base.rows() - 1;
     for g in 0..mesh.x.len() - 1 {

@@ -6,7 +6,7 @@
 //! vehicle FMU; this is the yardstick for the co-simulation of the two
 //! FMUs.
 
-use crate::error::ModelError;
+use crate::error::{Divergence, ModelError};
 use crate::model::{SectionResponse, TrackModel, WheelLoad};
 use crate::vehicle::{VehicleParams, WHEELS};
 use crate::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
@@ -160,7 +160,7 @@ impl Coupled {
         self.track.restore(&saved)?;
         Err(ModelError::Diverged {
             time,
-            detail: "the wheel-rail forces did not converge in 100 iterations".into(),
+            cause: Divergence::NoConvergence { iterations: 100 },
         })
     }
 }

@@ -1,89 +1,364 @@
-//! The one error type of the physics: every message names the quantity, the
-//! value and the valid range, so that the FMI layer can pass it on unchanged.
+//! The one error type of the physics. It carries what went wrong as data:
+//! which parameter or input (by [`Param`] and [`Input`], never by a public
+//! name), the rejected value and the valid range. Whoever shows the error to
+//! a person names the quantities through [`Names`]: the FMI adapters with
+//! the public variable names, the physics' own `Display` with Rust names.
 
 use std::fmt;
+
+pub use crate::param_keys::Param;
+
+use crate::param_keys::TrackParam;
+use crate::range::Range;
+
+/// An input of the track model; wheel indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// The position of a wheel along the track, m.
+    WheelPosition(usize),
+    /// The force of a wheel on the rail, N.
+    WheelForce(usize),
+    /// The internal step, s.
+    StepSize,
+}
+
+/// Turns [`Param`] and [`Input`] into the names a reader knows.
+pub trait Names {
+    /// The name of a parameter.
+    fn parameter(&self, p: Param) -> String;
+    /// The name of an input.
+    fn input(&self, i: Input) -> String;
+}
+
+/// The physics' own names: the Rust identifiers of the keys.
+pub struct RustNames;
+
+impl Names for RustNames {
+    fn parameter(&self, p: Param) -> String {
+        match p {
+            Param::Track(t) => format!("{t:?}"),
+            Param::Vehicle(v) => format!("{v:?}"),
+        }
+    }
+
+    fn input(&self, i: Input) -> String {
+        format!("{i:?}")
+    }
+}
+
+/// Where a parameter's valid values lie, with the numbers the check used.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Valid {
+    /// A range of its own, in `unit`.
+    Range(Range, &'static str),
+    /// (0, `other` = `bound`) or (0, `other` = `bound`], in `unit`.
+    BelowOther {
+        /// The parameter that bounds it.
+        other: Param,
+        /// That parameter's value.
+        bound: f64,
+        /// Whether `bound` itself is valid.
+        inclusive: bool,
+        /// Unit of both.
+        unit: &'static str,
+    },
+    /// (`other` = `bound`, inf), in `unit`.
+    AboveOther {
+        /// The parameter that bounds it.
+        other: Param,
+        /// That parameter's value.
+        bound: f64,
+        /// Unit of both.
+        unit: &'static str,
+    },
+    /// (0, half the slab length], m.
+    HalfSlabLength(f64),
+    /// [two slab periods, 5000], m.
+    TwoSlabPeriods(f64),
+    /// [0, track length], m.
+    WithinTrack(f64),
+    /// [0, room left after the zone start], m.
+    ZoneWithinTrack(f64),
+    /// [one slab period, track length - one slab period], m, when the zone
+    /// keeps no support: the base must rest on the subgrade at both ends.
+    ZoneStartClearOfEnds {
+        /// One slab period, m.
+        margin: f64,
+        /// The last valid start, m.
+        last: f64,
+    },
+    /// [0, room to one slab period before the track end], m, when the zone
+    /// keeps no support.
+    ZoneLengthClearOfEnds(f64),
+    /// [0, track length], m, and on a slab.
+    MonitorOnSlab(f64),
+    /// Values that keep the model under `max` degrees of freedom.
+    MeshTooLarge {
+        /// Largest accepted count.
+        max: f64,
+        /// This mesh's estimate.
+        dofs: f64,
+    },
+    /// Fastener spacings whose spans fit on a slab.
+    FastenersFitOnSlab {
+        /// Spans per slab for this spacing.
+        spans: usize,
+        /// Slab length, m.
+        slab_length: f64,
+    },
+    /// A position on a slab, not in a gap between slabs.
+    OnASlab,
+}
+
+/// Where an input's valid values lie.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum InputValid {
+    /// Any finite value.
+    Finite,
+    /// (0, inf).
+    Positive,
+    /// On the track, [0, `length`] m, while the wheel carries a force.
+    OnTrackWhileLoaded {
+        /// Track length, m.
+        length: f64,
+    },
+}
+
+/// What a solution did that a physical one cannot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Divergence {
+    /// A displacement that is NaN or larger than the displacement limit.
+    DisplacementBeyondLimit {
+        /// The displacement seen, m.
+        value: f64,
+        /// The limit (parameter [`TrackParam::DisplacementLimit`]), m.
+        limit: f64,
+    },
+    /// The iteration of a coupled solve did not converge.
+    NoConvergence {
+        /// Iterations made.
+        iterations: usize,
+    },
+}
 
 /// Why a model could not be built or advanced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
     /// A parameter is outside its valid range.
     InvalidParameter {
-        /// Public (FMI) name of the parameter.
-        name: String,
+        /// Which parameter.
+        param: Param,
         /// The rejected value, in the parameter's SI unit.
         value: f64,
-        /// The valid range, in words, e.g. "(0, inf) Pa".
-        range: String,
+        /// The valid values.
+        valid: Valid,
     },
-    /// An input (wheel position, force) is outside its valid range or not finite.
+    /// An input is outside its valid range or not finite.
     InvalidInput {
-        /// Public (FMI) name of the input.
-        name: String,
+        /// Which input.
+        input: Input,
         /// The rejected value, in the input's SI unit.
         value: f64,
-        /// The valid range, in words.
-        range: String,
+        /// The valid values.
+        valid: InputValid,
     },
+    /// A saved state does not fit the model (length, non-finite value).
+    InvalidState(String),
     /// The solution stopped being finite or grew past physical bounds.
     Diverged {
         /// Simulation time at which the fault was detected, s.
         time: f64,
         /// What was seen.
-        detail: String,
+        cause: Divergence,
     },
     /// The static equilibrium under the initial forces is beyond physical
     /// bounds: the track is (nearly) unsupported or the forces are far too
     /// large.
     Unsupported {
         /// What was seen.
-        detail: String,
+        cause: Divergence,
     },
     /// The linear solver could not factorize or solve.
     Solver(String),
 }
 
 impl ModelError {
-    /// Shorthand for [`ModelError::InvalidParameter`].
-    pub fn parameter(name: &str, value: f64, range: &str) -> Self {
+    /// Shorthand for [`ModelError::InvalidParameter`] of a track parameter.
+    pub fn track(param: TrackParam, value: f64, valid: Valid) -> Self {
         Self::InvalidParameter {
-            name: name.to_owned(),
+            param: Param::Track(param),
             value,
-            range: range.to_owned(),
+            valid,
         }
     }
 
     /// Shorthand for [`ModelError::InvalidInput`].
-    pub fn input(name: &str, value: f64, range: &str) -> Self {
+    pub fn input(input: Input, value: f64, valid: InputValid) -> Self {
         Self::InvalidInput {
-            name: name.to_owned(),
+            input,
             value,
-            range: range.to_owned(),
+            valid,
         }
+    }
+
+    /// Whether the error is a numerical failure rather than a value the
+    /// model cannot use.
+    pub fn is_divergence(&self) -> bool {
+        matches!(self, Self::Diverged { .. } | Self::Solver(_))
+    }
+
+    /// The message, with parameters and inputs named by `names`.
+    pub fn describe(&self, names: &dyn Names) -> String {
+        match self {
+            Self::InvalidParameter {
+                param,
+                value,
+                valid,
+            } => format!(
+                "parameter {} = {value:e} is outside its valid range {}",
+                names.parameter(*param),
+                describe_valid(valid, names)
+            ),
+            Self::InvalidInput {
+                input,
+                value,
+                valid,
+            } => {
+                let range = match valid {
+                    InputValid::Finite => "finite".to_owned(),
+                    InputValid::Positive => "(0, inf) s".to_owned(),
+                    InputValid::OnTrackWhileLoaded { length } => {
+                        let force = match input {
+                            Input::WheelPosition(i) => names.input(Input::WheelForce(*i)),
+                            other => names.input(*other),
+                        };
+                        format!(
+                            "[0, {} = {length}] m while {force} is not 0",
+                            names.parameter(Param::Track(TrackParam::TrackLength))
+                        )
+                    }
+                };
+                format!(
+                    "input {} = {value:e} is outside its valid range {range}",
+                    names.input(*input)
+                )
+            }
+            Self::InvalidState(detail) => format!("the state does not fit the model: {detail}"),
+            Self::Diverged { time, cause } => format!(
+                "the solution diverged at t = {time} s: {}",
+                describe_divergence(cause, names)
+            ),
+            Self::Unsupported { cause } => {
+                let track = |p| names.parameter(Param::Track(p));
+                format!(
+                    "the static equilibrium under the initial wheel forces is unphysical: {}; \
+                     the track is nearly unsupported (see {}, {}, {}, {}, {}, {}) \
+                     or the wheel forces are far too large",
+                    describe_divergence(cause, names),
+                    track(TrackParam::FastenerK),
+                    track(TrackParam::CaK),
+                    track(TrackParam::ContactK),
+                    track(TrackParam::MudPumpingStart),
+                    track(TrackParam::MudPumpingLength),
+                    track(TrackParam::MudPumpingResidual),
+                )
+            }
+            Self::Solver(detail) => format!("linear solver failure: {detail}"),
+        }
+    }
+}
+
+fn describe_divergence(cause: &Divergence, names: &dyn Names) -> String {
+    match cause {
+        Divergence::DisplacementBeyondLimit { value, limit } => format!(
+            "a displacement of {value:e} m exceeds {} = {limit} m",
+            names.parameter(Param::Track(TrackParam::DisplacementLimit))
+        ),
+        Divergence::NoConvergence { iterations } => {
+            format!("the wheel-rail forces did not converge in {iterations} iterations")
+        }
+    }
+}
+
+fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
+    let track = |p| names.parameter(Param::Track(p));
+    let why = || {
+        format!(
+            "when {} = 0, so that the base rests on the subgrade at both ends",
+            track(TrackParam::MudPumpingResidual)
+        )
+    };
+    let unit = |u: &str| {
+        if u.is_empty() {
+            String::new()
+        } else {
+            format!(" {u}")
+        }
+    };
+    match valid {
+        Valid::Range(range, u) => format!("{}{}", range.describe(), unit(u)),
+        Valid::BelowOther {
+            other,
+            bound,
+            inclusive,
+            unit: u,
+        } => format!(
+            "(0, {} = {bound}{}{}",
+            names.parameter(*other),
+            if *inclusive { ']' } else { ')' },
+            unit(u)
+        ),
+        Valid::AboveOther {
+            other,
+            bound,
+            unit: u,
+        } => format!("({} = {bound}, inf){}", names.parameter(*other), unit(u)),
+        Valid::HalfSlabLength(half) => {
+            format!("(0, {} / 2 = {half}] m", track(TrackParam::SlabLength))
+        }
+        Valid::TwoSlabPeriods(min) => format!("[2 slab periods = {min}, 5000] m"),
+        Valid::WithinTrack(length) => {
+            format!("[0, {} = {length}] m", track(TrackParam::TrackLength))
+        }
+        Valid::ZoneWithinTrack(room) => format!(
+            "[0, {} - {} = {room}] m",
+            track(TrackParam::TrackLength),
+            track(TrackParam::MudPumpingStart)
+        ),
+        Valid::ZoneStartClearOfEnds { margin, last } => format!(
+            "[one slab period = {margin}, {} - one slab period = {last}] m {}",
+            track(TrackParam::TrackLength),
+            why()
+        ),
+        Valid::ZoneLengthClearOfEnds(room) => format!(
+            "[0, {} - one slab period - {} = {room}] m {}",
+            track(TrackParam::TrackLength),
+            track(TrackParam::MudPumpingStart),
+            why()
+        ),
+        Valid::MonitorOnSlab(length) => format!(
+            "[0, {} = {length}] m and on a slab, not in a gap between slabs",
+            track(TrackParam::TrackLength)
+        ),
+        Valid::MeshTooLarge { max, dofs } => format!(
+            "values that keep the model under {max:e} degrees of freedom (this mesh: about {dofs:.2e}; \
+             {}, {}, {} and {} count too)",
+            track(TrackParam::SoilTopHeight),
+            track(TrackParam::SoilGrowth),
+            track(TrackParam::PlateRows),
+            track(TrackParam::TrackLength)
+        ),
+        Valid::FastenersFitOnSlab { spans, slab_length } => format!(
+            "spacings such that round(slab period / spacing) - 1 = {spans} spans fit on {} = {slab_length} m",
+            track(TrackParam::SlabLength)
+        ),
+        Valid::OnASlab => "a position on a slab, not in a gap between slabs".to_owned(),
     }
 }
 
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::InvalidParameter { name, value, range } => write!(
-                f,
-                "parameter {name} = {value:e} is outside its valid range {range}"
-            ),
-            Self::InvalidInput { name, value, range } => write!(
-                f,
-                "input {name} = {value:e} is outside its valid range {range}"
-            ),
-            Self::Diverged { time, detail } => {
-                write!(f, "the solution diverged at t = {time} s: {detail}")
-            }
-            Self::Unsupported { detail } => write!(
-                f,
-                "the static equilibrium under the initial wheel forces is unphysical: {detail}; \
-                 the track is nearly unsupported (see fastener.k, ca.k, contact.k, mudPumping.*) \
-                 or the wheel forces are far too large"
-            ),
-            Self::Solver(detail) => write!(f, "linear solver failure: {detail}"),
-        }
+        f.write_str(&self.describe(&RustNames))
     }
 }
 

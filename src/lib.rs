@@ -1,28 +1,33 @@
 //! Slab track on a layered subgrade with the mud-pumping defect: a 2D
 //! finite-element model (rail, fasteners, CRTS I slabs, CA mortar, concrete
 //! base, base-subgrade contact, three subgrade layers) integrated with the
-//! Newmark average-acceleration scheme, wrapped as an FMI 2.0 Co-Simulation
-//! FMU.
+//! Newmark average-acceleration scheme, and the CRH2C vehicle that runs on
+//! it.
 //!
-//! The physics modules know nothing of FMI; `fmi2` is the only module with C
-//! types and `unsafe`.
+//! This crate is the physics only: it knows nothing of FMI. Parameters and
+//! inputs are identified by value ([`error::Param`], [`error::Input`]); the
+//! FMU crates give them their public names.
 
 pub mod assembly;
 pub mod coupled;
 pub mod elements;
 pub mod error;
 pub mod factor;
-pub mod fmi2;
+pub mod grading;
 pub mod irregularity;
 pub mod mesh;
 pub mod model;
 pub mod newmark;
+pub mod param_keys;
+pub mod parameter;
 pub mod params;
 pub mod passage;
+pub mod range;
 pub mod sparse;
 pub mod splitmix;
 pub mod vehicle;
 pub mod vehicle_dynamics;
+pub mod vehicle_settings;
 
 pub use error::ModelError;
 pub use model::{SectionResponse, TrackModel, TrackState, WheelLoad};

@@ -10,7 +10,9 @@
 //! the track, which keeps the matrix banded before the fill-reducing
 //! ordering.
 
-use crate::error::ModelError;
+use crate::error::{ModelError, Valid};
+use crate::grading::graded_rows;
+use crate::params::TrackParam;
 use crate::params::TrackParams;
 
 /// Degrees of freedom of one node; `None` where the motion is prescribed zero.
@@ -102,14 +104,13 @@ fn slab_layout(p: &TrackParams) -> Result<Vec<SlabLayout>, ModelError> {
     let per_slab = ((period / p.fastener_spacing).round() as usize).max(1);
     let span = (per_slab - 1) as f64 * p.fastener_spacing;
     if span >= p.slab_length {
-        return Err(ModelError::parameter(
-            "fastener.spacing",
+        return Err(ModelError::track(
+            TrackParam::FastenerSpacing,
             p.fastener_spacing,
-            &format!(
-                "spacings such that round(slab period / spacing) - 1 = {} spans fit on slab.length = {} m",
-                per_slab - 1,
-                p.slab_length
-            ),
+            Valid::FastenersFitOnSlab {
+                spans: per_slab - 1,
+                slab_length: p.slab_length,
+            },
         ));
     }
     let mut slabs = Vec::new();
@@ -136,26 +137,6 @@ fn slab_layout(p: &TrackParams) -> Result<Vec<SlabLayout>, ModelError> {
         j += 1;
     }
     Ok(slabs)
-}
-
-/// Element heights through a stack of layers: geometric growth by `growth`
-/// from `first`, rescaled within each layer so its boundaries are node rows.
-/// Returns (height, layer index) per element row.
-pub(crate) fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)> {
-    let mut rows = Vec::new();
-    let mut h = first;
-    for (layer, &t) in thicknesses.iter().enumerate() {
-        let mut heights = Vec::new();
-        let mut sum = 0.0;
-        while sum < t * (1.0 - 1e-9) {
-            heights.push(h);
-            sum += h;
-            h *= growth;
-        }
-        // The last element would overshoot; rescale the layer to fit exactly.
-        rows.extend(heights.iter().map(|&hi| (hi * t / sum, layer)));
-    }
-    rows
 }
 
 /// Node columns: every `mandatory` breakpoint (track ends, slab ends,
@@ -240,10 +221,11 @@ impl Mesh {
         // peak that uniform elements of the default length under-resolve by
         // several per cent in the deflection over the void.
         // A zone with full residual support changes nothing and refines nothing.
-        let defect = p.mud_length > 0.0 && p.mud_residual < 1.0;
+        let zone = &p.mud_pumping;
+        let defect = zone.is_defect();
         let mut optional = Vec::new();
         if defect {
-            for edge in [p.mud_start, p.mud_end()] {
+            for edge in [zone.start, zone.end()] {
                 optional.push(edge);
                 for k in 1..=EDGE_GRADING_LEVELS {
                     let d = p.element_length * ((1 << k) - 1) as f64
@@ -259,7 +241,7 @@ impl Mesh {
         // Over the zone the slab and base span the void as plates in strong
         // bending, and get elements of a quarter of the length.
         let margin = p.element_length;
-        let (zone_lo, zone_hi) = (p.mud_start - margin, p.mud_end() + margin);
+        let (zone_lo, zone_hi) = (zone.start - margin, zone.end() + margin);
         let max_len = |xm: f64| {
             if defect && xm > zone_lo && xm < zone_hi {
                 0.25 * p.element_length
@@ -417,7 +399,10 @@ mod tests {
         let mut p = TrackParams {
             track_length: 30.0,
             monitor_x: 12.6,
-            mud_start: 12.6,
+            mud_pumping: crate::params::MudPumping {
+                start: 12.6,
+                ..TrackParams::default().mud_pumping
+            },
             ..TrackParams::default()
         };
         edit(&mut p);

@@ -8,13 +8,12 @@
 
 use crate::assembly::{assemble, System};
 use crate::elements::beam;
-use crate::elements::interface::Zone;
-use crate::error::ModelError;
+use crate::error::{Input, InputValid, ModelError, Valid};
 use crate::factor::{Factor, Symbolic};
 use crate::irregularity::Profile;
 use crate::mesh::{Block, Mesh, NodeDofs};
 use crate::newmark::{self, Kinematics, Newmark};
-use crate::params::TrackParams;
+use crate::params::{TrackParam, TrackParams};
 
 /// A wheel acting on the rail.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -121,15 +120,11 @@ impl TrackModel {
         let symbolic = Symbolic::analyse(&system.pattern)?;
         let integrator = Newmark::new(&system, &symbolic, params.dt)?;
         let x = params.monitor_x;
-        let slab = mesh.slab_at(x).ok_or_else(|| {
-            ModelError::parameter(
-                "monitor.x",
-                x,
-                "a position on a slab, not in a gap between slabs",
-            )
-        })?;
+        let slab = mesh
+            .slab_at(x)
+            .ok_or_else(|| ModelError::track(TrackParam::MonitorX, x, Valid::OnASlab))?;
         let base_bottom = mesh.base.rows() - 1;
-        let zone = Zone::mud_pumping(&params);
+        let zone = params.mud_pumping.zone();
         let monitor = Monitor {
             slab_top: RowPoint::new(&mesh, &mesh.slabs[slab], 0, x),
             base_top: RowPoint::new(&mesh, &mesh.base, 0, x),
@@ -192,20 +187,17 @@ impl TrackModel {
         for (i, w) in wheels.iter().enumerate() {
             if !w.force.is_finite() {
                 return Err(ModelError::input(
-                    &format!("wheel[{}].F", i + 1),
+                    Input::WheelForce(i),
                     w.force,
-                    "finite",
+                    InputValid::Finite,
                 ));
             }
             let on_track = w.x >= 0.0 && w.x <= length;
             if !w.x.is_finite() || (!on_track && w.force != 0.0) {
                 return Err(ModelError::input(
-                    &format!("wheel[{}].x", i + 1),
+                    Input::WheelPosition(i),
                     w.x,
-                    &format!(
-                        "[0, track.length = {length}] m while wheel[{}].F is not 0",
-                        i + 1
-                    ),
+                    InputValid::OnTrackWhileLoaded { length },
                 ));
             }
         }
@@ -249,10 +241,10 @@ impl TrackModel {
             Factor::new(&self.symbolic, &self.system.pattern, &self.system.stiffness)?;
         let mut u = self.force.clone();
         stiffness.solve_in_place(&self.symbolic, &mut u);
-        if let Some(detail) =
+        if let Some(cause) =
             newmark::out_of_bounds(u.iter().copied(), self.params.displacement_limit)
         {
-            return Err(ModelError::Unsupported { detail });
+            return Err(ModelError::Unsupported { cause });
         }
         self.state.u = u;
         self.state.v.fill(0.0);
@@ -265,7 +257,7 @@ impl TrackModel {
     /// On error the state is left as it was before the call.
     pub fn step(&mut self, dt: f64, wheels: &[WheelLoad]) -> Result<(), ModelError> {
         if !(dt > 0.0 && dt.is_finite()) {
-            return Err(ModelError::input("step size", dt, "(0, inf) s"));
+            return Err(ModelError::input(Input::StepSize, dt, InputValid::Positive));
         }
         self.load(wheels)?;
         // A NaN (invalidated) factor step never counts as the same step.
@@ -281,9 +273,9 @@ impl TrackModel {
                 &self.force,
                 self.params.displacement_limit,
             )
-            .map_err(|detail| ModelError::Diverged {
+            .map_err(|cause| ModelError::Diverged {
                 time: self.time + dt,
-                detail,
+                cause,
             })?;
         self.time += dt;
         Ok(())
@@ -336,7 +328,7 @@ impl TrackModel {
         self.contact_pressure_between(
             &base_bottom,
             &soil_top,
-            Zone::mud_pumping(&self.params).factor(x),
+            self.params.mud_pumping.zone().factor(x),
         )
     }
 
@@ -368,18 +360,22 @@ impl TrackModel {
             ("state acceleration", &state.acceleration),
         ] {
             if v.len() != n {
-                return Err(ModelError::input(
-                    &format!("{name} length"),
-                    v.len() as f64,
-                    &format!("{n} (the model's dofs)"),
-                ));
+                return Err(ModelError::InvalidState(format!(
+                    "{name}: {} values where the model has {n} degrees of freedom",
+                    v.len()
+                )));
             }
             if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
-                return Err(ModelError::input(name, *bad, "finite"));
+                return Err(ModelError::InvalidState(format!(
+                    "{name} {bad} is not finite"
+                )));
             }
         }
         if !state.time.is_finite() {
-            return Err(ModelError::input("state time", state.time, "finite"));
+            return Err(ModelError::InvalidState(format!(
+                "state time {} is not finite",
+                state.time
+            )));
         }
         self.time = state.time;
         self.state.u.copy_from_slice(&state.displacement);

@@ -10,7 +10,7 @@
 //! allocation. Unconditionally stable and without numerical damping.
 
 use crate::assembly::System;
-use crate::error::ModelError;
+use crate::error::{Divergence, ModelError};
 use crate::factor::{Factor, Symbolic};
 use crate::sparse::Values;
 
@@ -95,7 +95,7 @@ impl Newmark {
         state: &mut Kinematics,
         force: &[f64],
         limit: f64,
-    ) -> Result<(), String> {
+    ) -> Result<(), Divergence> {
         let dt = self.dt;
         for i in 0..state.u.len() {
             self.u_pred[i] = state.u[i] + dt * state.v[i] + (0.5 - BETA) * dt * dt * state.a[i];
@@ -126,10 +126,10 @@ impl Newmark {
     }
 }
 
-/// The first displacement that is not finite or exceeds `limit` m, described.
-pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<String> {
+/// The first displacement that is not finite or exceeds `limit` m.
+pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<Divergence> {
     u.find(|u| u.is_nan() || u.abs() > limit)
-        .map(|u| format!("a displacement of {u:e} m exceeds solver.displacementLimit = {limit} m"))
+        .map(|value| Divergence::DisplacementBeyondLimit { value, limit })
 }
 
 /// M + gamma dt C + beta dt^2 K.

@@ -91,46 +91,6 @@ impl VehicleParams {
         (self.body_mass + 2.0 * self.bogie_mass + 4.0 * self.wheel_mass) * GRAVITY
     }
 
-    /// Checks every value; the message names the parameter.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        let positive = [
-            ("vehicle.bodyMass", self.body_mass),
-            ("vehicle.bodyPitchInertia", self.body_pitch_inertia),
-            ("vehicle.bogieMass", self.bogie_mass),
-            ("vehicle.bogiePitchInertia", self.bogie_pitch_inertia),
-            ("vehicle.wheelMass", self.wheel_mass),
-            ("vehicle.primary.k", self.primary_stiffness),
-            ("vehicle.secondary.k", self.secondary_stiffness),
-            ("vehicle.halfBogieDistance", self.half_bogie_distance),
-            ("vehicle.halfWheelbase", self.half_wheelbase),
-            ("vehicle.wheelRadius", self.wheel_radius),
-        ];
-        for (name, v) in positive {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(ModelError::parameter(name, v, "(0, inf)"));
-            }
-        }
-        for (name, v) in [
-            ("vehicle.primary.c", self.primary_damping),
-            ("vehicle.secondary.c", self.secondary_damping),
-        ] {
-            if !(v >= 0.0 && v.is_finite()) {
-                return Err(ModelError::parameter(name, v, "[0, inf)"));
-            }
-        }
-        if self.half_wheelbase >= self.half_bogie_distance {
-            return Err(ModelError::parameter(
-                "vehicle.halfWheelbase",
-                self.half_wheelbase,
-                &format!(
-                    "(0, vehicle.halfBogieDistance = {})",
-                    self.half_bogie_distance
-                ),
-            ));
-        }
-        Ok(())
-    }
-
     /// Mass matrix, kg and kg m^2 (diagonal).
     pub fn mass(&self) -> Matrix {
         let diag = Vector::from_column_slice(&[

@@ -6,6 +6,7 @@
 //! w(x) = F beta / (2 k) e^(-beta|x|) (cos beta x + sin beta |x|).
 
 use nalgebra::{DMatrix, DVector};
+use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 /// The layers below the fasteners made this much stiffer than the defaults.
@@ -15,7 +16,10 @@ fn rigid_track(spacing: f64, fastener_k: f64) -> TrackParams {
     let mut p = TrackParams {
         track_length: 40.32,
         monitor_x: 20.16 + 2.52,
-        mud_start: 20.16,
+        mud_pumping: MudPumping {
+            start: 20.16,
+            ..TrackParams::default().mud_pumping
+        },
         fastener_spacing: spacing,
         fastener_stiffness: fastener_k,
         element_length: spacing,

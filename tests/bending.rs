@@ -8,6 +8,7 @@
 use track_subgrade::elements::quad::{self, Material, PlaneState};
 use track_subgrade::factor::{Factor, Symbolic};
 use track_subgrade::mesh::Mesh;
+use track_subgrade::params::MudPumping;
 use track_subgrade::sparse::{Pattern, Values};
 use track_subgrade::TrackParams;
 
@@ -15,7 +16,10 @@ fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let p = TrackParams {
         track_length: 30.0,
         monitor_x: 12.6,
-        mud_start: 12.6,
+        mud_pumping: MudPumping {
+            start: 12.6,
+            ..TrackParams::default().mud_pumping
+        },
         plate_rows,
         ..TrackParams::default()
     };

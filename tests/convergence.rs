@@ -6,6 +6,7 @@
 //! three at once changes the 6.3 m mud-pumping peaks by 1.0 %: the three
 //! errors add.)
 
+use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const CENTRE: f64 = 30.24 + 2.52;
@@ -38,8 +39,11 @@ fn base_case(mud_length: f64) -> TrackParams {
     TrackParams {
         track_length: 60.48,
         monitor_x: CENTRE,
-        mud_start: CENTRE - 0.5 * mud_length,
-        mud_length,
+        mud_pumping: MudPumping {
+            start: CENTRE - 0.5 * mud_length,
+            length: mud_length,
+            ..TrackParams::default().mud_pumping
+        },
         ..TrackParams::default()
     }
 }

@@ -10,6 +10,7 @@
 //! supported beam; its mid-span deflection is compared with Fryba's series.
 
 use std::f64::consts::PI;
+use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const FORCE: f64 = 68.7e3;
@@ -19,7 +20,10 @@ fn winkler_track(mass_scale: f64) -> TrackParams {
     let mut p = TrackParams {
         track_length: 40.32,
         monitor_x: 20.16 + 2.52,
-        mud_start: 20.16,
+        mud_pumping: MudPumping {
+            start: 20.16,
+            ..TrackParams::default().mud_pumping
+        },
         fastener_spacing: spacing,
         fastener_stiffness: 5.0e7 * spacing / 0.63,
         fastener_damping: 0.0,
@@ -110,7 +114,10 @@ fn simply_supported_rail_matches_frybas_series() {
     let mut p = TrackParams {
         track_length: 10.08,
         monitor_x: 2.52,
-        mud_start: 0.0,
+        mud_pumping: MudPumping {
+            start: 0.0,
+            ..TrackParams::default().mud_pumping
+        },
         fastener_stiffness: 1.0e-6,
         fastener_damping: 0.0,
         // The free rail span deflects by about 0.1 m under the test force:

@@ -1,6 +1,7 @@
 //! Verification rung 6: the mud-pumping defect (eq. 11-12 with the residual
 //! factor), on static solutions under one 68.7 kN wheel at the zone centre.
 
+use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const CENTRE: f64 = 30.24 + 2.52;
@@ -11,9 +12,11 @@ fn solve_from(start: f64, length: f64, residual: f64) -> TrackModel {
     let p = TrackParams {
         track_length: 60.48,
         monitor_x: CENTRE,
-        mud_start: start,
-        mud_length: length,
-        mud_residual: residual,
+        mud_pumping: MudPumping {
+            start,
+            length,
+            residual,
+        },
         ..TrackParams::default()
     };
     let mut model = TrackModel::new(p).unwrap();

@@ -19,6 +19,7 @@
 //! model").
 
 use track_subgrade::coupled::Coupled;
+use track_subgrade::params::MudPumping;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
@@ -28,8 +29,11 @@ fn peaks(mud: f64) -> [f64; 3] {
     let p = TrackParams {
         track_length: length,
         monitor_x: centre,
-        mud_start: centre - 0.5 * mud,
-        mud_length: mud,
+        mud_pumping: MudPumping {
+            start: centre - 0.5 * mud,
+            length: mud,
+            ..TrackParams::default().mud_pumping
+        },
         irregularity_enabled: true,
         ..TrackParams::default()
     };

@@ -8,6 +8,7 @@
 //! (rail and base +-5 %, slab +-10 %, whose model gap to the base is
 //! 0.1 mm where the paper's is 0.08 mm).
 
+use track_subgrade::params::MudPumping;
 use track_subgrade::passage::quasi_static_peaks;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
@@ -19,7 +20,10 @@ fn car_passage_matches_the_papers_normal_state() {
     let p = TrackParams {
         track_length: 100.8,
         monitor_x: CENTRE,
-        mud_start: CENTRE,
+        mud_pumping: MudPumping {
+            start: CENTRE,
+            ..TrackParams::default().mud_pumping
+        },
         ..TrackParams::default()
     };
     let mut model = TrackModel::new(p).unwrap();

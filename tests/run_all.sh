@@ -18,7 +18,7 @@ cargo test --release
 # writes and leaks behind the exported functions fail the run.
 if command -v valgrind > /dev/null; then
     CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite" \
-        FMI_RANDOM_SEQUENCES=40 cargo test --release --test fmi2_calls --test fmi2_fmu_state --test fmi2_stepping \
+        FMI_RANDOM_SEQUENCES=40 cargo test --release -p track_fmu --test fmi2_calls --test fmi2_fmu_state --test fmi2_stepping \
         --test fmi2_random_calls -- --test-threads=2
 else
     echo "valgrind not installed: skipping the memory check of the FMI boundary"

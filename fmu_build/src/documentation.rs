@@ -1,9 +1,11 @@
-//! documentation/index.html of the FMU: what the model is, every variable
-//! with its unit and meaning, sign conventions, coupling advice, limits and
-//! how to cite the source paper. Generated from the variable table like the
-//! modelDescription, so the two list the same variables.
+//! documentation/index.html of the FMU: the prose of docs/fmu-track.md
+//! (what the model is, sign conventions, stepping, faults, coupling advice,
+//! limits, how to cite the source paper), rendered from Markdown, then every
+//! variable with its unit and meaning from the variable table, as in the
+//! modelDescription. The page and docs/ cannot diverge: both are the file.
 
-use track_subgrade::fmi2::variables::{Causality, Start, VariableTable};
+use fmi2::variables::{Causality, Start, VariableTable};
+use track_fmu::variables::table as track_table;
 
 /// Escapes text for HTML.
 pub(crate) fn escape(text: &str) -> String {
@@ -59,90 +61,40 @@ td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertic
     )
 }
 
+/// The prose of the track FMU's page: the same text as docs/fmu-track.md.
+pub const TRACK_TEXT: &str = include_str!("../../docs/fmu-track.md");
+
+/// Markdown as HTML.
+pub fn markdown_to_html(markdown: &str) -> String {
+    let parser = pulldown_cmark::Parser::new_ext(markdown, pulldown_cmark::Options::ENABLE_TABLES);
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, parser);
+    html
+}
+
+/// A page of `markdown` with `preface` (HTML) after its title and the
+/// variable tables of `table` at the end.
+pub fn page_of<B>(title: &str, markdown: &str, preface: &str, table: &VariableTable<B>) -> String {
+    let html = markdown_to_html(markdown);
+    let (heading, rest) = match html.find("</h1>") {
+        Some(end) => html.split_at(end + "</h1>".len()),
+        None => ("", html.as_str()),
+    };
+    let body = format!(
+        "{heading}\n{preface}\n{rest}\n<h2>Variables</h2>\n<h3>Inputs</h3>\n{}<h3>Outputs</h3>\n{}<h3>Parameters</h3>\n{}",
+        table_of(table, Causality::Input),
+        table_of(table, Causality::Output),
+        table_of(table, Causality::Parameter),
+    );
+    page(title, &body)
+}
+
 /// The HTML documentation of an FMU with `wheels` wheels.
 pub fn generate(wheels: usize) -> String {
-    let t = VariableTable::new(wheels);
-    page(
-        "TrackSubgrade FMU",
-        &format!(
-            r#"<h1>TrackSubgrade: slab track on a layered subgrade with mud pumping</h1>
-<p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>, {wheels} wheels). A 2D
-finite-element model of one rail of a CRTS I slab track: Euler-Bernoulli rail
-on discrete fasteners, finite slabs with gaps, CA mortar, concrete base,
-base-subgrade contact with a mud-pumping zone in which the contact carries
-nothing (or a residual fraction), and three elastic subgrade layers. Time
-integration by the Newmark average-acceleration scheme with a constant,
-once-factorized effective matrix. Before the first step the static equilibrium
-under the initial wheel forces is solved, so a run starts without a drop
-transient.</p>
-
-<h2>Sign conventions and units</h2>
-<p>SI units throughout. <b>z is positive downward</b>: displacements,
-velocities, accelerations and wheel-rail forces on the rail. Displacements are
-measured from the unloaded equilibrium; track self-weight is not applied.
-Contact pressure is positive in compression. x runs along the track from 0 to
-<code>track.length</code>.</p>
-
-<h2>Inputs</h2>
-{inputs}
-<h2>Outputs</h2>
-{outputs}
-<h2>Parameters</h2>
-<p>All parameters are fixed: set them before
-<code>fmi2ExitInitializationMode</code>, where they are checked; an invalid
-value fails initialization with a message naming the parameter, the value and
-the valid range.</p>
-{parameters}
-
-<h2>Stepping</h2>
-<p><code>fmi2DoStep(t, h)</code> advances in n = ceil(h / solver.dt) equal
-substeps of h / n; variable communication steps are allowed (a new substep size
-refactorizes the effective matrix once). Inputs are held over a step unless
-first input derivatives were set with
-<code>fmi2SetRealInputDerivatives</code>; then they vary linearly over the
-step. After a step the inputs hold their end values and the derivatives are
-cleared. The wheel loads of a substep are those at its end.</p>
-
-<h2>Coupling with a vehicle</h2>
-<ul>
-<li>The FMU is <b>force in, displacement out</b>: feed the wheel-rail forces
-and positions, read <code>wheel[i].z</code> (and <code>wheel[i].v</code>,
-<code>wheel[i].eta</code>) to compute the contact deflection of the vehicle's
-Hertz springs.</li>
-<li>Explicit exchange at h = solver.dt with a plain fixed-step master runs
-stably for the default track.</li>
-<li>For accuracy use the iterative scheme: <code>fmi2GetFMUstate</code>, step,
-read the rail displacement, update the Hertz forces,
-<code>fmi2SetFMUstate</code>, repeat the step until the forces converge.
-Setting a state with unchanged parameters does not refactorize.</li>
-<li>States serialize to self-contained, versioned, checksummed bytes
-(<code>fmi2SerializeFMUstate</code>); damaged or foreign bytes are rejected
-with an error.</li>
-</ul>
-
-<h2>Limits</h2>
-<ul>
-<li>2D, one rail, linear: no lateral dynamics, no plasticity, no unilateral
-contact of the wheel (the vehicle model must let the Hertz force drop to
-zero).</li>
-<li>A wheel outside [0, track.length] must carry zero force; otherwise the
-step fails with fmi2Error, the outputs keep their last good values and
-<code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> tells where. Recover
-with <code>fmi2SetFMUstate</code> or <code>fmi2Reset</code>.</li>
-<li>Non-finite inputs are rejected by <code>fmi2SetReal</code>.</li>
-<li>No directional derivatives, no output derivatives, Co-Simulation
-only.</li>
-</ul>
-
-<h2>How to cite</h2>
-<p>The model follows "Numerical Analysis of Vibration Responses in High-Speed
-Railways considering Mud Pumping Defect", <i>Shock and Vibration</i>, 2019.
-Please cite that paper for the model and this FMU for the implementation.</p>
-"#,
-            guid = t.guid(),
-            inputs = table_of(&t, Causality::Input),
-            outputs = table_of(&t, Causality::Output),
-            parameters = table_of(&t, Causality::Parameter),
-        ),
-    )
+    let t = track_table(wheels);
+    let preface = format!(
+        "<p>FMI 2.0 Co-Simulation, GUID <code>{}</code>, {wheels} wheels.</p>",
+        t.guid()
+    );
+    page_of("TrackSubgrade FMU", TRACK_TEXT, &preface, &t)
 }

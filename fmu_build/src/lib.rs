@@ -1,6 +1,6 @@
 //! Packaging of the TrackSubgrade and VehicleCRH2C FMUs: the
 //! modelDescription.xml and the HTML documentation are generated from the
-//! variable tables of `track_subgrade::fmi2`, the same tables that drive
+//! variable tables of `track_fmu` and `vehicle_fmu`, the same tables that drive
 //! the binaries' Get/Set, so the description cannot drift from the code.
 //! The SSP system file connecting the two is generated from the same tables.
 

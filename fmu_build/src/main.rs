@@ -13,7 +13,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use track_subgrade::fmi2::variables::SUPPORTED_WHEELS;
+use track_fmu::SUPPORTED_WHEELS;
 use zip::write::SimpleFileOptions;
 
 mod platform;
@@ -113,7 +113,7 @@ fn track(root: &Path, options: &Options) -> Result<PathBuf, String> {
     let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
     let mut files = binaries(
         root,
-        "track_fmu",
+        "track_fmu_cdylib",
         "TrackSubgrade",
         features.as_deref(),
         &options.platforms,
@@ -138,7 +138,7 @@ fn track(root: &Path, options: &Options) -> Result<PathBuf, String> {
 fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
     let mut files = binaries(
         root,
-        "vehicle_fmu",
+        "vehicle_fmu_cdylib",
         "VehicleCRH2C",
         None,
         &options.platforms,

@@ -6,10 +6,8 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
 
-use track_subgrade::fmi2::logger::CATEGORIES;
-use track_subgrade::fmi2::variables::{
-    Causality, Initial, Kind, Start, Unit, Variability, VariableTable,
-};
+use fmi2::logger::CATEGORIES;
+use fmi2::variables::{Causality, Initial, Kind, Start, Unit, Variability, VariableTable};
 
 /// Communication step of the DefaultExperiment, s.
 pub const DEFAULT_STEP: f64 = 1e-3;
@@ -45,13 +43,13 @@ pub fn generate(wheels: usize) -> io::Result<String> {
     let description = format!(
         "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
     );
-    generate_for(&VariableTable::new(wheels), &description)
+    generate_for(&track_fmu::variables::table(wheels), &description)
 }
 
 /// The vehicle FMU's modelDescription.xml.
 pub fn generate_vehicle() -> io::Result<String> {
     generate_for(
-        &track_subgrade::fmi2::vehicle::variables::table(),
+        &vehicle_fmu::variables::table(),
         "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out",
     )
 }

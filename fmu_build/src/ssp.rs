@@ -7,8 +7,9 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
 
-use track_subgrade::fmi2::variables::{Binding as TrackBinding, Causality, Unit, VariableTable};
-use track_subgrade::fmi2::vehicle::variables::{self as vehicle, Binding as VehicleBinding};
+use fmi2::variables::{Causality, Unit, VariableTable};
+use track_fmu::variables::{table as track_table, Binding as TrackBinding};
+use vehicle_fmu::variables::{self as vehicle, Binding as VehicleBinding};
 
 /// Name of the system and of the `.ssp` file (without extension).
 pub const SYSTEM_NAME: &str = "VehicleTrack";
@@ -70,20 +71,39 @@ fn name_of<B: PartialEq + std::fmt::Debug>(
         })
 }
 
+/// The number of wheels of a table: its variables bound to a wheel position.
+fn wheel_count<B>(table: &VariableTable<B>, is_position: impl Fn(&B) -> bool) -> usize {
+    table
+        .variables
+        .iter()
+        .filter(|v| is_position(&v.binding))
+        .count()
+}
+
+fn track_wheels(track: &VariableTable<TrackBinding>) -> usize {
+    wheel_count(track, |b| matches!(b, TrackBinding::WheelX(_)))
+}
+
+fn vehicle_wheels(vehicle: &VariableTable<VehicleBinding>) -> usize {
+    wheel_count(vehicle, |b| matches!(b, VehicleBinding::WheelX(_)))
+}
+
 /// The four signals of every wheel: position and force from the vehicle to
 /// the track, rail displacement and irregularity back.
 pub fn connections(
     track: &VariableTable<TrackBinding>,
     vehicle: &VariableTable<VehicleBinding>,
 ) -> io::Result<Vec<Connection>> {
-    if track.wheels != vehicle.wheels {
+    let wheels = track_wheels(track);
+    if wheels != vehicle_wheels(vehicle) {
         return Err(io::Error::other(format!(
             "the track has {} wheels, the vehicle {}",
-            track.wheels, vehicle.wheels
+            wheels,
+            vehicle_wheels(vehicle)
         )));
     }
-    let mut all = Vec::with_capacity(4 * track.wheels);
-    for w in 0..track.wheels {
+    let mut all = Vec::with_capacity(4 * wheels);
+    for w in 0..wheels {
         let (v, t) = (|b| name_of(vehicle, b), |b| name_of(track, b));
         let wheel = [
             (
@@ -125,7 +145,7 @@ pub fn connections(
 /// wheels (4, the default build).
 pub fn generate() -> io::Result<String> {
     let vehicle = vehicle::table();
-    generate_for(&VariableTable::new(vehicle.wheels), &vehicle)
+    generate_for(&track_table(vehicle_wheels(&vehicle)), &vehicle)
 }
 
 fn generate_for(
@@ -333,7 +353,7 @@ mod tests {
 
     #[test]
     fn every_input_is_fed_by_one_output_of_the_other_fmu() {
-        let (track, vehicle) = (VariableTable::new(4), vehicle::table());
+        let (track, vehicle) = (track_table(4), vehicle::table());
         let links = connections(&track, &vehicle).expect("connections");
         assert_eq!(links.len(), 16);
         for c in &links {
@@ -387,7 +407,7 @@ mod tests {
 
     #[test]
     fn a_track_with_other_wheels_is_refused() {
-        assert!(connections(&VariableTable::new(2), &vehicle::table()).is_err());
+        assert!(connections(&track_table(2), &vehicle::table()).is_err());
     }
 
     #[test]

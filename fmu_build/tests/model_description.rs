@@ -45,7 +45,7 @@ fn committed_vehicle_model_description_is_current() {
 #[test]
 fn vehicle_documentation_lists_every_variable() {
     let html = fmu_build::vehicle_documentation::generate();
-    for v in track_subgrade::fmi2::vehicle::variables::table().variables {
+    for v in vehicle_fmu::variables::table().variables {
         assert!(
             html.contains(&format!("<code>{}</code>", v.name)),
             "{}",
@@ -53,4 +53,8 @@ fn vehicle_documentation_lists_every_variable() {
         );
     }
     assert!(html.contains("assumed"));
+    assert_ne!(
+        vehicle_fmu::variables::table().guid(),
+        track_fmu::variables::table(4).guid()
+    );
 }

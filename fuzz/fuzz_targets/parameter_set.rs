@@ -1,7 +1,7 @@
 //! Parameter sets through fmi2SetReal/Integer/Boolean and initialization.
 #![no_main]
 
-#[path = "../../tests/fuzz_cases/mod.rs"]
+#[path = "../../track_fmu/tests/fuzz_cases/mod.rs"]
 mod fuzz_cases;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {

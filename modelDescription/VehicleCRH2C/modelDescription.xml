@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2C" guid="{d6037f28-23af-c018-0048-e7ce12869803}" description="CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2C" guid="{fb5bb83e-9191-935c-734d-80d69cdb0320}" description="CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleCRH2C" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m">

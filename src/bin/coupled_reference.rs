@@ -13,6 +13,7 @@
 
 use std::time::Instant;
 use track_subgrade::coupled::Coupled;
+use track_subgrade::params::MudPumping;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
@@ -37,8 +38,11 @@ fn main() {
     let p = TrackParams {
         track_length: length,
         monitor_x: centre,
-        mud_start: centre - 0.5 * mud,
-        mud_length: mud,
+        mud_pumping: MudPumping {
+            start: centre - 0.5 * mud,
+            length: mud,
+            ..TrackParams::default().mud_pumping
+        },
         irregularity_enabled: irregularity,
         ..TrackParams::default()
     };

@@ -9,6 +9,7 @@
 //! Run with `cargo run --release --bin track_bench`.
 
 use std::time::Instant;
+use track_subgrade::params::MudPumping;
 use track_subgrade::passage::static_wheels;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
@@ -52,7 +53,10 @@ fn main() {
         let p = TrackParams {
             track_length: length,
             monitor_x: centre,
-            mud_start: centre,
+            mud_pumping: MudPumping {
+                start: centre,
+                ..TrackParams::default().mud_pumping
+            },
             ..TrackParams::default()
         };
         let dt = p.dt;

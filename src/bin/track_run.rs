@@ -8,6 +8,7 @@
 //! `track_run <track length> <monitor x> <mud start> <x0> <speed m/s>
 //! <force N> <stop s> <h s>`
 
+use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 fn main() {
@@ -28,7 +29,10 @@ fn main() {
     let p = TrackParams {
         track_length: length,
         monitor_x: monitor,
-        mud_start,
+        mud_pumping: MudPumping {
+            start: mud_start,
+            ..TrackParams::default().mud_pumping
+        },
         ..TrackParams::default()
     };
     let substeps = (h / p.dt - 1e-9).ceil().max(1.0);

@@ -6,14 +6,18 @@
 //!
 //! `cargo run --release --bin track_sensitivity`
 
+use track_subgrade::params::MudPumping;
 use track_subgrade::passage::quasi_static_peaks;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
 fn car_peaks(base: &TrackParams, mud: f64) -> Result<[f64; 3], track_subgrade::ModelError> {
     let p = TrackParams {
-        mud_start: base.monitor_x - 0.5 * mud,
-        mud_length: mud,
+        mud_pumping: MudPumping {
+            start: base.monitor_x - 0.5 * mud,
+            length: mud,
+            ..TrackParams::default().mud_pumping
+        },
         ..base.clone()
     };
     quasi_static_peaks(&mut TrackModel::new(p)?, &VehicleParams::default())

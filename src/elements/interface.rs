@@ -30,15 +30,6 @@ impl Zone {
         residual: 1.0,
     };
 
-    /// The mud-pumping zone of the parameters.
-    pub fn mud_pumping(p: &crate::params::TrackParams) -> Zone {
-        Zone {
-            start: p.mud_start,
-            end: p.mud_end(),
-            residual: p.mud_residual,
-        }
-    }
-
     /// H(x): the support factor at `x` m.
     pub fn factor(&self, x: f64) -> f64 {
         if x >= self.start && x <= self.end && self.end > self.start {

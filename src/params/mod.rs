@@ -1,11 +1,11 @@
 //! Track parameters (per rail), their defaults and their validation.
 //!
-//! Defaults are Table 1 of the source paper with the ambiguities resolved as in
-//! DESIGN.md section 3. Every quantity is SI. The tables [`REAL_PARAMETERS`],
-//! [`INTEGER_PARAMETERS`] and [`BOOLEAN_PARAMETERS`] are the single list of
-//! parameters: the FMI variable table, the generated modelDescription and the
-//! range checks all read them.
+//! Defaults are Table 1 of the source paper, with its ambiguities resolved
+//! as docs/model.md explains. Every quantity is SI. [`TRACK_PARAMETERS`] is
+//! the single list of parameters: the FMI variable table, the generated
+//! modelDescription and the range checks all read it.
 
+mod mud_pumping;
 mod table;
 
 /// Largest model accepted, degrees of freedom: about 4 GB of factor, past
@@ -13,9 +13,11 @@ mod table;
 /// abort.
 pub const MAX_DOFS: f64 = 2.0e6;
 
+pub use mud_pumping::MudPumping;
 pub use table::*;
 
-use crate::error::ModelError;
+use crate::error::{ModelError, Valid};
+use crate::grading::graded_rows;
 
 /// A layer of elastic continuum (slab, base or a subgrade layer).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,12 +77,8 @@ pub struct TrackParams {
     pub base: Continuum,
     /// Base-subgrade contact.
     pub contact: Interface,
-    /// Start of the mud-pumping zone, m from the track start.
-    pub mud_start: f64,
-    /// Length of the mud-pumping zone, m (0 = normal state).
-    pub mud_length: f64,
-    /// Support left inside the zone as a fraction of the contact, -.
-    pub mud_residual: f64,
+    /// The mud-pumping zone.
+    pub mud_pumping: MudPumping,
     /// Out-of-plane width of the subgrade (plane strain thickness), m.
     pub subgrade_width: f64,
     /// Upper layer of the subgrade bed.
@@ -93,9 +91,6 @@ pub struct TrackParams {
     pub monitor_x: f64,
     /// Internal time step, s.
     pub dt: f64,
-    /// Largest substep count of one communication step, -: a bound on the
-    /// wall time of one fmi2DoStep call.
-    pub max_substeps: i32,
     /// Largest displacement accepted as a result, m: beyond it the linear
     /// model is far outside its validity and a solve or step is a fault.
     pub displacement_limit: f64,
@@ -161,9 +156,11 @@ impl Default for TrackParams {
                 damping: 0.0,
                 tangential_ratio: 0.01,
             },
-            mud_start: 249.48,
-            mud_length: 0.0,
-            mud_residual: 0.0,
+            mud_pumping: MudPumping {
+                start: 249.48,
+                length: 0.0,
+                residual: 0.0,
+            },
             subgrade_width: 7.0,
             upper: Continuum {
                 thickness: 0.4,
@@ -185,7 +182,6 @@ impl Default for TrackParams {
             },
             monitor_x: 249.48,
             dt: 1.0e-4,
-            max_substeps: 100_000,
             displacement_limit: 0.1,
             damping_ratio: 0.02,
             damping_f1: 5.0,
@@ -209,11 +205,6 @@ impl TrackParams {
         self.slab_length + self.slab_gap
     }
 
-    /// End of the mud-pumping zone, m.
-    pub fn mud_end(&self) -> f64 {
-        self.mud_start + self.mud_length
-    }
-
     /// Rayleigh coefficients (alpha in 1/s, beta in s) that give
     /// `damping_ratio` at `damping_f1` and `damping_f2`.
     pub fn rayleigh(&self) -> (f64, f64) {
@@ -234,7 +225,7 @@ impl TrackParams {
     /// at `mesh.elementLength` plus the slab ends and gaps, times the node
     /// rows of slab, base and subgrade, plus the rail.
     pub fn estimated_dofs(&self) -> f64 {
-        let soil_rows = crate::mesh::graded_rows(
+        let soil_rows = graded_rows(
             &[
                 self.upper.thickness,
                 self.bottom.thickness,
@@ -252,234 +243,123 @@ impl TrackParams {
 
     /// Checks every parameter; the first violation is returned.
     pub fn validate(&self) -> Result<(), ModelError> {
-        for p in REAL_PARAMETERS {
-            let value = (p.get)(self);
-            if !p.range.contains(value) {
-                return Err(ModelError::parameter(
-                    p.name,
-                    value,
-                    &format!("{} {}", p.range.describe(), p.unit),
-                ));
-            }
-        }
-        for p in INTEGER_PARAMETERS {
-            let value = (p.get)(self);
-            if value < p.min || value > p.max {
-                return Err(ModelError::parameter(
-                    p.name,
-                    value as f64,
-                    &format!("[{}, {}]", p.min, p.max),
-                ));
-            }
-        }
+        TRACK_PARAMETERS.check_ranges(self)?;
         self.validate_relations()
     }
 
     /// Checks that need more than one parameter.
     fn validate_relations(&self) -> Result<(), ModelError> {
-        let fail =
-            |name: &str, value: f64, range: String| Err(ModelError::parameter(name, value, &range));
+        use TrackParam::*;
+        let fail = |param, value, valid| Err(ModelError::track(param, value, valid));
+        let below = |other, bound, inclusive| Valid::BelowOther {
+            other: crate::error::Param::Track(other),
+            bound,
+            inclusive,
+            unit: "m",
+        };
         if self.slab_gap >= self.slab_length {
             return fail(
-                "slab.gap",
+                SlabGap,
                 self.slab_gap,
-                format!("(0, slab.length = {}) m", self.slab_length),
+                below(SlabLength, self.slab_length, false),
             );
         }
         if self.fastener_spacing > 0.5 * self.slab_length {
             return fail(
-                "fastener.spacing",
+                FastenerSpacing,
                 self.fastener_spacing,
-                format!("(0, slab.length / 2 = {}] m", 0.5 * self.slab_length),
+                Valid::HalfSlabLength(0.5 * self.slab_length),
             );
         }
         let min_length = 2.0 * self.slab_period();
         if self.track_length < min_length {
             return fail(
-                "track.length",
+                TrackLength,
                 self.track_length,
-                format!("[2 slab periods = {min_length}, 5000] m"),
+                Valid::TwoSlabPeriods(min_length),
             );
         }
         if self.element_length > self.fastener_spacing {
             return fail(
-                "mesh.elementLength",
+                ElementLength,
                 self.element_length,
-                format!("(0, fastener.spacing = {}] m", self.fastener_spacing),
+                below(FastenerSpacing, self.fastener_spacing, true),
             );
         }
         if self.soil_top_height > self.upper.thickness {
             return fail(
-                "mesh.soilTopHeight",
+                SoilTopHeight,
                 self.soil_top_height,
-                format!("(0, subgrade.upper.thickness = {}] m", self.upper.thickness),
+                below(UpperThickness, self.upper.thickness, true),
             );
         }
         let dofs = self.estimated_dofs();
         if dofs > MAX_DOFS {
             return fail(
-                "mesh.elementLength",
+                ElementLength,
                 self.element_length,
-                format!(
-                    "values that keep the model under {MAX_DOFS:e} degrees of freedom (this mesh: about {dofs:.2e}; \
-                     mesh.soilTopHeight, mesh.soilGrowth, mesh.plateRows and track.length count too)"
-                ),
+                Valid::MeshTooLarge {
+                    max: MAX_DOFS,
+                    dofs,
+                },
             );
         }
         if self.damping_f2 <= self.damping_f1 {
             return fail(
-                "damping.f2",
+                DampingF2,
                 self.damping_f2,
-                format!("(damping.f1 = {}, inf) Hz", self.damping_f1),
+                Valid::AboveOther {
+                    other: crate::error::Param::Track(DampingF1),
+                    bound: self.damping_f1,
+                    unit: "Hz",
+                },
             );
         }
-        if self.mud_start > self.track_length {
+        let zone = &self.mud_pumping;
+        if zone.start > self.track_length {
             return fail(
-                "mudPumping.start",
-                self.mud_start,
-                format!("[0, track.length = {}] m", self.track_length),
+                MudPumpingStart,
+                zone.start,
+                Valid::WithinTrack(self.track_length),
             );
         }
-        if self.mud_end() > self.track_length {
+        if zone.end() > self.track_length {
             return fail(
-                "mudPumping.length",
-                self.mud_length,
-                format!(
-                    "[0, track.length - mudPumping.start = {}] m",
-                    self.track_length - self.mud_start
-                ),
+                MudPumpingLength,
+                zone.length,
+                Valid::ZoneWithinTrack(self.track_length - zone.start),
             );
         }
         // The base is continuous, so a slab floats only where the base does:
         // a zone with no support left that reaches a track end would leave
         // base and slabs hanging on the model's artificial end boundary.
         let margin = self.slab_period();
-        if self.mud_length > 0.0 && self.mud_residual == 0.0 {
-            let why =
-                "when mudPumping.residual = 0, so that the base rests on the subgrade at both ends";
-            if self.mud_start < margin || self.mud_start > self.track_length - margin {
+        if zone.length > 0.0 && zone.residual == 0.0 {
+            if zone.start < margin || zone.start > self.track_length - margin {
                 return fail(
-                    "mudPumping.start",
-                    self.mud_start,
-                    format!(
-                        "[one slab period = {margin}, track.length - one slab period = {}] m {why}",
-                        self.track_length - margin
-                    ),
+                    MudPumpingStart,
+                    zone.start,
+                    Valid::ZoneStartClearOfEnds {
+                        margin,
+                        last: self.track_length - margin,
+                    },
                 );
             }
-            if self.mud_end() > self.track_length - margin {
+            if zone.end() > self.track_length - margin {
                 return fail(
-                    "mudPumping.length",
-                    self.mud_length,
-                    format!(
-                        "[0, track.length - one slab period - mudPumping.start = {}] m {why}",
-                        self.track_length - margin - self.mud_start
-                    ),
+                    MudPumpingLength,
+                    zone.length,
+                    Valid::ZoneLengthClearOfEnds(self.track_length - margin - zone.start),
                 );
             }
         }
         if self.monitor_x > self.track_length || !self.on_slab(self.monitor_x) {
             return fail(
-                "monitor.x",
+                MonitorX,
                 self.monitor_x,
-                format!(
-                    "[0, track.length = {}] m and on a slab, not in a gap between slabs",
-                    self.track_length
-                ),
+                Valid::MonitorOnSlab(self.track_length),
             );
         }
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn defaults_are_valid() {
-        TrackParams::default().validate().unwrap();
-    }
-
-    #[test]
-    fn names_are_unique() {
-        let mut names: Vec<&str> = REAL_PARAMETERS.iter().map(|p| p.name).collect();
-        names.extend(INTEGER_PARAMETERS.iter().map(|p| p.name));
-        names.extend(BOOLEAN_PARAMETERS.iter().map(|p| p.name));
-        let count = names.len();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), count);
-    }
-
-    fn rejects(edit: impl Fn(&mut TrackParams), name: &str) {
-        let mut p = TrackParams::default();
-        edit(&mut p);
-        match p.validate() {
-            Err(ModelError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
-            other => panic!("expected {name} to be rejected, got {other:?}"),
-        }
-    }
-
-    #[test]
-    fn invalid_values_are_named() {
-        rejects(|p| p.fastener_stiffness = 0.0, "fastener.k");
-        rejects(|p| p.slab.thickness = -0.1, "slab.thickness");
-        rejects(|p| p.base.density = 0.0, "base.density");
-        rejects(|p| p.dt = 0.0, "solver.dt");
-        rejects(|p| p.upper.poisson = 0.5, "subgrade.upper.nu");
-        rejects(|p| p.slab.poisson = -0.1, "slab.nu");
-        rejects(|p| p.rail_mass = f64::NAN, "rail.mass");
-        rejects(|p| p.slab_gap = 5.0, "slab.gap");
-        rejects(|p| p.mud_start = 600.0, "mudPumping.start");
-        rejects(|p| p.mud_length = 300.0, "mudPumping.length");
-        rejects(
-            |p| {
-                p.mud_start = 2.0;
-                p.mud_length = 6.3;
-            },
-            "mudPumping.start",
-        );
-        rejects(
-            |p| {
-                p.mud_start = 496.0;
-                p.mud_length = 1.0;
-            },
-            "mudPumping.start",
-        );
-        rejects(
-            |p| {
-                p.mud_start = 480.0;
-                p.mud_length = 16.0;
-            },
-            "mudPumping.length",
-        );
-        rejects(|p| p.max_substeps = 0, "solver.maxSubsteps");
-        rejects(|p| p.displacement_limit = 0.0, "solver.displacementLimit");
-        rejects(|p| p.monitor_x = 700.0, "monitor.x");
-        rejects(|p| p.monitor_x = 5.04, "monitor.x");
-        rejects(|p| p.element_length = 0.7, "mesh.elementLength");
-        rejects(|p| p.plate_rows = 0, "mesh.plateRows");
-        rejects(|p| p.element_length = 0.01, "mesh.elementLength");
-        rejects(|p| p.soil_top_height = 0.001, "mesh.soilTopHeight");
-        rejects(
-            |p| {
-                p.track_length = 5000.0;
-                p.element_length = 0.05;
-            },
-            "mesh.elementLength",
-        );
-    }
-
-    #[test]
-    fn message_names_value_and_range() {
-        let p = TrackParams {
-            fastener_stiffness: -1.0,
-            ..TrackParams::default()
-        };
-        let text = p.validate().unwrap_err().to_string();
-        assert!(text.contains("fastener.k"), "{text}");
-        assert!(text.contains("-1e0"), "{text}");
-        assert!(text.contains("(0, inf) N/m"), "{text}");
     }
 }

@@ -1,11 +1,16 @@
-//! `VehicleCRH2C.so`: the FMI 2.0 Co-Simulation symbols of the vehicle FMU
-//! (the paper's 10-DOF CRH2C half car). All logic lives in
-//! `track_subgrade::fmi2` (the generic layer) and
-//! `track_subgrade::fmi2::vehicle` (the model).
+//! The CRH2C half car of `track_subgrade` as an FMI 2.0 Co-Simulation
+//! model: its variable table, parameters and part of a saved state.
+//! `cdylib/` turns it into `VehicleCRH2C.so`.
 
-#![allow(clippy::missing_safety_doc)]
+mod model;
+pub mod snapshot;
+pub mod variables;
 
-track_subgrade::fmi2_functions!(
-    #[no_mangle]
-    track_subgrade::fmi2::vehicle::VehicleFmu
-);
+pub use model::VehicleFmu;
+
+/// The vehicle's 34 C functions with Rust-mangled names, for the tests;
+/// the cdylib exports the same functions unmangled.
+pub mod exports {
+    #![allow(non_snake_case, clippy::missing_safety_doc)]
+    fmi2::fmi2_functions!(crate::VehicleFmu);
+}

@@ -4,10 +4,10 @@
 use std::ffi::CString;
 use std::ptr;
 
-use track_subgrade::fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
-use track_subgrade::fmi2::types::*;
-use track_subgrade::fmi2::vehicle::variables::table;
-use vehicle_fmu::*;
+use fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
+use fmi2::types::*;
+use vehicle_fmu::exports::*;
+use vehicle_fmu::variables::table;
 
 /// Static wheel load of the default half car, N: (20800 + 2 1600 + 4 1000) kg g / 4.
 const WHEEL_LOAD: f64 = 68_670.0;

@@ -1,0 +1,279 @@
+//! The track FMU as an [`Fmu2Model`]: parameters, the track model once
+//! built, and the cache of outputs. The instance holds the wheel inputs:
+//! slot 2i is `wheel[i+1].x`, slot 2i + 1 is `wheel[i+1].F`.
+
+use fmi2::bytes::{Reader, Writer};
+use fmi2::error::ModelFailure;
+use fmi2::inputs::Inputs;
+use fmi2::model::Fmu2Model;
+use fmi2::policy::StepPolicy;
+use fmi2::variables::VariableTable;
+use track_subgrade::model::{TrackModel, TrackState, WheelLoad};
+use track_subgrade::params::{
+    TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS,
+};
+
+use crate::names::{failure, message};
+use crate::outputs::Outputs;
+use crate::snapshot::TrackSnapshot;
+use crate::variables::{Binding, WHEELS};
+
+/// Fills `loads` from the input slots (x, F per wheel).
+fn wheel_loads(inputs: &[f64], loads: &mut [WheelLoad]) {
+    for (load, pair) in loads.iter_mut().zip(inputs.chunks_exact(2)) {
+        *load = WheelLoad {
+            x: pair[0],
+            force: pair[1],
+        };
+    }
+}
+
+/// The track behind the FMU.
+pub struct TrackFmu {
+    /// Parameter values (fixed once the model is built).
+    pub params: TrackParams,
+    /// `solver.maxSubsteps`.
+    pub policy: StepPolicy,
+    /// The model, built at fmi2ExitInitializationMode.
+    pub model: Option<TrackModel>,
+    /// Output cache.
+    pub outputs: Outputs,
+    /// The wheel loads of the current substep, kept so that a step
+    /// allocates nothing.
+    loads: Vec<WheelLoad>,
+    /// The model built for outputs in initialization mode, and the inputs
+    /// its static state was solved for; fmi2ExitInitializationMode takes it
+    /// over when the parameters have not changed since.
+    pub(crate) initial: Option<(TrackModel, Option<Vec<f64>>)>,
+}
+
+impl TrackFmu {
+    fn loads_for(&mut self, inputs: &[f64]) -> &[WheelLoad] {
+        wheel_loads(inputs, &mut self.loads);
+        &self.loads
+    }
+}
+
+impl Fmu2Model for TrackFmu {
+    type Binding = Binding;
+    type Snapshot = TrackSnapshot;
+    type Checkpoint = TrackState;
+
+    const MODEL_IDENTIFIER: &'static str = "TrackSubgrade";
+    const STATE_MAGIC: &'static [u8; 8] = b"TSFMUST\0";
+
+    fn table() -> VariableTable<Binding> {
+        crate::variables::table(WHEELS)
+    }
+
+    fn new(_table: &VariableTable<Binding>) -> Self {
+        Self {
+            params: TrackParams::default(),
+            policy: StepPolicy::default(),
+            model: None,
+            outputs: Outputs::zero(WHEELS),
+            loads: vec![WheelLoad { x: 0.0, force: 0.0 }; WHEELS],
+            initial: None,
+        }
+    }
+
+    fn get_real(&self, binding: Binding) -> Option<f64> {
+        let o = &self.outputs;
+        Some(match binding {
+            Binding::RealParameter(k) => (REAL_PARAMETERS[k].get)(&self.params),
+            Binding::WheelZ(i) => o.z[i],
+            Binding::WheelV(i) => o.v[i],
+            Binding::WheelEta(i) => o.eta[i],
+            Binding::Monitor(m) => m.value(&o.section),
+            _ => return None,
+        })
+    }
+
+    fn get_integer(&self, binding: Binding) -> Option<i32> {
+        match binding {
+            Binding::IntegerParameter(k) => Some((INTEGER_PARAMETERS[k].get)(&self.params)),
+            Binding::MaxSubsteps => Some(self.policy.max_substeps),
+            _ => None,
+        }
+    }
+
+    fn get_boolean(&self, binding: Binding) -> Option<bool> {
+        match binding {
+            Binding::BooleanParameter(k) => Some((BOOLEAN_PARAMETERS[k].get)(&self.params)),
+            _ => None,
+        }
+    }
+
+    fn set_real(&mut self, binding: Binding, value: f64) {
+        if let Binding::RealParameter(k) = binding {
+            (REAL_PARAMETERS[k].set)(&mut self.params, value);
+        }
+    }
+
+    fn set_integer(&mut self, binding: Binding, value: i32) {
+        match binding {
+            Binding::IntegerParameter(k) => (INTEGER_PARAMETERS[k].set)(&mut self.params, value),
+            Binding::MaxSubsteps => self.policy.max_substeps = value,
+            _ => {}
+        }
+    }
+
+    fn set_boolean(&mut self, binding: Binding, value: bool) {
+        if let Binding::BooleanParameter(k) = binding {
+            (BOOLEAN_PARAMETERS[k].set)(&mut self.params, value);
+        }
+    }
+
+    fn dt(&self) -> f64 {
+        self.params.dt
+    }
+
+    fn max_substeps(&self) -> u64 {
+        self.policy.limit()
+    }
+
+    fn initial_outputs(&mut self, inputs: &[f64]) -> Result<(), ModelFailure> {
+        let (mut model, solved_for) = match self.initial.take() {
+            Some((model, solved_for)) if *model.params() == self.params => (model, solved_for),
+            _ => (
+                TrackModel::new(self.params.clone())
+                    .map_err(|e| ModelFailure::Invalid(message(&e)))?,
+                None,
+            ),
+        };
+        self.policy.validate().map_err(ModelFailure::Invalid)?;
+        if solved_for.as_deref() == Some(inputs) {
+            self.initial = Some((model, solved_for));
+            return Ok(());
+        }
+        let solved = model.equilibrate(self.loads_for(inputs));
+        if solved.is_ok() {
+            self.outputs.evaluate(&model, inputs);
+        }
+        // Kept even when the inputs fail, so that the next read does not
+        // rebuild it.
+        self.initial = Some((model, solved.is_ok().then(|| inputs.to_vec())));
+        solved.map_err(|e| ModelFailure::Invalid(message(&e)))
+    }
+
+    fn build(&mut self, _start_time: f64, inputs: &[f64]) -> Result<String, ModelFailure> {
+        let context = "the track model could not be initialized: ";
+        let built = match self.initial.take() {
+            Some((model, _)) if *model.params() == self.params => Ok(model),
+            _ => TrackModel::new(self.params.clone()),
+        };
+        let mut model = built.map_err(|e| failure(context, &e))?;
+        self.policy
+            .validate()
+            .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;
+        wheel_loads(inputs, &mut self.loads);
+        model
+            .equilibrate(&self.loads)
+            .map_err(|e| failure(context, &e))?;
+        let info = format!(
+            "model built: {} degrees of freedom, static equilibrium solved",
+            model.dof_count()
+        );
+        self.outputs.evaluate(&model, inputs);
+        self.model = Some(model);
+        Ok(info)
+    }
+
+    fn checkpoint(&self) -> Option<TrackState> {
+        self.model.as_ref().map(TrackModel::state)
+    }
+
+    fn rollback(&mut self, checkpoint: &TrackState) -> Result<(), ModelFailure> {
+        match self.model.as_mut() {
+            Some(model) => model
+                .restore(checkpoint)
+                .map_err(|e| ModelFailure::Invalid(message(&e))),
+            None => Ok(()),
+        }
+    }
+
+    fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
+        for (w, load) in self.loads.iter_mut().enumerate() {
+            *load = WheelLoad {
+                x: inputs.value_at(2 * w, tau),
+                force: inputs.value_at(2 * w + 1, tau),
+            };
+        }
+        match self.model.as_mut() {
+            Some(model) => model.step(h, &self.loads).map_err(|e| failure("", &e)),
+            None => Err(ModelFailure::Invalid("no model".to_owned())),
+        }
+    }
+
+    fn finish_step(&mut self, inputs: &[f64]) {
+        if let Some(model) = &self.model {
+            self.outputs.evaluate(model, inputs);
+        }
+    }
+
+    fn snapshot(&self) -> TrackSnapshot {
+        TrackSnapshot {
+            params: self.params.clone(),
+            policy: self.policy,
+            outputs: self.outputs.clone(),
+            model: self.model.as_ref().map(TrackModel::state),
+        }
+    }
+
+    fn snapshot_has_model(snapshot: &TrackSnapshot) -> bool {
+        snapshot.model.is_some()
+    }
+
+    fn restore(&mut self, saved: &TrackSnapshot) -> Result<(), ModelFailure> {
+        restore(self, saved).map_err(ModelFailure::Invalid)
+    }
+
+    fn write_snapshot(snapshot: &TrackSnapshot, w: &mut Writer) {
+        snapshot.write(w);
+    }
+
+    fn read_snapshot(
+        r: &mut Reader<'_>,
+        _table: &VariableTable<Binding>,
+    ) -> Result<TrackSnapshot, String> {
+        TrackSnapshot::read(r, WHEELS)
+    }
+}
+
+/// fmi2SetFMUstate for the track, all or nothing. The model is rebuilt only
+/// when the saved parameters differ from those of the current model
+/// (rebuilding means refactorizing), so iterating on one step stays cheap.
+fn restore(fmu: &mut TrackFmu, saved: &TrackSnapshot) -> Result<(), String> {
+    let mut rebuilt = None;
+    if let Some(track_state) = &saved.model {
+        let reuse = fmu
+            .model
+            .as_ref()
+            .is_some_and(|m| *m.params() == saved.params);
+        if reuse {
+            if let Some(model) = fmu.model.as_mut() {
+                model.restore(track_state).map_err(|e| message(&e))?;
+            }
+        } else {
+            let mut model = TrackModel::new(saved.params.clone()).map_err(|e| {
+                format!("the saved parameters do not build a model: {}", message(&e))
+            })?;
+            model.restore(track_state).map_err(|e| message(&e))?;
+            rebuilt = Some(model);
+        }
+    } else {
+        fmu.model = None;
+    }
+    if rebuilt.is_some() {
+        fmu.model = rebuilt;
+    }
+    fmu.params = saved.params.clone();
+    fmu.policy = saved.policy;
+    fmu.outputs = saved.outputs.clone();
+    // The outputs are the saved ones now, whatever inputs the cached static
+    // solve was made for: the next read in initialization mode solves again.
+    if let Some((_, solved_for)) = fmu.initial.as_mut() {
+        *solved_for = None;
+    }
+    Ok(())
+}

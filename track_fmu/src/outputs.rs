@@ -1,0 +1,39 @@
+//! The track FMU's outputs as of the last successful computation.
+
+use track_subgrade::model::{SectionResponse, TrackModel};
+
+/// Outputs as of the last successful computation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    /// Rail displacement under each wheel, m.
+    pub z: Vec<f64>,
+    /// Rail velocity under each wheel, m/s.
+    pub v: Vec<f64>,
+    /// Irregularity under each wheel, m.
+    pub eta: Vec<f64>,
+    /// Monitoring-section responses.
+    pub section: SectionResponse,
+}
+
+impl Outputs {
+    /// Zero outputs for `wheels` wheels.
+    pub fn zero(wheels: usize) -> Self {
+        Self {
+            z: vec![0.0; wheels],
+            v: vec![0.0; wheels],
+            eta: vec![0.0; wheels],
+            section: SectionResponse::default(),
+        }
+    }
+
+    /// The outputs of `model` with the wheels at the positions in the
+    /// input slots of `inputs` (x, F per wheel).
+    pub fn evaluate(&mut self, model: &TrackModel, inputs: &[f64]) {
+        for (w, x) in inputs.iter().step_by(2).enumerate() {
+            self.z[w] = model.rail_displacement(*x);
+            self.v[w] = model.rail_velocity(*x);
+            self.eta[w] = model.irregularity(*x);
+        }
+        self.section = model.section();
+    }
+}

@@ -1,0 +1,147 @@
+//! The track's part of a saved FMU state and its bytes.
+//!
+//! Payload layout (after the generic header, see `fmi2::serialize`):
+//! Real, Integer, Boolean parameter values, each as count u32 + values in
+//! the order of the FMU's parameters (the Integer ones end with
+//! `solver.maxSubsteps`); the output vector as count u32 + f64s; model flag
+//! u8 and, if set, model time f64 and displacement, velocity, acceleration
+//! as count u64 + f64s. Every value is checked as a setter would check it.
+
+use fmi2::bytes::{Reader, Writer};
+use fmi2::policy::{StepPolicy, MAX_SUBSTEPS_NAME};
+use track_subgrade::model::{SectionResponse, TrackState};
+use track_subgrade::params::{
+    TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS,
+};
+
+use crate::outputs::Outputs;
+use crate::parameter_names::public;
+
+const SECTION_VALUES: usize = 9;
+
+/// Parameters, outputs and dynamic state of the track.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackSnapshot {
+    /// Parameter values.
+    pub params: TrackParams,
+    /// `solver.maxSubsteps`.
+    pub policy: StepPolicy,
+    /// Output cache.
+    pub outputs: Outputs,
+    /// The model's dynamic state, once the model is built.
+    pub model: Option<TrackState>,
+}
+
+impl TrackSnapshot {
+    /// Appends the payload.
+    pub fn write(&self, w: &mut Writer) {
+        let reals: Vec<f64> = REAL_PARAMETERS
+            .iter()
+            .map(|p| (p.get)(&self.params))
+            .collect();
+        w.reals(&reals);
+        w.u32(INTEGER_PARAMETERS.len() as u32 + 1);
+        INTEGER_PARAMETERS
+            .iter()
+            .for_each(|p| w.u32((p.get)(&self.params) as u32));
+        w.u32(self.policy.max_substeps as u32);
+        w.u32(BOOLEAN_PARAMETERS.len() as u32);
+        BOOLEAN_PARAMETERS
+            .iter()
+            .for_each(|p| w.u8(u8::from((p.get)(&self.params))));
+        let o = &self.outputs;
+        let s = &o.section;
+        let mut out = [o.z.as_slice(), &o.v, &o.eta].concat();
+        out.extend([
+            s.rail_z,
+            s.slab_z,
+            s.slab_a,
+            s.base_z,
+            s.base_a,
+            s.subgrade_z,
+            s.subgrade_v,
+            s.subgrade_a,
+            s.contact_p,
+        ]);
+        w.reals(&out);
+        match &self.model {
+            None => w.u8(0),
+            Some(m) => {
+                w.u8(1);
+                w.f64(m.time);
+                w.long_reals(&m.displacement);
+                w.long_reals(&m.velocity);
+                w.long_reals(&m.acceleration);
+            }
+        }
+    }
+
+    /// Parses the payload of an FMU with `wheels` wheels.
+    pub fn read(r: &mut Reader<'_>, wheels: usize) -> Result<Self, String> {
+        let mut params = TrackParams::default();
+        r.expect_len("Real parameters", REAL_PARAMETERS.len())?;
+        for p in REAL_PARAMETERS {
+            let name = public(p.key).0;
+            let value = r.f64(name)?;
+            if !value.is_finite() {
+                return Err(format!("{name} = {value} is not finite"));
+            }
+            (p.set)(&mut params, value);
+        }
+        r.expect_len("Integer parameters", INTEGER_PARAMETERS.len() + 1)?;
+        for p in INTEGER_PARAMETERS {
+            (p.set)(&mut params, r.u32(public(p.key).0)? as i32);
+        }
+        let policy = StepPolicy {
+            max_substeps: r.u32(MAX_SUBSTEPS_NAME)? as i32,
+        };
+        r.expect_len("Boolean parameters", BOOLEAN_PARAMETERS.len())?;
+        for p in BOOLEAN_PARAMETERS {
+            (p.set)(&mut params, r.u8(public(p.key).0)? != 0);
+        }
+        let out = r.reals("outputs")?;
+        if let Some(bad) = out.iter().find(|v| !v.is_finite()) {
+            return Err(format!("outputs: {bad} is not finite"));
+        }
+        if out.len() != 3 * wheels + SECTION_VALUES {
+            return Err(format!(
+                "outputs: {} values, expected {}",
+                out.len(),
+                3 * wheels + SECTION_VALUES
+            ));
+        }
+        let s = &out[3 * wheels..];
+        let outputs = Outputs {
+            z: out[..wheels].to_vec(),
+            v: out[wheels..2 * wheels].to_vec(),
+            eta: out[2 * wheels..3 * wheels].to_vec(),
+            section: SectionResponse {
+                rail_z: s[0],
+                slab_z: s[1],
+                slab_a: s[2],
+                base_z: s[3],
+                base_a: s[4],
+                subgrade_z: s[5],
+                subgrade_v: s[6],
+                subgrade_a: s[7],
+                contact_p: s[8],
+            },
+        };
+        let model = match r.u8("model flag")? {
+            0 => None,
+            1 => Some(TrackState {
+                time: r.f64("model time")?,
+                displacement: r.long_reals("displacements")?,
+                velocity: r.long_reals("velocities")?,
+                acceleration: r.long_reals("accelerations")?,
+            }),
+            f => return Err(format!("model flag {f} is neither 0 nor 1")),
+        };
+        Ok(Self {
+            params,
+            policy,
+            outputs,
+            model,
+        })
+    }
+}

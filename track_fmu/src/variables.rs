@@ -1,0 +1,301 @@
+//! The track FMU's variables. Value references are laid out so that they
+//! stay stable when the wheel count or the parameter list changes length:
+//! monitoring outputs 1..=9; wheel i (1-based) at 100 + 10 (i - 1) + k with
+//! k = 0 x, 1 F, 2 z, 3 v, 4 eta; Real parameters 1000 + table index,
+//! Integer parameters 2000 + index (then `solver.maxSubsteps`), Boolean
+//! parameters 3000 + index.
+
+use fmi2::policy::{StepPolicy, MAX_SUBSTEPS_DESCRIPTION, MAX_SUBSTEPS_NAME};
+use fmi2::variables::{
+    parameter, unit, Causality, Initial, Kind, Start, Unit, Variability, Variable, VariableTable,
+};
+use track_subgrade::model::SectionResponse;
+use track_subgrade::params::{
+    TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS,
+};
+
+use crate::parameter_names::public;
+
+/// Wheel count N of this build (cargo features `wheels-2`, `wheels-4`
+/// (default), `wheels-6`, `wheels-8`; a non-default choice wins over the
+/// default one so that `--features wheels-6` alone also works).
+pub const WHEELS: usize = if cfg!(feature = "wheels-8") {
+    8
+} else if cfg!(feature = "wheels-6") {
+    6
+} else if cfg!(feature = "wheels-2") {
+    2
+} else {
+    4
+};
+
+/// Wheel counts for which an FMU can be built.
+pub const SUPPORTED_WHEELS: [usize; 4] = [2, 4, 6, 8];
+
+/// Every unit a variable may use.
+pub const UNITS: &[Unit] = &[
+    unit("1", 0, 0, 0),
+    unit("m", 0, 1, 0),
+    unit("m/s", 0, 1, -1),
+    unit("m/s2", 0, 1, -2),
+    unit("m4", 0, 4, 0),
+    unit("s", 0, 0, 1),
+    unit("Hz", 0, 0, -1),
+    unit("N", 1, 1, -2),
+    unit("N/m", 1, 0, -2),
+    unit("N.s/m", 1, 0, -1),
+    unit("N/m3", 1, -2, -2),
+    unit("N.s/m3", 1, -2, -1),
+    unit("Pa", 1, -1, -2),
+    unit("kg/m", 1, -1, 0),
+    unit("kg/m3", 1, -3, 0),
+];
+
+/// A monitoring-section output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Monitor {
+    /// `monitor.rail.z`.
+    RailZ,
+    /// `monitor.slab.z`.
+    SlabZ,
+    /// `monitor.slab.a`.
+    SlabA,
+    /// `monitor.base.z`.
+    BaseZ,
+    /// `monitor.base.a`.
+    BaseA,
+    /// `monitor.subgrade.z`.
+    SubgradeZ,
+    /// `monitor.subgrade.v`.
+    SubgradeV,
+    /// `monitor.subgrade.a`.
+    SubgradeA,
+    /// `monitor.contact.p`.
+    ContactP,
+}
+
+/// Name, unit and description of each monitoring output, in VR order 1..=9.
+const MONITORS: [(Monitor, &str, &str, &str); 9] = [
+    (Monitor::RailZ, "monitor.rail.z", "m", "Rail displacement at the monitoring section (downward positive)"),
+    (Monitor::SlabZ, "monitor.slab.z", "m", "Slab top displacement at the monitoring section (downward positive)"),
+    (Monitor::SlabA, "monitor.slab.a", "m/s2", "Slab top acceleration at the monitoring section (downward positive)"),
+    (Monitor::BaseZ, "monitor.base.z", "m", "Concrete base top displacement at the monitoring section (downward positive)"),
+    (Monitor::BaseA, "monitor.base.a", "m/s2", "Concrete base top acceleration at the monitoring section (downward positive)"),
+    (Monitor::SubgradeZ, "monitor.subgrade.z", "m", "Displacement of the top of the upper subgrade bed at the monitoring section (downward positive)"),
+    (Monitor::SubgradeV, "monitor.subgrade.v", "m/s", "Velocity of the top of the upper subgrade bed at the monitoring section (downward positive)"),
+    (Monitor::SubgradeA, "monitor.subgrade.a", "m/s2", "Acceleration of the top of the upper subgrade bed at the monitoring section (downward positive)"),
+    (Monitor::ContactP, "monitor.contact.p", "Pa", "Base-subgrade contact pressure at the monitoring section (compression positive)"),
+];
+
+impl Monitor {
+    /// The output's value in a section response.
+    pub fn value(self, s: &SectionResponse) -> f64 {
+        match self {
+            Monitor::RailZ => s.rail_z,
+            Monitor::SlabZ => s.slab_z,
+            Monitor::SlabA => s.slab_a,
+            Monitor::BaseZ => s.base_z,
+            Monitor::BaseA => s.base_a,
+            Monitor::SubgradeZ => s.subgrade_z,
+            Monitor::SubgradeV => s.subgrade_v,
+            Monitor::SubgradeA => s.subgrade_a,
+            Monitor::ContactP => s.contact_p,
+        }
+    }
+}
+
+/// What a variable reads or writes; wheel indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Binding {
+    /// Index into [`REAL_PARAMETERS`].
+    RealParameter(usize),
+    /// Index into [`INTEGER_PARAMETERS`].
+    IntegerParameter(usize),
+    /// `solver.maxSubsteps`.
+    MaxSubsteps,
+    /// Index into [`BOOLEAN_PARAMETERS`].
+    BooleanParameter(usize),
+    /// Input `wheel[i].x`.
+    WheelX(usize),
+    /// Input `wheel[i].F`.
+    WheelForce(usize),
+    /// Output `wheel[i].z`.
+    WheelZ(usize),
+    /// Output `wheel[i].v`.
+    WheelV(usize),
+    /// Output `wheel[i].eta`.
+    WheelEta(usize),
+    /// A monitoring-section output.
+    Monitor(Monitor),
+}
+
+/// Value reference of wheel `i` (0-based) quantity `k` (0 x .. 4 eta).
+const fn wheel_vr(i: usize, k: usize) -> u32 {
+    (100 + 10 * i + k) as u32
+}
+
+fn wheel_variables(i: usize) -> [Variable<Binding>; 5] {
+    let n = i + 1;
+    let input = |k, suffix: &str, unit, description: String, binding| Variable {
+        name: format!("wheel[{n}].{suffix}"),
+        vr: wheel_vr(i, k),
+        kind: Kind::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: Initial::Unspecified,
+        unit,
+        description,
+        start: Some(Start::Real(0.0)),
+        binding,
+    };
+    let output = |k, suffix: &str, unit, description: String, binding| Variable {
+        name: format!("wheel[{n}].{suffix}"),
+        vr: wheel_vr(i, k),
+        kind: Kind::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        unit,
+        description,
+        start: None,
+        binding,
+    };
+    [
+        input(0, "x", "m", format!("Position of wheel {n} along the track"), Binding::WheelX(i)),
+        input(1, "F", "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive)"), Binding::WheelForce(i)),
+        output(2, "z", "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::WheelZ(i)),
+        output(3, "v", "m/s", format!("Rail velocity at the position of wheel {n}, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)"), Binding::WheelV(i)),
+        output(4, "eta", "m", format!("Vertical track irregularity under wheel {n} (0 when irregularity.enabled is false)"), Binding::WheelEta(i)),
+    ]
+}
+
+/// The track FMU's table for `wheels` wheels; parameter start values are
+/// the defaults of [`TrackParams`].
+pub fn table(wheels: usize) -> VariableTable<Binding> {
+    let defaults = TrackParams::default();
+    let mut variables: Vec<Variable<Binding>> = MONITORS
+        .iter()
+        .enumerate()
+        .map(|(k, &(m, name, unit, description))| Variable {
+            name: name.to_owned(),
+            vr: k as u32 + 1,
+            kind: Kind::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Initial::Calculated,
+            unit,
+            description: description.to_owned(),
+            start: None,
+            binding: Binding::Monitor(m),
+        })
+        .collect();
+    variables.extend((0..wheels).flat_map(wheel_variables));
+    variables.extend(REAL_PARAMETERS.iter().enumerate().map(|(k, p)| {
+        let start = Start::Real((p.get)(&defaults));
+        let (name, description) = public(p.key);
+        parameter(
+            name,
+            1000 + k,
+            Kind::Real,
+            p.unit,
+            description,
+            start,
+            Binding::RealParameter(k),
+        )
+    }));
+    variables.extend(INTEGER_PARAMETERS.iter().enumerate().map(|(k, p)| {
+        let start = Start::Integer((p.get)(&defaults));
+        let (name, description) = public(p.key);
+        parameter(
+            name,
+            2000 + k,
+            Kind::Integer,
+            "",
+            description,
+            start,
+            Binding::IntegerParameter(k),
+        )
+    }));
+    variables.push(parameter(
+        MAX_SUBSTEPS_NAME,
+        2000 + INTEGER_PARAMETERS.len(),
+        Kind::Integer,
+        "",
+        MAX_SUBSTEPS_DESCRIPTION,
+        Start::Integer(StepPolicy::default().max_substeps),
+        Binding::MaxSubsteps,
+    ));
+    variables.extend(BOOLEAN_PARAMETERS.iter().enumerate().map(|(k, p)| {
+        let start = Start::Boolean((p.get)(&defaults));
+        let (name, description) = public(p.key);
+        parameter(
+            name,
+            3000 + k,
+            Kind::Boolean,
+            "",
+            description,
+            start,
+            Binding::BooleanParameter(k),
+        )
+    }));
+    VariableTable::from_variables("TrackSubgrade", UNITS, variables)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn references_and_names_are_unique_and_sorted() {
+        for wheels in SUPPORTED_WHEELS {
+            let t = table(wheels);
+            assert!(t.variables.windows(2).all(|w| w[0].vr < w[1].vr));
+            let mut names: Vec<_> = t.variables.iter().map(|v| v.name.as_str()).collect();
+            names.sort_unstable();
+            names.dedup();
+            assert_eq!(names.len(), t.variables.len());
+            assert!(t
+                .variables
+                .iter()
+                .all(|v| v.vr < 1000 || v.causality == Causality::Parameter));
+        }
+    }
+
+    #[test]
+    fn every_unit_is_declared() {
+        let t = table(8);
+        for v in &t.variables {
+            assert!(
+                (v.kind != Kind::Real) == v.unit.is_empty(),
+                "{}: Real variables and only they carry a unit",
+                v.name
+            );
+            if v.kind == Kind::Real {
+                assert!(
+                    UNITS.iter().any(|u| u.name == v.unit),
+                    "{} uses {}",
+                    v.name,
+                    v.unit
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn guid_depends_on_interface() {
+        let g4 = table(4).guid();
+        assert_eq!(g4.len(), 38);
+        assert_eq!(g4, table(4).guid());
+        assert_ne!(g4, table(2).guid());
+    }
+
+    #[test]
+    fn find_checks_the_type() {
+        let t = table(WHEELS);
+        let x = t.by_name("wheel[1].x").map(|v| v.vr);
+        assert_eq!(x, Some(100));
+        assert!(t.find(100, Kind::Real).is_some());
+        assert!(t.find(100, Kind::Integer).is_none());
+        assert!(t.find(99, Kind::Real).is_none());
+    }
+}

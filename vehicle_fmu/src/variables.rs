@@ -1,0 +1,208 @@
+//! The vehicle FMU's variables. Value references: body outputs 1..=3;
+//! wheel i (1-based) at 100 + 10 (i - 1) + k with k = 0 zRail, 1 eta
+//! (inputs), 2 x, 3 F, 4 z (outputs); Real parameters 1000 + k, the run
+//! settings first, then the half-car data; the Integer parameter
+//! `solver.maxSubsteps` 2000.
+
+use fmi2::policy::{StepPolicy, MAX_SUBSTEPS_DESCRIPTION, MAX_SUBSTEPS_NAME};
+use fmi2::variables::{
+    parameter, unit, Causality, Initial, Kind, Start, Unit, Variability, Variable, VariableTable,
+};
+use track_subgrade::vehicle::WHEELS;
+use track_subgrade::vehicle_settings::{VehicleParam, VehicleSettings, VEHICLE_DATA, VEHICLE_RUN};
+
+/// What a vehicle variable reads or writes; wheel indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Binding {
+    /// Real parameter k (value reference 1000 + k).
+    Parameter(usize),
+    /// Integer parameter `solver.maxSubsteps`.
+    MaxSubsteps,
+    /// Input `wheel[i].zRail`.
+    RailZ(usize),
+    /// Input `wheel[i].eta`.
+    Eta(usize),
+    /// Output `wheel[i].x`.
+    WheelX(usize),
+    /// Output `wheel[i].F`.
+    WheelForce(usize),
+    /// Output `wheel[i].z`.
+    WheelZ(usize),
+    /// Output `body.z`.
+    BodyZ,
+    /// Output `body.a`.
+    BodyA,
+    /// Output `body.pitch`.
+    BodyPitch,
+}
+
+/// Every unit a vehicle variable uses.
+pub const UNITS: &[Unit] = &[
+    unit("m", 0, 1, 0),
+    unit("m/s", 0, 1, -1),
+    unit("m/s2", 0, 1, -2),
+    unit("rad", 0, 0, 0),
+    unit("s", 0, 0, 1),
+    unit("kg", 1, 0, 0),
+    unit("kg.m2", 1, 2, 0),
+    unit("N", 1, 1, -2),
+    unit("N/m", 1, 0, -2),
+    unit("N.s/m", 1, 0, -1),
+];
+
+/// Public name and description of each vehicle parameter.
+pub fn public(key: VehicleParam) -> (&'static str, &'static str) {
+    use VehicleParam::*;
+    match key {
+        Speed => ("vehicle.speed", "Running speed (default 250 km/h)"),
+        StartX => ("vehicle.startX", "Position of the car-body centre along the track at t = 0"),
+        Dt => ("solver.dt", "Internal time step; a communication step h is done in ceil(h / solver.dt) equal substeps"),
+        BodyMass => ("vehicle.bodyMass", "Car body mass carried by one rail (half of 41600 kg)"),
+        BodyPitchInertia => ("vehicle.bodyPitchInertia", "Car body pitch inertia, one rail (half of 2.08e6 kg m2; assumed, not in the paper)"),
+        BogieMass => ("vehicle.bogieMass", "Bogie mass, one rail (half of 3200 kg)"),
+        BogiePitchInertia => ("vehicle.bogiePitchInertia", "Bogie pitch inertia, one rail (half of 3.93e3 kg m2; assumed, not in the paper)"),
+        WheelMass => ("vehicle.wheelMass", "Wheelset mass, one rail (half of 2000 kg)"),
+        PrimaryK => ("vehicle.primary.k", "Primary suspension stiffness per axle box"),
+        PrimaryC => ("vehicle.primary.c", "Primary suspension damping per axle box"),
+        SecondaryK => ("vehicle.secondary.k", "Secondary suspension stiffness per bogie side"),
+        SecondaryC => ("vehicle.secondary.c", "Secondary suspension damping per bogie side"),
+        HalfBogieDistance => ("vehicle.halfBogieDistance", "Half distance between the bogie centres (assumed, not in the paper)"),
+        HalfWheelbase => ("vehicle.halfWheelbase", "Half wheelbase of a bogie (assumed, not in the paper)"),
+        WheelRadius => ("vehicle.wheelRadius", "Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) (assumed, not in the paper)"),
+    }
+}
+
+/// Public name of a vehicle parameter.
+pub fn parameter_name(key: VehicleParam) -> &'static str {
+    public(key).0
+}
+
+/// Number of Real parameters: the run settings, then the half-car data.
+pub fn real_parameter_count() -> usize {
+    VEHICLE_RUN.real.len() + VEHICLE_DATA.real.len()
+}
+
+/// Key and unit of Real parameter `k` (value reference 1000 + k).
+pub fn real_parameter_key(k: usize) -> (VehicleParam, &'static str) {
+    match VEHICLE_RUN.real.get(k) {
+        Some(p) => (p.key, p.unit),
+        None => {
+            let p = &VEHICLE_DATA.real[k - VEHICLE_RUN.real.len()];
+            (p.key, p.unit)
+        }
+    }
+}
+
+/// Reads Real parameter `k`.
+pub fn real_parameter(k: usize, s: &VehicleSettings) -> f64 {
+    match VEHICLE_RUN.real.get(k) {
+        Some(p) => (p.get)(s),
+        None => (VEHICLE_DATA.real[k - VEHICLE_RUN.real.len()].get)(&s.vehicle),
+    }
+}
+
+/// Writes Real parameter `k`.
+pub fn set_real_parameter(k: usize, s: &mut VehicleSettings, value: f64) {
+    match VEHICLE_RUN.real.get(k) {
+        Some(p) => (p.set)(s, value),
+        None => (VEHICLE_DATA.real[k - VEHICLE_RUN.real.len()].set)(&mut s.vehicle, value),
+    }
+}
+
+fn real(
+    name: String,
+    vr: u32,
+    causality: Causality,
+    unit: &'static str,
+    description: String,
+    binding: Binding,
+) -> Variable<Binding> {
+    let input = causality == Causality::Input;
+    Variable {
+        name,
+        vr,
+        kind: Kind::Real,
+        causality,
+        variability: Variability::Continuous,
+        initial: if input {
+            Initial::Unspecified
+        } else {
+            Initial::Calculated
+        },
+        unit,
+        description,
+        start: input.then_some(Start::Real(0.0)),
+        binding,
+    }
+}
+
+fn wheel_variables(i: usize) -> [Variable<Binding>; 5] {
+    let n = i + 1;
+    let vr = |k: usize| (100 + 10 * i + k) as u32;
+    let name = |suffix: &str| format!("wheel[{n}].{suffix}");
+    [
+        real(name("zRail"), vr(0), Causality::Input, "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::RailZ(i)),
+        real(name("eta"), vr(1), Causality::Input, "m", format!("Vertical track irregularity under wheel {n} (downward positive); the rail top is zRail + eta"), Binding::Eta(i)),
+        real(name("x"), vr(2), Causality::Output, "m", format!("Position of wheel {n} along the track (wheel 1 leads)"), Binding::WheelX(i)),
+        real(name("F"), vr(3), Causality::Output, "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive), Hertzian"), Binding::WheelForce(i)),
+        real(name("z"), vr(4), Causality::Output, "m", format!("Displacement of wheelset {n} (downward positive, from the unloaded vehicle)"), Binding::WheelZ(i)),
+    ]
+}
+
+/// The vehicle FMU's table.
+pub fn table() -> VariableTable<Binding> {
+    let defaults = VehicleSettings::default();
+    let mut variables = vec![
+        real("body.z".into(), 1, Causality::Output, "m", "Car body vertical displacement at its centre (downward positive, from the unloaded vehicle)".into(), Binding::BodyZ),
+        real("body.a".into(), 2, Causality::Output, "m/s2", "Car body vertical acceleration at its centre (downward positive)".into(), Binding::BodyA),
+        real("body.pitch".into(), 3, Causality::Output, "rad", "Car body pitch angle (positive nose down)".into(), Binding::BodyPitch),
+    ];
+    variables.extend((0..WHEELS).flat_map(wheel_variables));
+    variables.extend((0..real_parameter_count()).map(|k| {
+        let (key, unit) = real_parameter_key(k);
+        let (name, description) = public(key);
+        parameter(
+            name,
+            1000 + k,
+            Kind::Real,
+            unit,
+            description,
+            Start::Real(real_parameter(k, &defaults)),
+            Binding::Parameter(k),
+        )
+    }));
+    variables.push(parameter(
+        MAX_SUBSTEPS_NAME,
+        2000,
+        Kind::Integer,
+        "",
+        MAX_SUBSTEPS_DESCRIPTION,
+        Start::Integer(StepPolicy::default().max_substeps),
+        Binding::MaxSubsteps,
+    ));
+    VariableTable::from_variables("VehicleCRH2C", UNITS, variables)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_references_are_unique_and_units_declared() {
+        let t = table();
+        assert!(t.variables.windows(2).all(|w| w[0].vr < w[1].vr));
+        let mut names: Vec<_> = t.variables.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), t.variables.len());
+        for v in &t.variables {
+            let dimensionless = v.unit.is_empty();
+            assert!(
+                dimensionless || UNITS.iter().any(|u| u.name == v.unit),
+                "{}",
+                v.name
+            );
+        }
+        assert_eq!(t.variables.iter().filter(|v| v.vr >= 1000).count(), 16);
+    }
+}
