@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{02aecd46-7fc4-0a7b-1529-80d31c4dd1de}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{ab2ada05-fa59-582d-8d86-360f0d52f597}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -28,6 +28,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -141,6 +144,54 @@
     </ScalarVariable>
     <ScalarVariable name="wheel[4].eta" valueReference="134" description="Vertical track irregularity under wheel 4 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].compliance[1]" valueReference="500" description="Change of wheel[1].z at the end of the next step per newton of wheel[1].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].compliance[2]" valueReference="501" description="Change of wheel[1].z at the end of the next step per newton of wheel[2].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].compliance[3]" valueReference="502" description="Change of wheel[1].z at the end of the next step per newton of wheel[3].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].compliance[4]" valueReference="503" description="Change of wheel[1].z at the end of the next step per newton of wheel[4].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].compliance[1]" valueReference="510" description="Change of wheel[2].z at the end of the next step per newton of wheel[1].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].compliance[2]" valueReference="511" description="Change of wheel[2].z at the end of the next step per newton of wheel[2].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].compliance[3]" valueReference="512" description="Change of wheel[2].z at the end of the next step per newton of wheel[3].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].compliance[4]" valueReference="513" description="Change of wheel[2].z at the end of the next step per newton of wheel[4].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].compliance[1]" valueReference="520" description="Change of wheel[3].z at the end of the next step per newton of wheel[1].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].compliance[2]" valueReference="521" description="Change of wheel[3].z at the end of the next step per newton of wheel[2].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].compliance[3]" valueReference="522" description="Change of wheel[3].z at the end of the next step per newton of wheel[3].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].compliance[4]" valueReference="523" description="Change of wheel[3].z at the end of the next step per newton of wheel[4].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].compliance[1]" valueReference="530" description="Change of wheel[4].z at the end of the next step per newton of wheel[1].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].compliance[2]" valueReference="531" description="Change of wheel[4].z at the end of the next step per newton of wheel[2].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].compliance[3]" valueReference="532" description="Change of wheel[4].z at the end of the next step per newton of wheel[3].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].compliance[4]" valueReference="533" description="Change of wheel[4].z at the end of the next step per newton of wheel[4].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
     </ScalarVariable>
     <ScalarVariable name="track.length" valueReference="1000" description="Length of the modelled track" causality="parameter" variability="fixed" initial="exact">
       <Real start="500" unit="m"/>
@@ -337,6 +388,22 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -360,6 +427,22 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

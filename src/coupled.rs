@@ -68,6 +68,13 @@ impl Coupled {
     }
 
     /// The track model.
+    /// The track and the vehicle's motion in their joint static
+    /// equilibrium (or wherever the steps left them), for a run by another
+    /// scheme from the same start.
+    pub fn into_parts(self) -> (TrackModel, VehicleMotion) {
+        (self.track, self.motion)
+    }
+
     pub fn track(&self) -> &TrackModel {
         &self.track
     }

@@ -18,6 +18,8 @@ pub enum Input {
     WheelPosition(usize),
     /// The force of a wheel on the rail, N.
     WheelForce(usize),
+    /// The vertical displacement of a wheel, m.
+    WheelDisplacement(usize),
     /// The internal step, s.
     StepSize,
 }

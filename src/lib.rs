@@ -12,6 +12,7 @@ pub mod assembly;
 pub mod coupled;
 pub mod elements;
 pub mod error;
+pub mod exchange;
 pub mod factor;
 pub mod grading;
 pub mod irregularity;

@@ -8,14 +8,30 @@
 //! The track is linear, so the effective matrix is factorized once per step
 //! size; a step is one fused product and two triangular solves, with no
 //! allocation. Unconditionally stable and without numerical damping.
+//!
+//! A few factors are kept, most recently used first, for masters that
+//! alternate step sizes. A step size within [`SAME_STEP`] (relative) of a
+//! factorized one reuses that factor and integrates with its step size: a
+//! master that passes h as the difference of two time points t[k+1] - t[k]
+//! makes h wobble by a few ulp of t, which is 1e-6 of h = 1e-4 s at t of
+//! about 4e5 s. Integrating with a step 1e-6 off shifts the model's
+//! frequencies by at most 1e-6 relative, far below the scheme's own period
+//! error, (omega dt)^2 / 12.
 
 use crate::assembly::System;
 use crate::error::{Divergence, ModelError};
 use crate::factor::{Factor, Symbolic};
 use crate::sparse::Values;
 
-const BETA: f64 = 0.25;
-const GAMMA: f64 = 0.5;
+/// Newmark beta of the average-acceleration scheme.
+pub const BETA: f64 = 0.25;
+/// Newmark gamma of the average-acceleration scheme.
+pub const GAMMA: f64 = 0.5;
+
+/// Relative difference of step sizes below which a factor is reused.
+pub const SAME_STEP: f64 = 1e-6;
+/// Number of factors kept (each as large as the factor of the model).
+pub const CACHED_FACTORS: usize = 3;
 
 /// Displacement, velocity and acceleration of every free dof.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,11 +55,12 @@ impl Kinematics {
     }
 }
 
-/// The integrator: the factorized effective matrix for one step size and the
-/// step's work vectors.
+/// The integrator: the factorized effective matrices of the last few step
+/// sizes and the step's work vectors.
 pub struct Newmark {
-    dt: f64,
-    effective: Factor,
+    /// (step size s, factor of M + gamma dt C + beta dt^2 K), the one in use
+    /// first; never empty.
+    factors: Vec<(f64, Factor)>,
     u_pred: Vec<f64>,
     v_pred: Vec<f64>,
     rhs: Vec<f64>,
@@ -55,32 +72,55 @@ impl Newmark {
         let n = system.pattern.n;
         let effective = Factor::new(symbolic, &system.pattern, &effective_matrix(system, dt))?;
         Ok(Newmark {
-            dt,
-            effective,
+            factors: vec![(dt, effective)],
             u_pred: vec![0.0; n],
             v_pred: vec![0.0; n],
             rhs: vec![0.0; n],
         })
     }
 
-    /// The step size the effective matrix is factorized for, s.
-    pub fn dt(&self) -> f64 {
-        self.dt
+    /// Overwrites `rhs` with A^-1 rhs for the effective matrix A in use.
+    pub fn solve(&mut self, symbolic: &Symbolic, rhs: &mut [f64]) {
+        self.factors[0].1.solve_in_place(symbolic, rhs);
     }
 
-    /// Refactorizes for a new step size `dt` s.
+    /// The step size of the factor in use, s.
+    pub fn dt(&self) -> f64 {
+        self.factors[0].0
+    }
+
+    /// Makes the factor for step `dt` s the one in use: a kept one within
+    /// [`SAME_STEP`] of it, else a new factorization, which replaces the
+    /// least recently used factor once [`CACHED_FACTORS`] are kept.
     pub fn set_dt(
         &mut self,
         system: &System,
         symbolic: &Symbolic,
         dt: f64,
     ) -> Result<(), ModelError> {
-        // A failed refactorization leaves partly overwritten values: mark
-        // the factor as valid for no step, so the next step refactorizes.
-        self.dt = f64::NAN;
-        self.effective
-            .refactor(symbolic, &system.pattern, &effective_matrix(system, dt))?;
-        self.dt = dt;
+        if let Some(k) = self
+            .factors
+            .iter()
+            .position(|(d, _)| (dt - d).abs() <= SAME_STEP * dt)
+        {
+            self.factors[..=k].rotate_right(1);
+            return Ok(());
+        }
+        let values = effective_matrix(system, dt);
+        if self.factors.len() < CACHED_FACTORS {
+            let factor = Factor::new(symbolic, &system.pattern, &values)?;
+            self.factors.insert(0, (dt, factor));
+            return Ok(());
+        }
+        let last = self.factors.len() - 1;
+        // A failed refactorization leaves partly overwritten values: the
+        // entry is valid for no step until it is factorized again.
+        self.factors[last].0 = f64::NAN;
+        self.factors[last]
+            .1
+            .refactor(symbolic, &system.pattern, &values)?;
+        self.factors[last].0 = dt;
+        self.factors.rotate_right(1);
         Ok(())
     }
 
@@ -96,7 +136,7 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        let dt = self.dt;
+        let dt = self.dt();
         for i in 0..state.u.len() {
             self.u_pred[i] = state.u[i] + dt * state.v[i] + (0.5 - BETA) * dt * dt * state.a[i];
             self.v_pred[i] = state.v[i] + (1.0 - GAMMA) * dt * state.a[i];
@@ -110,7 +150,7 @@ impl Newmark {
                 self.rhs[pattern.rows[p]] -= c[p] * vc + k[p] * uc;
             }
         }
-        self.effective.solve_in_place(symbolic, &mut self.rhs);
+        self.factors[0].1.solve_in_place(symbolic, &mut self.rhs);
         let bdt2 = BETA * dt * dt;
         let new_u = self.u_pred.iter().zip(&self.rhs).map(|(u, a)| u + bdt2 * a);
         if let Some(fault) = out_of_bounds(new_u, limit) {

@@ -76,7 +76,7 @@ impl Default for VehicleParams {
 impl VehicleParams {
     /// Hertz contact coefficient G = 4.57e-8 R^-0.149 (conical tread), m/N^(2/3).
     pub fn hertz_coefficient(&self) -> f64 {
-        4.57e-8 * self.wheel_radius.powf(-0.149)
+        hertz_coefficient(self.wheel_radius)
     }
 
     /// Offsets of the wheels from the car body centre along the track, m,
@@ -159,6 +159,12 @@ impl VehicleParams {
         }
         g
     }
+}
+
+/// The Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of a wheel of
+/// radius `radius` m on the rail (the paper's eq. 6).
+pub fn hertz_coefficient(radius: f64) -> f64 {
+    4.57e-8 * radius.powf(-0.149)
 }
 
 /// Hertz force, N, for the compression `dz` m with coefficient `g` m/N^(2/3).

@@ -102,6 +102,32 @@ impl VehicleIntegrator {
         Ok(())
     }
 
+    /// One step of `h` s from `m` under wheel-rail forces `forces` N,
+    /// upward on the wheels, held over the step: the vehicle's side of a
+    /// track that solves the contact itself.
+    pub fn step_with_forces(
+        &mut self,
+        m: &VehicleMotion,
+        h: f64,
+        forces: &[f64; WHEELS],
+    ) -> Result<VehicleMotion, ModelError> {
+        self.prepare(h)?;
+        let q_pred = m.q + m.v * h + m.a * ((0.5 - BETA) * h * h);
+        let v_pred = m.v + m.a * ((1.0 - GAMMA) * h);
+        let mut contact = Vector::zeros();
+        for w in 0..WHEELS {
+            contact[6 + w] = forces[w];
+        }
+        let a = self.effective_inverse
+            * (self.gravity - self.damping * v_pred - self.stiffness * q_pred - contact);
+        Ok(VehicleMotion {
+            q: q_pred + a * (BETA * h * h),
+            v: v_pred + a * (GAMMA * h),
+            a,
+            forces: *forces,
+        })
+    }
+
     /// One step of `h` s from `m` to a rail whose top at the end of the
     /// step is `rail_top` m; the forces of `m` start the Newton iteration.
     pub fn step(

@@ -10,13 +10,12 @@
 //!   from a figure ("about").
 //! - 6.3 m of mud pumping, rail and slab +-10 %, base +-15 %: not
 //!   calibrated at all; the base spans the void as a unit-width 2D plate,
-//!   which DESIGN.md expects to come close to the paper, and the paper's
+//!   which is expected to come close to the paper, and the paper's
 //!   3.5 / 3.0 / 2.75 mm are read from a figure.
 //!
 //! The vehicle's numbers (wheel force 107 kN, car body 0.95 m/s2) are not
 //! asserted: the paper's irregularity profile is not given and a 1.22 mm
-//! RMS spectrum over 2 to 200 m gives far less (README, "Paper vs this
-//! model").
+//! RMS spectrum over 2 to 200 m gives far less (docs/paper-comparison.md).
 
 use track_subgrade::coupled::Coupled;
 use track_subgrade::params::MudPumping;

@@ -2,7 +2,7 @@
 //! (four 68.7 kN wheels, bogie centres 17.5 m apart, wheelbase 2.5 m) passing
 //! a slab centre quasi-statically. The paper reports about 0.75, 0.2 and
 //! 0.12 mm for rail, slab and base under the moving car at 250 km/h.
-//! `subgrade.width` is calibrated to these values (DESIGN.md section 3), so
+//! `subgrade.width` is calibrated to these values (docs/model.md), so
 //! this is a regression guard on that calibration; the tolerances are the
 //! precision the paper's "about" values are read with from its Figure 6
 //! (rail and base +-5 %, slab +-10 %, whose model gap to the base is

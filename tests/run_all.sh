@@ -30,4 +30,5 @@ cargo run --release -p fmu_build
 # fmu_build writes the FMUs and the SSP to <workspace>/target/fmu whatever
 # CARGO_TARGET_DIR is.
 TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" VEHICLE_FMU="$PWD/target/fmu/VehicleCRH2C.fmu" \
-    VEHICLE_TRACK_SSP="$PWD/target/fmu/VehicleTrack.ssp" .venv/bin/python -m pytest tests/python
+    VEHICLE_TRACK_SSP="$PWD/target/fmu/VehicleTrack.ssp" CONTACT_FMU="$PWD/target/fmu/TrackSubgradeContact.fmu" \
+    .venv/bin/python -m pytest tests/python

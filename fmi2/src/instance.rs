@@ -131,7 +131,10 @@ impl<M: Fmu2Model> Instance<M> {
     /// of the step and keeps the previous outputs readable; a diverged step
     /// is discarded, a step that met an input the model cannot use failed.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
-        let tolerance = 1e-9 * t.abs().max(1.0);
+        // A master's time points differ from t + h accumulated here by the
+        // rounding of its own arithmetic, a few ulp of t; anything more is
+        // a skipped or repeated interval, whatever the size of t.
+        let tolerance = 16.0 * f64::EPSILON * t.abs().max(self.time.abs());
         if !t.is_finite() || (t - self.time).abs() > tolerance {
             return Err(format!(
                 "currentCommunicationPoint = {t} s differs from the current time {} s",
@@ -177,7 +180,7 @@ impl<M: Fmu2Model> Instance<M> {
             }
         }
         self.inputs.advance(h);
-        self.fmu.finish_step(self.inputs.values());
+        self.fmu.finish_step(self.inputs.values(), sub, n);
         self.time = t + h;
         self.last_successful_time = self.time;
         Ok(())
@@ -207,7 +210,7 @@ impl<M: Fmu2Model> Instance<M> {
     }
 
     /// Reads a Real variable.
-    pub fn get_real(&self, vr: u32) -> Result<f64, CallError> {
+    pub fn get_real(&mut self, vr: u32) -> Result<f64, CallError> {
         let binding = self.lookup(vr, Kind::Real)?.binding;
         if let Some(slot) = self.table.input_slot(vr) {
             return Ok(self.inputs.values()[slot]);
@@ -215,6 +218,57 @@ impl<M: Fmu2Model> Instance<M> {
         self.fmu
             .get_real(binding)
             .ok_or_else(|| format!("value reference {vr} is not a Real").into())
+    }
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown[u] = sum over k of
+    /// d unknowns[u] / d knowns[k] dv_known[k]`, unknowns outputs and knowns
+    /// inputs. All or nothing: `dv_unknown` is written only on success.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), CallError> {
+        if !self.table.provides_directional_derivative {
+            return Err(
+                "directional derivatives are not provided (providesDirectionalDerivative = false)"
+                    .into(),
+            );
+        }
+        let mut pairs = Vec::with_capacity(knowns.len());
+        for (&vr, &dv) in knowns.iter().zip(dv_known) {
+            let v = self.lookup(vr, Kind::Real)?;
+            if v.causality != Causality::Input {
+                return Err(format!("known {} is not an input", v.name).into());
+            }
+            if !dv.is_finite() {
+                return Err(format!("dvKnown of {} = {dv} is not finite", v.name).into());
+            }
+            pairs.push((v.binding, dv));
+        }
+        let mut unknown_bindings = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let v = self.lookup(vr, Kind::Real)?;
+            if v.causality != Causality::Output {
+                return Err(format!("unknown {} is not an output", v.name).into());
+            }
+            unknown_bindings.push(v.binding);
+        }
+        let mut results = Vec::with_capacity(unknowns.len());
+        for unknown in unknown_bindings {
+            let mut sum = 0.0;
+            for &(known, dv) in &pairs {
+                let d = self
+                    .fmu
+                    .partial_derivative(unknown, known)
+                    .map_err(|e| CallError::Refused(e.message().to_owned()))?;
+                sum += d * dv;
+            }
+            results.push(sum);
+        }
+        dv_unknown.copy_from_slice(&results);
+        Ok(())
     }
 
     /// Reads an Integer variable.

@@ -36,9 +36,10 @@ pub trait Fmu2Model: Sized + 'static {
     /// A fresh model: default parameters.
     fn new(table: &VariableTable<Self::Binding>) -> Self;
 
-    /// Reads a Real parameter or output; `None` when the binding has
-    /// another base type or is an input (the instance holds those).
-    fn get_real(&self, binding: Self::Binding) -> Option<f64>;
+    /// Reads a Real parameter or output (`&mut`: an output may be computed
+    /// on demand); `None` when the binding has another base type or is an
+    /// input (the instance holds those).
+    fn get_real(&mut self, binding: Self::Binding) -> Option<f64>;
     /// Reads an Integer variable.
     fn get_integer(&self, binding: Self::Binding) -> Option<i32>;
     /// Reads a Boolean variable.
@@ -70,9 +71,23 @@ pub trait Fmu2Model: Sized + 'static {
     /// One substep of `h` s ending `tau` s after the start of the
     /// communication step, where the model evaluates `inputs`.
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure>;
-    /// After a successful communication step: evaluates the outputs at the
-    /// inputs' end values `inputs`.
-    fn finish_step(&mut self, inputs: &[f64]);
+    /// After a successful communication step of `substeps` substeps of
+    /// `h` s: evaluates the outputs at the inputs' end values `inputs`.
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64);
+
+    /// d `unknown` / d `known` for fmi2GetDirectionalDerivative, an output
+    /// with respect to an input, as of the last step; only called when the
+    /// table provides directional derivatives. The default provides none.
+    fn partial_derivative(
+        &mut self,
+        _unknown: Self::Binding,
+        _known: Self::Binding,
+    ) -> Result<f64, ModelFailure> {
+        Err(ModelFailure::Invalid(
+            "directional derivatives are not provided (providesDirectionalDerivative = false)"
+                .to_owned(),
+        ))
+    }
 
     /// fmi2GetFMUstate: the model's part of the state.
     fn snapshot(&self) -> Self::Snapshot;

@@ -86,7 +86,7 @@ impl Fmu2Model for Counter {
         }
     }
 
-    fn get_real(&self, binding: Binding) -> Option<f64> {
+    fn get_real(&mut self, binding: Binding) -> Option<f64> {
         match binding {
             Binding::Y => Some(self.y),
             Binding::Dt => Some(self.dt),
@@ -152,7 +152,7 @@ impl Fmu2Model for Counter {
         Ok(())
     }
 
-    fn finish_step(&mut self, _inputs: &[f64]) {}
+    fn finish_step(&mut self, _inputs: &[f64], _h: f64, _substeps: u64) {}
 
     fn snapshot(&self) -> Counter {
         self.clone()

@@ -136,6 +136,10 @@ pub struct VariableTable<B> {
     pub variables: Vec<Variable<B>>,
     /// Per variable, its input slot (Real inputs only).
     input_slots: Vec<Option<usize>>,
+    /// Whether fmi2GetDirectionalDerivative gives derivatives
+    /// (`providesDirectionalDerivative`), see
+    /// [`crate::model::Fmu2Model::partial_derivative`].
+    pub provides_directional_derivative: bool,
 }
 
 impl<B> VariableTable<B> {
@@ -162,7 +166,14 @@ impl<B> VariableTable<B> {
             units,
             variables,
             input_slots,
+            provides_directional_derivative: false,
         }
+    }
+
+    /// The table of an FMU that provides directional derivatives.
+    pub fn with_directional_derivatives(mut self) -> Self {
+        self.provides_directional_derivative = true;
+        self
     }
 
     /// The variable with value reference `vr` and base type `kind`.
@@ -192,6 +203,9 @@ impl<B> VariableTable<B> {
     pub fn fingerprint(&self) -> u64 {
         let mut h = Fnv1a::default();
         h.write_str(self.model);
+        if self.provides_directional_derivative {
+            h.write_str("providesDirectionalDerivative");
+        }
         for v in &self.variables {
             h.write_str(&v.name);
             h.write(&v.vr.to_le_bytes());

@@ -89,6 +89,19 @@ pub fn page_of<B>(title: &str, markdown: &str, preface: &str, table: &VariableTa
     page(title, &body)
 }
 
+/// The prose of the contact track's page: docs/fmu-track-contact.md.
+pub const CONTACT_TEXT: &str = include_str!("../../docs/fmu-track-contact.md");
+
+/// The HTML documentation of TrackSubgradeContact.fmu (four wheels).
+pub fn generate_contact() -> String {
+    let t = track_fmu::contact_table(4);
+    let preface = format!(
+        "<p>FMI 2.0 Co-Simulation, GUID <code>{}</code>, 4 wheels.</p>",
+        t.guid()
+    );
+    page_of("TrackSubgradeContact FMU", CONTACT_TEXT, &preface, &t)
+}
+
 /// The HTML documentation of an FMU with `wheels` wheels.
 pub fn generate(wheels: usize) -> String {
     let t = track_table(wheels);

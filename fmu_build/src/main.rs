@@ -135,6 +135,25 @@ fn track(root: &Path, options: &Options) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
+/// TrackSubgradeContact.fmu: the track with the wheel–rail contact inside.
+fn contact_track(root: &Path, options: &Options) -> Result<PathBuf, String> {
+    let mut files = binaries(
+        root,
+        "track_contact_cdylib",
+        "TrackSubgradeContact",
+        None,
+        &options.platforms,
+    )?;
+    let xml = fmu_build::model_description::generate_contact().map_err(|e| e.to_string())?;
+    write_committed(root, "modelDescription/TrackSubgradeContact", &xml)?;
+    let html = fmu_build::documentation::generate_contact();
+    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
+    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
+    let fmu = output_dir(root)?.join("TrackSubgradeContact.fmu");
+    pack(&fmu, &files)?;
+    Ok(fmu)
+}
+
 fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
     let mut files = binaries(
         root,
@@ -183,8 +202,9 @@ fn run() -> Result<Vec<PathBuf>, String> {
     if options.wheels != DEFAULT_WHEELS {
         return Ok(vec![track, vehicle]);
     }
+    let contact = contact_track(&root, &options)?;
     let ssp = system(&root, &track, &vehicle)?;
-    Ok(vec![track, vehicle, ssp])
+    Ok(vec![track, contact, vehicle, ssp])
 }
 
 fn main() -> ExitCode {

@@ -46,6 +46,14 @@ pub fn generate(wheels: usize) -> io::Result<String> {
     generate_for(&track_fmu::variables::table(wheels), &description)
 }
 
+/// The modelDescription.xml of TrackSubgradeContact.fmu (four wheels).
+pub fn generate_contact() -> io::Result<String> {
+    generate_for(
+        &track_fmu::contact_table(4),
+        "Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out",
+    )
+}
+
 /// The vehicle FMU's modelDescription.xml.
 pub fn generate_vehicle() -> io::Result<String> {
     generate_for(
@@ -81,7 +89,14 @@ pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Resul
                     ("maxOutputDerivativeOrder", "0"),
                     ("canGetAndSetFMUstate", "true"),
                     ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", "false"),
+                    (
+                        "providesDirectionalDerivative",
+                        if table.provides_directional_derivative {
+                            "true"
+                        } else {
+                            "false"
+                        },
+                    ),
                     ("canNotUseMemoryManagementFunctions", "true"),
                 ])
                 .write_empty()?;

@@ -94,6 +94,14 @@ fn the_vehicle_page_carries_docs_fmu_vehicle() {
 }
 
 #[test]
+fn the_contact_page_carries_docs_fmu_track_contact() {
+    assert_carries(
+        &fmu_build::documentation::generate_contact(),
+        "../docs/fmu-track-contact.md",
+    );
+}
+
+#[test]
 fn a_changed_text_is_noticed() {
     let page = fmu_build::documentation::generate(4);
     let text = html_text(&page);

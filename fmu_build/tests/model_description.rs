@@ -29,6 +29,20 @@ fn every_wheel_count_describes_its_own_variables() {
 }
 
 #[test]
+fn committed_contact_model_description_is_current() {
+    let fresh = fmu_build::model_description::generate_contact().expect("generation");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../modelDescription/TrackSubgradeContact/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path)
+        .expect("modelDescription/TrackSubgradeContact/modelDescription.xml");
+    assert!(
+        committed == fresh,
+        "{} is stale: regenerate it with `cargo run --release -p fmu_build`",
+        path.display()
+    );
+}
+
+#[test]
 fn committed_vehicle_model_description_is_current() {
     let fresh = fmu_build::model_description::generate_vehicle().expect("generation");
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -41,6 +41,11 @@ pub struct TrackFmu {
     /// The wheel loads of the current substep, kept so that a step
     /// allocates nothing.
     loads: Vec<WheelLoad>,
+    /// The substep s and substep count of the next step, as of the last.
+    next_step: (f64, u64),
+    /// `wheel[i].compliance[j]`, row-major, for the positions it was
+    /// computed at; `None` until asked for after a change.
+    compliance: Option<(Vec<f64>, Vec<f64>)>,
     /// The model built for outputs in initialization mode, and the inputs
     /// its static state was solved for; fmi2ExitInitializationMode takes it
     /// over when the parameters have not changed since.
@@ -51,6 +56,27 @@ impl TrackFmu {
     fn loads_for(&mut self, inputs: &[f64]) -> &[WheelLoad] {
         wheel_loads(inputs, &mut self.loads);
         &self.loads
+    }
+
+    /// `wheel[i].compliance[j]` at the wheel positions of the outputs (the
+    /// end of the last step), computed when they or the step changed;
+    /// `None` before any model could be built (the outputs then keep their
+    /// start value 0).
+    fn compliance_now(&mut self) -> Option<&[f64]> {
+        let x = &self.outputs.x;
+        let current = matches!(&self.compliance, Some((at, _)) if at == x);
+        if !current {
+            // In initialization mode, the model of the static outputs.
+            let model = match (self.model.as_mut(), self.initial.as_mut()) {
+                (Some(model), _) | (None, Some((model, _))) => model,
+                (None, None) => return None,
+            };
+            let (sub, n) = self.next_step;
+            let mut c = vec![0.0; WHEELS * WHEELS];
+            model.compliance(x, sub, n as usize, &mut c).ok()?;
+            self.compliance = Some((x.clone(), c));
+        }
+        self.compliance.as_ref().map(|(_, c)| c.as_slice())
     }
 }
 
@@ -73,11 +99,16 @@ impl Fmu2Model for TrackFmu {
             model: None,
             outputs: Outputs::zero(WHEELS),
             loads: vec![WheelLoad { x: 0.0, force: 0.0 }; WHEELS],
+            next_step: (TrackParams::default().dt, 1),
+            compliance: None,
             initial: None,
         }
     }
 
-    fn get_real(&self, binding: Binding) -> Option<f64> {
+    fn get_real(&mut self, binding: Binding) -> Option<f64> {
+        if let Binding::Compliance(i, j) = binding {
+            return Some(self.compliance_now().map_or(0.0, |c| c[i * WHEELS + j]));
+        }
         let o = &self.outputs;
         Some(match binding {
             Binding::RealParameter(k) => (REAL_PARAMETERS[k].get)(&self.params),
@@ -176,6 +207,8 @@ impl Fmu2Model for TrackFmu {
         );
         self.outputs.evaluate(&model, inputs);
         self.model = Some(model);
+        self.next_step = (self.params.dt, 1);
+        self.compliance = None;
         Ok(info)
     }
 
@@ -205,9 +238,29 @@ impl Fmu2Model for TrackFmu {
         }
     }
 
-    fn finish_step(&mut self, inputs: &[f64]) {
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) {
         if let Some(model) = &self.model {
             self.outputs.evaluate(model, inputs);
+        }
+        if self.next_step != (h, substeps) {
+            self.next_step = (h, substeps);
+            self.compliance = None;
+        }
+    }
+
+    fn partial_derivative(
+        &mut self,
+        unknown: Binding,
+        known: Binding,
+    ) -> Result<f64, ModelFailure> {
+        match (unknown, known) {
+            (Binding::WheelZ(i), Binding::WheelForce(j)) => self
+                .compliance_now()
+                .map(|c| c[i * WHEELS + j])
+                .ok_or_else(|| ModelFailure::Invalid("no model: the compliance needs a built model".to_owned())),
+            _ => Err(ModelFailure::Invalid(format!(
+                "directional derivatives are provided for wheel[i].z with respect to wheel[j].F only, not for {unknown:?} with respect to {known:?}"
+            ))),
         }
     }
 
@@ -217,6 +270,7 @@ impl Fmu2Model for TrackFmu {
             policy: self.policy,
             outputs: self.outputs.clone(),
             model: self.model.as_ref().map(TrackModel::state),
+            next_step: self.next_step,
         }
     }
 
@@ -243,7 +297,7 @@ impl Fmu2Model for TrackFmu {
 /// fmi2SetFMUstate for the track, all or nothing. The model is rebuilt only
 /// when the saved parameters differ from those of the current model
 /// (rebuilding means refactorizing), so iterating on one step stays cheap.
-fn restore(fmu: &mut TrackFmu, saved: &TrackSnapshot) -> Result<(), String> {
+pub(crate) fn restore(fmu: &mut TrackFmu, saved: &TrackSnapshot) -> Result<(), String> {
     let mut rebuilt = None;
     if let Some(track_state) = &saved.model {
         let reuse = fmu
@@ -264,9 +318,15 @@ fn restore(fmu: &mut TrackFmu, saved: &TrackSnapshot) -> Result<(), String> {
     } else {
         fmu.model = None;
     }
+    // The compliance depends on the parameters and the step only, so it
+    // stays valid across a restore that keeps both.
+    if rebuilt.is_some() || saved.model.is_none() || fmu.next_step != saved.next_step {
+        fmu.compliance = None;
+    }
     if rebuilt.is_some() {
         fmu.model = rebuilt;
     }
+    fmu.next_step = saved.next_step;
     fmu.params = saved.params.clone();
     fmu.policy = saved.policy;
     fmu.outputs = saved.outputs.clone();

@@ -22,6 +22,7 @@ impl Names for TrackNames {
         match i {
             Input::WheelPosition(w) => format!("wheel[{}].x", w + 1),
             Input::WheelForce(w) => format!("wheel[{}].F", w + 1),
+            Input::WheelDisplacement(w) => format!("wheel[{}].zWheel", w + 1),
             Input::StepSize => "step size".to_owned(),
         }
     }

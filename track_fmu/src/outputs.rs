@@ -5,6 +5,8 @@ use track_subgrade::model::{SectionResponse, TrackModel};
 /// Outputs as of the last successful computation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outputs {
+    /// Wheel positions the outputs were evaluated at, m.
+    pub x: Vec<f64>,
     /// Rail displacement under each wheel, m.
     pub z: Vec<f64>,
     /// Rail velocity under each wheel, m/s.
@@ -19,6 +21,7 @@ impl Outputs {
     /// Zero outputs for `wheels` wheels.
     pub fn zero(wheels: usize) -> Self {
         Self {
+            x: vec![0.0; wheels],
             z: vec![0.0; wheels],
             v: vec![0.0; wheels],
             eta: vec![0.0; wheels],
@@ -30,6 +33,7 @@ impl Outputs {
     /// input slots of `inputs` (x, F per wheel).
     pub fn evaluate(&mut self, model: &TrackModel, inputs: &[f64]) {
         for (w, x) in inputs.iter().step_by(2).enumerate() {
+            self.x[w] = *x;
             self.z[w] = model.rail_displacement(*x);
             self.v[w] = model.rail_velocity(*x);
             self.eta[w] = model.irregularity(*x);

@@ -3,8 +3,9 @@
 //! Payload layout (after the generic header, see `fmi2::serialize`):
 //! Real, Integer, Boolean parameter values, each as count u32 + values in
 //! the order of the FMU's parameters (the Integer ones end with
-//! `solver.maxSubsteps`); the output vector as count u32 + f64s; model flag
-//! u8 and, if set, model time f64 and displacement, velocity, acceleration
+//! `solver.maxSubsteps`); the outputs (wheel positions, z, v, eta, then the
+//! section) as count u32 + f64s; the substep f64 and substep count u64 of
+//! the compliance outputs; model flag u8 and, if set, model time f64 and displacement, velocity, acceleration
 //! as count u64 + f64s. Every value is checked as a setter would check it.
 
 use fmi2::bytes::{Reader, Writer};
@@ -30,6 +31,8 @@ pub struct TrackSnapshot {
     pub outputs: Outputs,
     /// The model's dynamic state, once the model is built.
     pub model: Option<TrackState>,
+    /// Substep, s, and substep count the compliance outputs are for.
+    pub next_step: (f64, u64),
 }
 
 impl TrackSnapshot {
@@ -51,7 +54,7 @@ impl TrackSnapshot {
             .for_each(|p| w.u8(u8::from((p.get)(&self.params))));
         let o = &self.outputs;
         let s = &o.section;
-        let mut out = [o.z.as_slice(), &o.v, &o.eta].concat();
+        let mut out = [o.x.as_slice(), &o.z, &o.v, &o.eta].concat();
         out.extend([
             s.rail_z,
             s.slab_z,
@@ -64,6 +67,8 @@ impl TrackSnapshot {
             s.contact_p,
         ]);
         w.reals(&out);
+        w.f64(self.next_step.0);
+        w.u64(self.next_step.1);
         match &self.model {
             None => w.u8(0),
             Some(m) => {
@@ -103,18 +108,20 @@ impl TrackSnapshot {
         if let Some(bad) = out.iter().find(|v| !v.is_finite()) {
             return Err(format!("outputs: {bad} is not finite"));
         }
-        if out.len() != 3 * wheels + SECTION_VALUES {
+        if out.len() != 4 * wheels + SECTION_VALUES {
             return Err(format!(
                 "outputs: {} values, expected {}",
                 out.len(),
-                3 * wheels + SECTION_VALUES
+                4 * wheels + SECTION_VALUES
             ));
         }
-        let s = &out[3 * wheels..];
+        let s = &out[4 * wheels..];
+        let vector = |k: usize| out[k * wheels..(k + 1) * wheels].to_vec();
         let outputs = Outputs {
-            z: out[..wheels].to_vec(),
-            v: out[wheels..2 * wheels].to_vec(),
-            eta: out[2 * wheels..3 * wheels].to_vec(),
+            x: vector(0),
+            z: vector(1),
+            v: vector(2),
+            eta: vector(3),
             section: SectionResponse {
                 rail_z: s[0],
                 slab_z: s[1],
@@ -127,6 +134,12 @@ impl TrackSnapshot {
                 contact_p: s[8],
             },
         };
+        let next_step = (r.f64("next substep")?, r.u64("next substep count")?);
+        if !(next_step.0 > 0.0 && next_step.0.is_finite() && next_step.1 >= 1) {
+            return Err(format!(
+                "next step {next_step:?} is not a positive substep and count"
+            ));
+        }
         let model = match r.u8("model flag")? {
             0 => None,
             1 => Some(TrackState {
@@ -142,6 +155,7 @@ impl TrackSnapshot {
             policy,
             outputs,
             model,
+            next_step,
         })
     }
 }

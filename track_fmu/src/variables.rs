@@ -3,7 +3,8 @@
 //! monitoring outputs 1..=9; wheel i (1-based) at 100 + 10 (i - 1) + k with
 //! k = 0 x, 1 F, 2 z, 3 v, 4 eta; Real parameters 1000 + table index,
 //! Integer parameters 2000 + index (then `solver.maxSubsteps`), Boolean
-//! parameters 3000 + index.
+//! parameters 3000 + index; compliance `wheel[i].compliance[j]` at
+//! 500 + 10 (i - 1) + (j - 1) (at most 8 wheels).
 
 use fmi2::policy::{StepPolicy, MAX_SUBSTEPS_DESCRIPTION, MAX_SUBSTEPS_NAME};
 use fmi2::variables::{
@@ -43,6 +44,7 @@ pub const UNITS: &[Unit] = &[
     unit("Hz", 0, 0, -1),
     unit("N", 1, 1, -2),
     unit("N/m", 1, 0, -2),
+    unit("m/N", -1, 0, 2),
     unit("N.s/m", 1, 0, -1),
     unit("N/m3", 1, -2, -2),
     unit("N.s/m3", 1, -2, -1),
@@ -127,14 +129,32 @@ pub enum Binding {
     WheelEta(usize),
     /// A monitoring-section output.
     Monitor(Monitor),
+    /// Output `wheel[i].compliance[j]`.
+    Compliance(usize, usize),
+    /// Input `wheel[i].zWheel` of the contact FMU.
+    WheelDisplacement(usize),
+    /// Output `wheel[i].F` of the contact FMU.
+    ContactForce(usize),
+    /// Parameter `wheel.radius` of the contact FMU.
+    WheelRadius,
 }
 
 /// Value reference of wheel `i` (0-based) quantity `k` (0 x .. 4 eta).
-const fn wheel_vr(i: usize, k: usize) -> u32 {
+pub(crate) const fn wheel_vr(i: usize, k: usize) -> u32 {
     (100 + 10 * i + k) as u32
 }
 
-fn wheel_variables(i: usize) -> [Variable<Binding>; 5] {
+/// How the track meets the wheels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// `TrackSubgrade`: wheel forces in.
+    ForceIn,
+    /// `TrackSubgradeContact`: wheel displacements in, contact forces out.
+    Contact,
+}
+
+/// The variables of wheel `i` (0-based).
+pub(crate) fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Binding>> {
     let n = i + 1;
     let input = |k, suffix: &str, unit, description: String, binding| Variable {
         name: format!("wheel[{n}].{suffix}"),
@@ -160,20 +180,45 @@ fn wheel_variables(i: usize) -> [Variable<Binding>; 5] {
         start: None,
         binding,
     };
-    [
+    let force = match interface {
+        Interface::ForceIn => input(1, "F", "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive)"), Binding::WheelForce(i)),
+        Interface::Contact => output(1, "F", "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive): the Hertz contact of wheel[{n}].zWheel with the rail, solved with it in every substep"), Binding::ContactForce(i)),
+    };
+    let mut variables = vec![
         input(0, "x", "m", format!("Position of wheel {n} along the track"), Binding::WheelX(i)),
-        input(1, "F", "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive)"), Binding::WheelForce(i)),
+        force,
         output(2, "z", "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::WheelZ(i)),
         output(3, "v", "m/s", format!("Rail velocity at the position of wheel {n}, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)"), Binding::WheelV(i)),
         output(4, "eta", "m", format!("Vertical track irregularity under wheel {n} (0 when irregularity.enabled is false)"), Binding::WheelEta(i)),
-    ]
+    ];
+    if interface == Interface::Contact {
+        variables.push(input(5, "zWheel", "m", format!("Vertical displacement of wheel {n} (downward positive, measured like the rail's): the contact compression is zWheel - z - eta"), Binding::WheelDisplacement(i)));
+    }
+    variables
 }
 
-/// The track FMU's table for `wheels` wheels; parameter start values are
-/// the defaults of [`TrackParams`].
-pub fn table(wheels: usize) -> VariableTable<Binding> {
-    let defaults = TrackParams::default();
-    let mut variables: Vec<Variable<Binding>> = MONITORS
+/// `wheel[i].compliance[j]` (0-based i, j).
+fn compliance_variable(i: usize, j: usize) -> Variable<Binding> {
+    let (n, m) = (i + 1, j + 1);
+    Variable {
+        name: format!("wheel[{n}].compliance[{m}]"),
+        vr: (500 + 10 * i + j) as u32,
+        kind: Kind::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        unit: "m/N",
+        description: format!(
+            "Change of wheel[{n}].z at the end of the next step per newton of wheel[{m}].F held over that step, at the current wheel positions (the next step taken as long as the last one, solver.dt before the first)"
+        ),
+        start: None,
+        binding: Binding::Compliance(i, j),
+    }
+}
+
+/// The monitoring-section outputs, value references 1..=9.
+pub(crate) fn monitor_variables() -> Vec<Variable<Binding>> {
+    MONITORS
         .iter()
         .enumerate()
         .map(|(k, &(m, name, unit, description))| Variable {
@@ -188,8 +233,14 @@ pub fn table(wheels: usize) -> VariableTable<Binding> {
             start: None,
             binding: Binding::Monitor(m),
         })
-        .collect();
-    variables.extend((0..wheels).flat_map(wheel_variables));
+        .collect()
+}
+
+/// The track's parameters (and `solver.maxSubsteps`); start values are the
+/// defaults of [`TrackParams`].
+pub(crate) fn parameter_variables() -> Vec<Variable<Binding>> {
+    let defaults = TrackParams::default();
+    let mut variables = Vec::new();
     variables.extend(REAL_PARAMETERS.iter().enumerate().map(|(k, p)| {
         let start = Start::Real((p.get)(&defaults));
         let (name, description) = public(p.key);
@@ -238,7 +289,16 @@ pub fn table(wheels: usize) -> VariableTable<Binding> {
             Binding::BooleanParameter(k),
         )
     }));
-    VariableTable::from_variables("TrackSubgrade", UNITS, variables)
+    variables
+}
+
+/// The track FMU's table for `wheels` wheels.
+pub fn table(wheels: usize) -> VariableTable<Binding> {
+    let mut variables = monitor_variables();
+    variables.extend((0..wheels).flat_map(|i| wheel_variables(i, Interface::ForceIn)));
+    variables.extend((0..wheels).flat_map(|i| (0..wheels).map(move |j| compliance_variable(i, j))));
+    variables.extend(parameter_variables());
+    VariableTable::from_variables("TrackSubgrade", UNITS, variables).with_directional_derivatives()
 }
 
 #[cfg(test)]

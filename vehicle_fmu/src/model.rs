@@ -103,7 +103,7 @@ impl Fmu2Model for VehicleFmu {
         }
     }
 
-    fn get_real(&self, binding: Binding) -> Option<f64> {
+    fn get_real(&mut self, binding: Binding) -> Option<f64> {
         let m = &self.dynamics.motion;
         Some(match binding {
             Binding::Parameter(k) => real_parameter(k, &self.settings),
@@ -204,7 +204,7 @@ impl Fmu2Model for VehicleFmu {
         Ok(())
     }
 
-    fn finish_step(&mut self, _inputs: &[f64]) {}
+    fn finish_step(&mut self, _inputs: &[f64], _h: f64, _substeps: u64) {}
 
     fn snapshot(&self) -> VehicleSnapshot {
         VehicleSnapshot {

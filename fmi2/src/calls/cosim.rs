@@ -6,7 +6,7 @@
 use libc::c_int;
 
 use crate::error::CallError;
-use crate::ffi::{out, slice, with_instance};
+use crate::ffi::{out, slice, slice_mut, with_instance};
 use crate::instance::Instance;
 use crate::model::Fmu2Model;
 use crate::state_machine as sm;
@@ -14,21 +14,29 @@ use crate::types::*;
 
 use fmi2Status::{fmi2Discard, fmi2OK};
 
-/// Declined: `providesDirectionalDerivative` is false.
+/// Directional derivatives of outputs with respect to inputs, where the
+/// model provides them (see `Fmu2Model::partial_derivative`).
 pub unsafe fn fmi2GetDirectionalDerivative<M: Fmu2Model>(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |_: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        Err(
-            "directional derivatives are not provided (providesDirectionalDerivative = false)"
-                .into(),
-        )
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: the arrays hold nUnknown and nKnown elements by the FMI contract.
+        let (unknowns, knowns, dv_known, dv_unknown) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref[]")?,
+                slice(dvKnown, nKnown, "dvKnown[]")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
+            )
+        };
+        inst.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+            .map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
     unsafe { with_instance(c, sm::GET_DIRECTIONAL_DERIVATIVE, body) }

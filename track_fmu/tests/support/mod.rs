@@ -173,13 +173,16 @@ impl Host {
         );
     }
 
-    /// Every real output, in table order.
+    /// Every real output of the track's response, in table order: all but
+    /// `wheel[i].compliance[j]`, which describes the next step and depends
+    /// on the size of the last (tests/compliance_outputs.rs checks those).
     pub fn outputs(&self) -> Vec<f64> {
         let t = table(WHEELS);
         let refs: Vec<u32> = t
             .variables
             .iter()
             .filter(|v| v.causality == fmi2::variables::Causality::Output)
+            .filter(|v| !matches!(v.binding, track_fmu::Binding::Compliance(..)))
             .map(|v| v.vr)
             .collect();
         let mut values = vec![f64::NAN; refs.len()];

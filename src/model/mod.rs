@@ -6,6 +6,11 @@
 //! under the wheel, and rail displacements are read with the same shape
 //! functions, so load and response are reciprocal.
 
+mod compliance;
+mod contact;
+
+pub use contact::ContactWheel;
+
 use crate::assembly::{assemble, System};
 use crate::elements::beam;
 use crate::error::{Input, InputValid, ModelError, Valid};
@@ -14,6 +19,7 @@ use crate::irregularity::Profile;
 use crate::mesh::{Block, Mesh, NodeDofs};
 use crate::newmark::{self, Kinematics, Newmark};
 use crate::params::{TrackParam, TrackParams};
+use compliance::ComplianceCache;
 
 /// A wheel acting on the rail.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -109,6 +115,10 @@ pub struct TrackModel {
     force: Vec<f64>,
     monitor: Monitor,
     profile: Option<Profile>,
+    compliance_cache: ComplianceCache,
+    /// The trial state of a step with the contact, kept so that such a
+    /// step allocates no model-sized vector.
+    trial: Kinematics,
 }
 
 impl TrackModel {
@@ -147,6 +157,8 @@ impl TrackModel {
             force: vec![0.0; n],
             monitor,
             profile,
+            compliance_cache: ComplianceCache::default(),
+            trial: Kinematics::zeros(n),
         })
     }
 
@@ -260,11 +272,7 @@ impl TrackModel {
             return Err(ModelError::input(Input::StepSize, dt, InputValid::Positive));
         }
         self.load(wheels)?;
-        // A NaN (invalidated) factor step never counts as the same step.
-        let same_step = (dt - self.integrator.dt()).abs() <= 1e-12 * dt;
-        if !same_step {
-            self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
-        }
+        self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
         self.integrator
             .step(
                 &self.system,
@@ -281,7 +289,7 @@ impl TrackModel {
         Ok(())
     }
 
-    /// Refactorizes the effective matrix for internal step `dt` s (done
+    /// Makes the effective matrix for internal step `dt` s ready (done
     /// automatically by [`TrackModel::step`] when the step changes).
     pub fn prepare_step(&mut self, dt: f64) -> Result<(), ModelError> {
         self.integrator.set_dt(&self.system, &self.symbolic, dt)

@@ -1,0 +1,391 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{d1c8ff6c-a25d-b0d7-2288-9568079c7c5f}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m3">
+      <BaseUnit kg="1" m="-2" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: a call failed; the message names the variable, value and valid range"/>
+    <Category name="logStatusWarning" description="Warnings: the call succeeded but something is doubtful"/>
+    <Category name="logAll" description="Informational messages: initialization, model size, steps"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="monitor.rail.z" valueReference="1" description="Rail displacement at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.slab.z" valueReference="2" description="Slab top displacement at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.slab.a" valueReference="3" description="Slab top acceleration at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.base.z" valueReference="4" description="Concrete base top displacement at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.base.a" valueReference="5" description="Concrete base top acceleration at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.subgrade.z" valueReference="6" description="Displacement of the top of the upper subgrade bed at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.subgrade.v" valueReference="7" description="Velocity of the top of the upper subgrade bed at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.subgrade.a" valueReference="8" description="Acceleration of the top of the upper subgrade bed at the monitoring section (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.contact.p" valueReference="9" description="Base-subgrade contact pressure at the monitoring section (compression positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].x" valueReference="100" description="Position of wheel 1 along the track" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].F" valueReference="101" description="Wheel-rail force of wheel 1 on the rail (downward positive): the Hertz contact of wheel[1].zWheel with the rail, solved with it in every substep" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].z" valueReference="102" description="Rail displacement under wheel 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].v" valueReference="103" description="Rail velocity at the position of wheel 1, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].eta" valueReference="104" description="Vertical track irregularity under wheel 1 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].zWheel" valueReference="105" description="Vertical displacement of wheel 1 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].x" valueReference="110" description="Position of wheel 2 along the track" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].F" valueReference="111" description="Wheel-rail force of wheel 2 on the rail (downward positive): the Hertz contact of wheel[2].zWheel with the rail, solved with it in every substep" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].z" valueReference="112" description="Rail displacement under wheel 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].v" valueReference="113" description="Rail velocity at the position of wheel 2, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].eta" valueReference="114" description="Vertical track irregularity under wheel 2 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].zWheel" valueReference="115" description="Vertical displacement of wheel 2 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].x" valueReference="120" description="Position of wheel 3 along the track" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].F" valueReference="121" description="Wheel-rail force of wheel 3 on the rail (downward positive): the Hertz contact of wheel[3].zWheel with the rail, solved with it in every substep" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].z" valueReference="122" description="Rail displacement under wheel 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].v" valueReference="123" description="Rail velocity at the position of wheel 3, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].eta" valueReference="124" description="Vertical track irregularity under wheel 3 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].zWheel" valueReference="125" description="Vertical displacement of wheel 3 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].x" valueReference="130" description="Position of wheel 4 along the track" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].F" valueReference="131" description="Wheel-rail force of wheel 4 on the rail (downward positive): the Hertz contact of wheel[4].zWheel with the rail, solved with it in every substep" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].z" valueReference="132" description="Rail displacement under wheel 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].v" valueReference="133" description="Rail velocity at the position of wheel 4, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].eta" valueReference="134" description="Vertical track irregularity under wheel 4 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].zWheel" valueReference="135" description="Vertical displacement of wheel 4 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.length" valueReference="1000" description="Length of the modelled track" causality="parameter" variability="fixed" initial="exact">
+      <Real start="500" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail.E" valueReference="1001" description="Young&apos;s modulus of the rail" causality="parameter" variability="fixed" initial="exact">
+      <Real start="205900000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail.I" valueReference="1002" description="Second moment of area of the rail" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.00003217" unit="m4"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail.mass" valueReference="1003" description="Mass of the rail per length" causality="parameter" variability="fixed" initial="exact">
+      <Real start="60.64" unit="kg/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.spacing" valueReference="1004" description="Distance between fasteners" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.63" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.k" valueReference="1005" description="Stiffness of one fastener (one rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="50000000" unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.c" valueReference="1006" description="Damping of one fastener (one rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="70000" unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.length" valueReference="1007" description="Length of one track slab" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.96" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.gap" valueReference="1008" description="Gap between consecutive slabs" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.08" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.thickness" valueReference="1009" description="Slab thickness" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.19" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.width" valueReference="1010" description="Out-of-plane width of the slab carried by one rail" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.E" valueReference="1011" description="Young&apos;s modulus of the slab" causality="parameter" variability="fixed" initial="exact">
+      <Real start="36000000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.nu" valueReference="1012" description="Poisson&apos;s ratio of the slab" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.density" valueReference="1013" description="Density of the slab" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2500" unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ca.k" valueReference="1014" description="Stiffness per area of the CA mortar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="300000000" unit="N/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ca.c" valueReference="1015" description="Damping per area of the CA mortar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="34600" unit="N.s/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ca.tangentialRatio" valueReference="1016" description="Tangential over normal stiffness of the CA mortar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.thickness" valueReference="1017" description="Concrete base thickness" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.width" valueReference="1018" description="Out-of-plane width of the base carried by one rail" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.E" valueReference="1019" description="Young&apos;s modulus of the concrete base" causality="parameter" variability="fixed" initial="exact">
+      <Real start="32500000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.nu" valueReference="1020" description="Poisson&apos;s ratio of the concrete base" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.density" valueReference="1021" description="Density of the concrete base" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2500" unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.k" valueReference="1022" description="Stiffness per area of the base-subgrade contact" causality="parameter" variability="fixed" initial="exact">
+      <Real start="20000000000" unit="N/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.c" valueReference="1023" description="Damping per area of the base-subgrade contact" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="N.s/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.tangentialRatio" valueReference="1024" description="Tangential over normal stiffness of the base-subgrade contact" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mudPumping.start" valueReference="1025" description="Start of the mud-pumping zone along the track" causality="parameter" variability="fixed" initial="exact">
+      <Real start="249.48" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mudPumping.length" valueReference="1026" description="Length of the mud-pumping zone (0 = normal state)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mudPumping.residual" valueReference="1027" description="Contact support left inside the zone (0 = total loss)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.width" valueReference="1028" description="Out-of-plane width of the subgrade (plane strain)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="7" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.upper.thickness" valueReference="1029" description="Thickness of the upper layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.4" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.upper.E" valueReference="1030" description="Young&apos;s modulus of the upper layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="200000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.upper.nu" valueReference="1031" description="Poisson&apos;s ratio of the upper layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.upper.density" valueReference="1032" description="Density of the upper layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2140" unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.bottom.thickness" valueReference="1033" description="Thickness of the bottom layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.3" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.bottom.E" valueReference="1034" description="Young&apos;s modulus of the bottom layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="150000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.bottom.nu" valueReference="1035" description="Poisson&apos;s ratio of the bottom layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.bottom.density" valueReference="1036" description="Density of the bottom layer of the subgrade bed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1900" unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.body.thickness" valueReference="1037" description="Thickness of the subgrade body" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.body.E" valueReference="1038" description="Young&apos;s modulus of the subgrade body" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100000000" unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.body.nu" valueReference="1039" description="Poisson&apos;s ratio of the subgrade body" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.35" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.body.density" valueReference="1040" description="Density of the subgrade body" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1900" unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="monitor.x" valueReference="1041" description="Position of the monitoring section along the track" causality="parameter" variability="fixed" initial="exact">
+      <Real start="249.48" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.dt" valueReference="1042" description="Internal time step (upper bound; a communication step is split into equal substeps)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0001" unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.ratio" valueReference="1043" description="Rayleigh damping ratio of slab, base and subgrade" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.f1" valueReference="1044" description="Lower frequency at which the Rayleigh damping ratio holds" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.f2" valueReference="1045" description="Upper frequency at which the Rayleigh damping ratio holds" causality="parameter" variability="fixed" initial="exact">
+      <Real start="200" unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.virtualDepth" valueReference="1046" description="Virtual depth t of the boundary springs E/t" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.elementLength" valueReference="1047" description="Largest element length of slab, base and subgrade along the track" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.63" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.soilTopHeight" valueReference="1048" description="Height of the top row of subgrade elements" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.soilGrowth" valueReference="1049" description="Growth ratio of the subgrade element heights with depth" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.5" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.displacementLimit" valueReference="1050" description="Largest displacement accepted as a result; beyond it the static solve or the step fails as unphysical" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.radius" valueReference="1900" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of the contact (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.43" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.plateRows" valueReference="2001" description="Element rows through the thickness of the slab and of the base" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="irregularity.seed" valueReference="2002" description="Seed of the random track irregularity" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxSubsteps" valueReference="2003" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.bottomAbsorbing" valueReference="3000" description="Bottom boundary: false = fixed bedrock, true = spring-dashpot (Lysmer-Kuhlemeyer dashpots, springs E/t)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="irregularity.enabled" valueReference="3001" description="Apply the random vertical track irregularity (TB/T 3352-2014 spectrum)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

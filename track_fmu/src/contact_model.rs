@@ -1,0 +1,269 @@
+//! `TrackSubgradeContact` as an [`Fmu2Model`]: the track of [`TrackFmu`]
+//! with the wheel–rail contact solved inside it (see
+//! `track_subgrade::model::ContactWheel`). The instance holds the inputs:
+//! slot 2i is `wheel[i+1].x`, slot 2i + 1 is `wheel[i+1].zWheel`; the
+//! contact forces are outputs and the state of the contact.
+
+use fmi2::bytes::{Reader, Writer};
+use fmi2::error::ModelFailure;
+use fmi2::inputs::Inputs;
+use fmi2::model::Fmu2Model;
+use fmi2::variables::VariableTable;
+use track_subgrade::model::{ContactWheel, TrackModel, TrackState};
+use track_subgrade::vehicle::hertz_coefficient;
+
+use crate::contact_variables::{contact_table, DEFAULT_WHEEL_RADIUS};
+use crate::model::{restore, TrackFmu};
+use crate::names::{failure, message};
+use crate::snapshot::TrackSnapshot;
+use crate::variables::{Binding, WHEELS};
+
+/// The contact track behind the FMU.
+pub struct ContactFmu {
+    /// The track: parameters, model, outputs.
+    pub track: TrackFmu,
+    /// `wheel.radius`, m.
+    pub wheel_radius: f64,
+    /// Contact forces on the rail as of the last computation, N.
+    pub forces: Vec<f64>,
+    /// The wheels of the current substep, kept so that a step allocates
+    /// no wheel list.
+    wheels: Vec<ContactWheel>,
+}
+
+/// The contact track's part of a saved state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSnapshot {
+    /// The track's part.
+    pub track: TrackSnapshot,
+    /// `wheel.radius`, m.
+    pub wheel_radius: f64,
+    /// Contact forces, N.
+    pub forces: Vec<f64>,
+}
+
+fn wheels_at(inputs: &[f64], wheels: &mut [ContactWheel]) {
+    for (w, pair) in wheels.iter_mut().zip(inputs.chunks_exact(2)) {
+        *w = ContactWheel {
+            x: pair[0],
+            wheel_z: pair[1],
+        };
+    }
+}
+
+impl ContactFmu {
+    fn hertz(&self) -> Result<f64, ModelFailure> {
+        let r = self.wheel_radius;
+        if !(r > 0.0 && r.is_finite()) {
+            return Err(ModelFailure::Invalid(format!(
+                "parameter wheel.radius = {r:e} is outside its valid range (0, inf) m"
+            )));
+        }
+        Ok(hertz_coefficient(r))
+    }
+}
+
+impl Fmu2Model for ContactFmu {
+    type Binding = Binding;
+    type Snapshot = ContactSnapshot;
+    type Checkpoint = (TrackState, Vec<f64>);
+
+    const MODEL_IDENTIFIER: &'static str = "TrackSubgradeContact";
+    const STATE_MAGIC: &'static [u8; 8] = b"TCFMUST\0";
+
+    fn table() -> VariableTable<Binding> {
+        contact_table(WHEELS)
+    }
+
+    fn new(table: &VariableTable<Binding>) -> Self {
+        Self {
+            track: TrackFmu::new(table),
+            wheel_radius: DEFAULT_WHEEL_RADIUS,
+            forces: vec![0.0; WHEELS],
+            wheels: vec![
+                ContactWheel {
+                    x: 0.0,
+                    wheel_z: 0.0
+                };
+                WHEELS
+            ],
+        }
+    }
+
+    fn get_real(&mut self, binding: Binding) -> Option<f64> {
+        match binding {
+            Binding::ContactForce(i) => Some(self.forces[i]),
+            Binding::WheelRadius => Some(self.wheel_radius),
+            _ => self.track.get_real(binding),
+        }
+    }
+
+    fn get_integer(&self, binding: Binding) -> Option<i32> {
+        self.track.get_integer(binding)
+    }
+
+    fn get_boolean(&self, binding: Binding) -> Option<bool> {
+        self.track.get_boolean(binding)
+    }
+
+    fn set_real(&mut self, binding: Binding, value: f64) {
+        match binding {
+            Binding::WheelRadius => self.wheel_radius = value,
+            _ => self.track.set_real(binding, value),
+        }
+    }
+
+    fn set_integer(&mut self, binding: Binding, value: i32) {
+        self.track.set_integer(binding, value);
+    }
+
+    fn set_boolean(&mut self, binding: Binding, value: bool) {
+        self.track.set_boolean(binding, value);
+    }
+
+    fn dt(&self) -> f64 {
+        self.track.dt()
+    }
+
+    fn max_substeps(&self) -> u64 {
+        self.track.max_substeps()
+    }
+
+    fn initial_outputs(&mut self, inputs: &[f64]) -> Result<(), ModelFailure> {
+        let hertz = self.hertz()?;
+        self.track
+            .policy
+            .validate()
+            .map_err(ModelFailure::Invalid)?;
+        let params = &self.track.params;
+        let (mut model, solved_for) = match self.track.initial.take() {
+            Some((model, solved_for)) if model.params() == params => (model, solved_for),
+            _ => (
+                TrackModel::new(params.clone()).map_err(|e| ModelFailure::Invalid(message(&e)))?,
+                None,
+            ),
+        };
+        if solved_for.as_deref() == Some(inputs) {
+            self.track.initial = Some((model, solved_for));
+            return Ok(());
+        }
+        wheels_at(inputs, &mut self.wheels);
+        let mut forces = self.forces.clone();
+        let solved = model.equilibrate_with_contact(&self.wheels, hertz, &mut forces);
+        if solved.is_ok() {
+            self.forces = forces;
+            self.track.outputs.evaluate(&model, inputs);
+        }
+        self.track.initial = Some((model, solved.is_ok().then(|| inputs.to_vec())));
+        solved.map_err(|e| ModelFailure::Invalid(message(&e)))
+    }
+
+    fn build(&mut self, _start_time: f64, inputs: &[f64]) -> Result<String, ModelFailure> {
+        let context = "the track model could not be initialized: ";
+        let hertz = self
+            .hertz()
+            .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;
+        self.track
+            .policy
+            .validate()
+            .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;
+        let params = &self.track.params;
+        let built = match self.track.initial.take() {
+            Some((model, _)) if model.params() == params => Ok(model),
+            _ => TrackModel::new(params.clone()),
+        };
+        let mut model = built.map_err(|e| failure(context, &e))?;
+        wheels_at(inputs, &mut self.wheels);
+        let mut forces = self.forces.clone();
+        model
+            .equilibrate_with_contact(&self.wheels, hertz, &mut forces)
+            .map_err(|e| failure(context, &e))?;
+        self.forces = forces;
+        let info = format!(
+            "model built: {} degrees of freedom, static contact solved, wheel forces {:?} N",
+            model.dof_count(),
+            self.forces
+        );
+        self.track.outputs.evaluate(&model, inputs);
+        self.track.model = Some(model);
+        Ok(info)
+    }
+
+    fn checkpoint(&self) -> Option<(TrackState, Vec<f64>)> {
+        self.track
+            .checkpoint()
+            .map(|state| (state, self.forces.clone()))
+    }
+
+    fn rollback(&mut self, checkpoint: &(TrackState, Vec<f64>)) -> Result<(), ModelFailure> {
+        self.forces.clone_from(&checkpoint.1);
+        self.track.rollback(&checkpoint.0)
+    }
+
+    fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
+        let hertz = self.hertz()?;
+        for (w, wheel) in self.wheels.iter_mut().enumerate() {
+            *wheel = ContactWheel {
+                x: inputs.value_at(2 * w, tau),
+                wheel_z: inputs.value_at(2 * w + 1, tau),
+            };
+        }
+        match self.track.model.as_mut() {
+            Some(model) => model
+                .step_with_contact(h, &self.wheels, hertz, &mut self.forces)
+                .map_err(|e| failure("", &e)),
+            None => Err(ModelFailure::Invalid("no model".to_owned())),
+        }
+    }
+
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) {
+        self.track.finish_step(inputs, h, substeps);
+    }
+
+    fn snapshot(&self) -> ContactSnapshot {
+        ContactSnapshot {
+            track: self.track.snapshot(),
+            wheel_radius: self.wheel_radius,
+            forces: self.forces.clone(),
+        }
+    }
+
+    fn snapshot_has_model(snapshot: &ContactSnapshot) -> bool {
+        snapshot.track.model.is_some()
+    }
+
+    fn restore(&mut self, saved: &ContactSnapshot) -> Result<(), ModelFailure> {
+        restore(&mut self.track, &saved.track).map_err(ModelFailure::Invalid)?;
+        self.wheel_radius = saved.wheel_radius;
+        self.forces.clone_from(&saved.forces);
+        Ok(())
+    }
+
+    fn write_snapshot(snapshot: &ContactSnapshot, w: &mut Writer) {
+        snapshot.track.write(w);
+        w.f64(snapshot.wheel_radius);
+        w.reals(&snapshot.forces);
+    }
+
+    fn read_snapshot(
+        r: &mut Reader<'_>,
+        _table: &VariableTable<Binding>,
+    ) -> Result<ContactSnapshot, String> {
+        let track = TrackSnapshot::read(r, WHEELS)?;
+        let wheel_radius = r.f64("wheel.radius")?;
+        if !wheel_radius.is_finite() {
+            return Err(format!("wheel.radius = {wheel_radius} is not finite"));
+        }
+        let forces = r.reals("contact forces")?;
+        if forces.len() != WHEELS || forces.iter().any(|f| !(f.is_finite() && *f >= 0.0)) {
+            return Err(format!(
+                "contact forces {forces:?}: {WHEELS} finite, non-negative values expected"
+            ));
+        }
+        Ok(ContactSnapshot {
+            track,
+            wheel_radius,
+            forces,
+        })
+    }
+}

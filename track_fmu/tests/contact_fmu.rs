@@ -1,0 +1,199 @@
+//! TrackSubgradeContact through its C functions: the contact forces it
+//! returns are the Hertz forces of the wheel displacements it was given on
+//! the rail it returns (to the Newton tolerance, 1e-10 of the force,
+//! asserted to 1e-8), in initialization mode, after the build and after
+//! steps; a lifted wheel carries nothing; a non-finite wheel displacement
+//! is refused by name; a saved state round-trips through bytes.
+
+use std::ffi::CString;
+use std::ptr;
+
+use fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
+use fmi2::types::*;
+use track_fmu::contact_exports::*;
+use track_fmu::contact_table;
+use track_subgrade::vehicle::{hertz_coefficient, hertz_force};
+
+const WHEELS: usize = 4;
+
+fn vr(name: &str) -> u32 {
+    contact_table(WHEELS)
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
+struct Slave {
+    c: fmi2Component,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Slave {
+    fn new() -> Self {
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        });
+        let name = CString::new("contact").unwrap();
+        let guid = CString::new(contact_table(WHEELS).guid()).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &*callbacks,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        assert!(!c.is_null());
+        Slave {
+            c,
+            _callbacks: callbacks,
+        }
+    }
+
+    fn set(&self, name: &str, value: f64) -> fmi2Status {
+        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+    }
+
+    fn get(&self, name: &str) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) },
+            fmi2OK,
+            "{name}"
+        );
+        v
+    }
+
+    /// In initialization mode on a short track, wheels pressed ~0.8 mm
+    /// down, wheel 4 lifted.
+    fn configured() -> Self {
+        let s = Slave::new();
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(s.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(s.c), fmi2OK);
+        }
+        for (name, value) in [
+            ("track.length", 60.48),
+            ("mudPumping.start", 29.61),
+            ("mudPumping.length", 6.3),
+            ("monitor.x", 32.76),
+        ] {
+            assert_eq!(s.set(name, value), fmi2OK);
+        }
+        for (w, (x, z)) in [
+            (28.0, 8.0e-4),
+            (30.5, 8.2e-4),
+            (36.0, 7.9e-4),
+            (38.5, -1e-3),
+        ]
+        .iter()
+        .enumerate()
+        {
+            assert_eq!(s.set(&format!("wheel[{}].x", w + 1), *x), fmi2OK);
+            assert_eq!(s.set(&format!("wheel[{}].zWheel", w + 1), *z), fmi2OK);
+        }
+        s
+    }
+
+    fn assert_hertz(&self) {
+        let g = hertz_coefficient(self.get("wheel.radius"));
+        let forces: Vec<f64> = (1..=WHEELS)
+            .map(|w| self.get(&format!("wheel[{w}].F")))
+            .collect();
+        let largest = forces.iter().fold(0.0f64, |a, &b| a.max(b));
+        assert!(largest > 10e3, "{forces:?}");
+        for w in 1..=WHEELS {
+            let dz = self.get(&format!("wheel[{w}].zWheel"))
+                - self.get(&format!("wheel[{w}].z"))
+                - self.get(&format!("wheel[{w}].eta"));
+            let f = forces[w - 1];
+            assert!(
+                (f - hertz_force(dz, g)).abs() <= 1e-8 * largest,
+                "wheel {w}: F = {f} N, dz = {dz:e} m"
+            );
+        }
+        assert_eq!(forces[3], 0.0, "the lifted wheel");
+    }
+}
+
+impl Drop for Slave {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+#[test]
+fn forces_are_hertz_of_the_rail_in_initialization_and_after_steps() {
+    let s = Slave::configured();
+    s.assert_hertz();
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    s.assert_hertz();
+    let h = 1e-4;
+    for k in 0..10 {
+        let refs = [vr("wheel[1].zWheel"), vr("wheel[1].x")];
+        assert_eq!(
+            unsafe {
+                fmi2SetRealInputDerivatives(
+                    s.c,
+                    refs.as_ptr(),
+                    2,
+                    [1, 1].as_ptr(),
+                    [2e-3, 69.4].as_ptr(),
+                )
+            },
+            fmi2OK
+        );
+        assert_eq!(
+            unsafe { fmi2DoStep(s.c, k as f64 * h, h, fmi2False) },
+            fmi2OK
+        );
+        s.assert_hertz();
+    }
+}
+
+#[test]
+fn a_non_finite_wheel_displacement_is_refused() {
+    let s = Slave::configured();
+    assert_eq!(s.set("wheel[2].zWheel", f64::NAN), fmi2Error);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+}
+
+#[test]
+fn a_saved_state_round_trips_through_bytes() {
+    let s = Slave::configured();
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    assert_eq!(unsafe { fmi2DoStep(s.c, 0.0, 1e-4, fmi2False) }, fmi2OK);
+    let mut state = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(s.c, &mut state) }, fmi2OK);
+    let mut size = 0;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(s.c, state, &mut size) },
+        fmi2OK
+    );
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(s.c, state, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
+    let f1 = s.get("wheel[1].F");
+    assert_eq!(unsafe { fmi2DoStep(s.c, 1e-4, 1e-4, fmi2False) }, fmi2OK);
+    let other = Slave::configured();
+    let mut copy = ptr::null_mut();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut copy) },
+        fmi2OK
+    );
+    assert_eq!(unsafe { fmi2SetFMUstate(other.c, copy) }, fmi2OK);
+    assert_eq!(other.get("wheel[1].F"), f1);
+    unsafe {
+        fmi2FreeFMUstate(other.c, &mut copy);
+        fmi2FreeFMUstate(s.c, &mut state);
+    }
+}
