@@ -82,16 +82,28 @@ pub enum Valid {
     /// [0, room left after the zone start], m.
     ZoneWithinTrack(f64),
     /// [one slab period, track length - one slab period], m, when the zone
-    /// keeps no support: the base must rest on the subgrade at both ends.
+    /// keeps too little support to hold the base: the base must rest on the
+    /// subgrade at both ends.
     ZoneStartClearOfEnds {
         /// One slab period, m.
         margin: f64,
         /// The last valid start, m.
         last: f64,
+        /// The base's bending length on the zone's support, m.
+        bending: f64,
+        /// The residual support, -.
+        residual: f64,
     },
     /// [0, room to one slab period before the track end], m, when the zone
-    /// keeps no support.
-    ZoneLengthClearOfEnds(f64),
+    /// keeps too little support to hold the base.
+    ZoneLengthClearOfEnds {
+        /// The room, m.
+        room: f64,
+        /// The base's bending length on the zone's support, m.
+        bending: f64,
+        /// The residual support, -.
+        residual: f64,
+    },
     /// [0, track length], m, and on a slab.
     MonitorOnSlab(f64),
     /// Values that keep the model under `max` degrees of freedom.
@@ -284,9 +296,11 @@ fn describe_divergence(cause: &Divergence, names: &dyn Names) -> String {
 
 fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
     let track = |p| names.parameter(Param::Track(p));
-    let why = || {
+    let why = |bending: f64, residual: f64| {
         format!(
-            "when {} = 0, so that the base rests on the subgrade at both ends",
+            "when the base's bending length on the support left by {} = {residual:e} \
+             ({bending:.3e} m) exceeds one slab period, so that the base rests on the subgrade \
+             at both ends",
             track(TrackParam::MudPumpingResidual)
         )
     };
@@ -327,16 +341,25 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
             track(TrackParam::TrackLength),
             track(TrackParam::MudPumpingStart)
         ),
-        Valid::ZoneStartClearOfEnds { margin, last } => format!(
+        Valid::ZoneStartClearOfEnds {
+            margin,
+            last,
+            bending,
+            residual,
+        } => format!(
             "[one slab period = {margin}, {} - one slab period = {last}] m {}",
             track(TrackParam::TrackLength),
-            why()
+            why(*bending, *residual)
         ),
-        Valid::ZoneLengthClearOfEnds(room) => format!(
+        Valid::ZoneLengthClearOfEnds {
+            room,
+            bending,
+            residual,
+        } => format!(
             "[0, {} - one slab period - {} = {room}] m {}",
             track(TrackParam::TrackLength),
             track(TrackParam::MudPumpingStart),
-            why()
+            why(*bending, *residual)
         ),
         Valid::MonitorOnSlab(length) => format!(
             "[0, {} = {length}] m and on a slab, not in a gap between slabs",

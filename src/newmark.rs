@@ -61,6 +61,8 @@ pub struct Newmark {
     /// (step size s, factor of M + gamma dt C + beta dt^2 K), the one in use
     /// first; never empty.
     factors: Vec<(f64, Factor)>,
+    /// Factorizations of the effective matrix so far.
+    factorizations: usize,
     u_pred: Vec<f64>,
     v_pred: Vec<f64>,
     rhs: Vec<f64>,
@@ -73,6 +75,7 @@ impl Newmark {
         let effective = Factor::new(symbolic, &system.pattern, &effective_matrix(system, dt))?;
         Ok(Newmark {
             factors: vec![(dt, effective)],
+            factorizations: 1,
             u_pred: vec![0.0; n],
             v_pred: vec![0.0; n],
             rhs: vec![0.0; n],
@@ -82,6 +85,11 @@ impl Newmark {
     /// Overwrites `rhs` with A^-1 rhs for the effective matrix A in use.
     pub fn solve(&mut self, symbolic: &Symbolic, rhs: &mut [f64]) {
         self.factors[0].1.solve_in_place(symbolic, rhs);
+    }
+
+    /// Factorizations of the effective matrix since [`Newmark::new`].
+    pub fn factorizations(&self) -> usize {
+        self.factorizations
     }
 
     /// The step size of the factor in use, s.
@@ -107,6 +115,7 @@ impl Newmark {
             return Ok(());
         }
         let values = effective_matrix(system, dt);
+        self.factorizations += 1;
         if self.factors.len() < CACHED_FACTORS {
             let factor = Factor::new(symbolic, &system.pattern, &values)?;
             self.factors.insert(0, (dt, factor));

@@ -87,7 +87,16 @@ pub unsafe fn with_instance<M: Fmu2Model>(
     })
 }
 
+/// Values one call may pass in one array: far more than any FMU of the
+/// project has variables, far fewer than a count that is a host's bug.
+pub const MAX_VALUES: usize = 1 << 24;
+
 fn check_array<T>(ptr: *const T, n: usize, what: &str) -> Result<(), String> {
+    if n > MAX_VALUES {
+        return Err(format!(
+            "{what}: {n} values announced, more than the {MAX_VALUES} one call may pass"
+        ));
+    }
     if ptr.is_null() {
         return Err(format!("{what} is NULL but {n} values were announced"));
     }

@@ -130,7 +130,8 @@ impl<M: Fmu2Model> Instance<M> {
     /// fmi2DoStep(t, h). A model failure rolls the model back to the start
     /// of the step and keeps the previous outputs readable; a diverged step
     /// is discarded, a step that met an input the model cannot use failed.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
+    /// Returns the model's warning, if any.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Option<String>, CallError> {
         // A master's time points differ from t + h accumulated here by the
         // rounding of its own arithmetic, a few ulp of t; anything more is
         // a skipped or repeated interval, whatever the size of t.
@@ -143,7 +144,7 @@ impl<M: Fmu2Model> Instance<M> {
             .into());
         }
         if !(h > 0.0 && h.is_finite()) {
-            return Err(format!("communicationStepSize = {h} s is not in (0, inf)").into());
+            return Err(format!("communicationStepSize = {h:e} s is not in (0, inf)").into());
         }
         let dt = self.fmu.dt();
         // The small slack keeps h = 3 dt from becoming 4 substeps by rounding.
@@ -151,8 +152,8 @@ impl<M: Fmu2Model> Instance<M> {
         let max = self.fmu.max_substeps();
         if n > max as f64 {
             return Err(format!(
-                "communicationStepSize = {h} s needs {n:e} substeps of solver.dt = {dt} s, more than \
-                 solver.maxSubsteps = {max}; valid range (0, {}] s",
+                "communicationStepSize = {h:e} s needs more than solver.maxSubsteps = {max} substeps \
+                 of solver.dt = {dt:e} s; valid range (0, {:e}] s",
                 max as f64 * dt
             )
             .into());
@@ -180,10 +181,10 @@ impl<M: Fmu2Model> Instance<M> {
             }
         }
         self.inputs.advance(h);
-        self.fmu.finish_step(self.inputs.values(), sub, n);
+        let warning = self.fmu.finish_step(self.inputs.values(), sub, n);
         self.time = t + h;
         self.last_successful_time = self.time;
-        Ok(())
+        Ok(warning)
     }
 
     fn lookup(&self, vr: u32, kind: Kind) -> Result<&Variable<M::Binding>, CallError> {

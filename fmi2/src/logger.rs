@@ -100,13 +100,23 @@ impl Logger {
             self.enabled[Category::All.index()] = on;
             return Vec::new();
         }
-        let mut unknown = Vec::new();
-        for name in categories {
-            match Category::from_name(name) {
-                // Errors stay on: a silent failure is worse than a noisy log.
-                Some(Category::Error) => {}
-                Some(c) => self.enabled[c.index()] = on,
-                None => unknown.push(name.clone()),
+        // All or nothing, as the setters: nothing changes when one name is
+        // unknown.
+        let unknown: Vec<String> = categories
+            .iter()
+            .filter(|name| Category::from_name(name).is_none())
+            .cloned()
+            .collect();
+        if !unknown.is_empty() {
+            return unknown;
+        }
+        for c in categories
+            .iter()
+            .filter_map(|name| Category::from_name(name))
+        {
+            // Errors stay on: a silent failure is worse than a noisy log.
+            if c != Category::Error {
+                self.enabled[c.index()] = on;
             }
         }
         unknown

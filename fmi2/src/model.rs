@@ -73,7 +73,9 @@ pub trait Fmu2Model: Sized + 'static {
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure>;
     /// After a successful communication step of `substeps` substeps of
     /// `h` s: evaluates the outputs at the inputs' end values `inputs`.
-    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64);
+    /// Returns a warning for the host when the step was done but its
+    /// result is doubtful (the step then returns fmi2Warning).
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String>;
 
     /// d `unknown` / d `known` for fmi2GetDirectionalDerivative, an output
     /// with respect to an input, as of the last step; only called when the

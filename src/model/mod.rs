@@ -182,6 +182,11 @@ impl TrackModel {
         self.mesh.dof_count
     }
 
+    /// Factorizations of the effective matrix since the model was built.
+    pub fn factorizations(&self) -> usize {
+        self.integrator.factorizations()
+    }
+
     /// Stored values of the Cholesky factor of the effective matrix.
     pub fn factor_nnz(&self) -> usize {
         self.symbolic.factor_nnz()

@@ -241,6 +241,21 @@ impl TrackParams {
         columns * (2.0 * rows + 2.0 * self.rail_divisions as f64)
     }
 
+    /// The bending length (4 E I / k)^(1/4), m, of the concrete base (E I
+    /// of its section, N m^2) on the support left in the mud-pumping zone
+    /// (k = residual x contact stiffness x base width, N/m^2); infinite
+    /// without support.
+    pub fn zone_bending_length(&self) -> f64 {
+        let section =
+            self.base.youngs_modulus * self.base_width * self.base.thickness.powi(3) / 12.0;
+        let support = self.mud_pumping.residual * self.contact.stiffness * self.base_width;
+        if support > 0.0 {
+            (4.0 * section / support).powf(0.25)
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// Checks every parameter; the first violation is returned.
     pub fn validate(&self) -> Result<(), ModelError> {
         TRACK_PARAMETERS.check_ranges(self)?;
@@ -331,10 +346,13 @@ impl TrackParams {
             );
         }
         // The base is continuous, so a slab floats only where the base does:
-        // a zone with no support left that reaches a track end would leave
-        // base and slabs hanging on the model's artificial end boundary.
+        // a zone whose support is too weak to hold the base, reaching a track
+        // end, would leave base and slabs hanging on the model's artificial
+        // end boundary. Too weak: the base's bending length on it is longer
+        // than a slab period, so it spans to the boundary rather than rest.
         let margin = self.slab_period();
-        if zone.length > 0.0 && zone.residual == 0.0 {
+        let bending = self.zone_bending_length();
+        if zone.length > 0.0 && bending > margin {
             if zone.start < margin || zone.start > self.track_length - margin {
                 return fail(
                     MudPumpingStart,
@@ -342,6 +360,8 @@ impl TrackParams {
                     Valid::ZoneStartClearOfEnds {
                         margin,
                         last: self.track_length - margin,
+                        bending,
+                        residual: zone.residual,
                     },
                 );
             }
@@ -349,7 +369,11 @@ impl TrackParams {
                 return fail(
                     MudPumpingLength,
                     zone.length,
-                    Valid::ZoneLengthClearOfEnds(self.track_length - margin - zone.start),
+                    Valid::ZoneLengthClearOfEnds {
+                        room: self.track_length - margin - zone.start,
+                        bending,
+                        residual: zone.residual,
+                    },
                 );
             }
         }

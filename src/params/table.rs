@@ -87,7 +87,10 @@ pub const REAL_PARAMETERS: &[RealParameter<TrackParams, TrackParam>] = &[
     real!(BodyNu, "1", Range::POISSON, body.poisson),
     real!(BodyDensity, "kg/m3", Range::POSITIVE, body.density),
     real!(MonitorX, "m", Range::NON_NEGATIVE, monitor_x),
-    real!(Dt, "s", Range { min: 0.0, min_inclusive: false, max: 0.01, max_inclusive: true }, dt),
+    // A physical bound: at 1e-3 s a wheel at 350 km/h moves 0.1 m per step,
+    // a third of a rail element; 0.01 s skips elements and distorts the
+    // peaks, below 1e-7 s no step of a master is ever short enough.
+    real!(Dt, "s", Range::closed(1e-7, 1e-3), dt),
     real!(DampingRatio, "1", Range { min: 0.0, min_inclusive: true, max: 1.0, max_inclusive: false }, damping_ratio),
     real!(DampingF1, "Hz", Range::POSITIVE, damping_f1),
     real!(DampingF2, "Hz", Range::POSITIVE, damping_f2),

@@ -216,8 +216,8 @@ impl Fmu2Model for ContactFmu {
         }
     }
 
-    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) {
-        self.track.finish_step(inputs, h, substeps);
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String> {
+        self.track.finish_step(inputs, h, substeps)
     }
 
     fn snapshot(&self) -> ContactSnapshot {

@@ -46,6 +46,8 @@ pub struct TrackFmu {
     /// `wheel[i].compliance[j]`, row-major, for the positions it was
     /// computed at; `None` until asked for after a change.
     compliance: Option<(Vec<f64>, Vec<f64>)>,
+    /// Whether the warning of a wheel skipping elements was given.
+    warned_travel: bool,
     /// The model built for outputs in initialization mode, and the inputs
     /// its static state was solved for; fmi2ExitInitializationMode takes it
     /// over when the parameters have not changed since.
@@ -56,6 +58,33 @@ impl TrackFmu {
     fn loads_for(&mut self, inputs: &[f64]) -> &[WheelLoad] {
         wheel_loads(inputs, &mut self.loads);
         &self.loads
+    }
+
+    /// A warning, once per instance, when a wheel moved more than an element
+    /// length in one substep: its load then skips elements.
+    fn travel_warning(&mut self, before: &[f64], substeps: u64) -> Option<String> {
+        if self.warned_travel {
+            return None;
+        }
+        let limit = self.params.element_length;
+        let (w, travel) = before
+            .iter()
+            .zip(&self.outputs.x)
+            .map(|(a, b)| (b - a).abs() / substeps as f64)
+            .enumerate()
+            .fold(
+                (0, 0.0f64),
+                |best, (w, t)| if t > best.1 { (w, t) } else { best },
+            );
+        (travel > limit).then(|| {
+            self.warned_travel = true;
+            format!(
+                "wheel[{}].x moved {travel:e} m in one substep, more than mesh.elementLength = {limit} m: \
+                 its load skips elements and the response is distorted; lower solver.dt \
+                 (warned once)",
+                w + 1
+            )
+        })
     }
 
     /// `wheel[i].compliance[j]` at the wheel positions of the outputs (the
@@ -101,6 +130,7 @@ impl Fmu2Model for TrackFmu {
             loads: vec![WheelLoad { x: 0.0, force: 0.0 }; WHEELS],
             next_step: (TrackParams::default().dt, 1),
             compliance: None,
+            warned_travel: false,
             initial: None,
         }
     }
@@ -238,7 +268,8 @@ impl Fmu2Model for TrackFmu {
         }
     }
 
-    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) {
+    fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String> {
+        let before = self.outputs.x.clone();
         if let Some(model) = &self.model {
             self.outputs.evaluate(model, inputs);
         }
@@ -246,6 +277,7 @@ impl Fmu2Model for TrackFmu {
             self.next_step = (h, substeps);
             self.compliance = None;
         }
+        self.travel_warning(&before, substeps)
     }
 
     fn partial_derivative(

@@ -163,7 +163,12 @@ fn defect_with_almost_no_support_left_is_reported() {
         WHEEL_LOAD,
     );
     assert_eq!(exit_init(&h), fmi2Error);
+    // Refused before the build: the base cannot rest on so little support
+    // and the zone reaches the track ends.
     let text = error_text(&h);
-    assert!(text.contains("static equilibrium"), "{text}");
+    assert!(
+        text.contains("mudPumping.start") && text.contains("bending length"),
+        "{text}"
+    );
     assert_recovers(&h);
 }

@@ -204,7 +204,9 @@ impl Fmu2Model for VehicleFmu {
         Ok(())
     }
 
-    fn finish_step(&mut self, _inputs: &[f64], _h: f64, _substeps: u64) {}
+    fn finish_step(&mut self, _inputs: &[f64], _h: f64, _substeps: u64) -> Option<String> {
+        None
+    }
 
     fn snapshot(&self) -> VehicleSnapshot {
         VehicleSnapshot {

@@ -89,8 +89,13 @@ pub unsafe fn fmi2DoStep<M: Fmu2Model>(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        inst.do_step(currentCommunicationPoint, communicationStepSize)
-            .map(|()| fmi2OK)
+        match inst.do_step(currentCommunicationPoint, communicationStepSize)? {
+            Some(warning) => {
+                inst.logger.warning(&format!("fmi2DoStep: {warning}"));
+                Ok(fmi2Status::fmi2Warning)
+            }
+            None => Ok(fmi2OK),
+        }
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
     unsafe { with_instance(c, sm::DO_STEP, body) }
