@@ -1,10 +1,15 @@
 //! Randomized call sequences against the C API: from any state, any call
 //! with any arguments (valid and invalid value references, NaN, infinities,
 //! huge and negative values, wrong communication points, corrupted
-//! serialized states) must come back with a status: never fmi2Fatal (which
-//! the panic boundary reports for a caught panic), never a crash, and every
-//! Real it hands back as fmi2OK is finite. The generator is seeded, so a
-//! failing sequence can be replayed from the printed seed.
+//! serialized states, impossible array counts, step sizes with the
+//! round-off of a master's time grid) must come back with a status: never
+//! fmi2Fatal (which the panic boundary reports for a caught panic), never a
+//! crash, and every Real it hands back as fmi2OK is finite. The generator is
+//! seeded, so a failing sequence can be replayed from the printed seed.
+//!
+//! The default run makes 40 000 calls; the long variant makes a million:
+//! `FMI_RANDOM_SEQUENCES=25000 cargo test --release -p track_fmu --test
+//! fmi2_random_calls`.
 
 mod support;
 
@@ -98,7 +103,7 @@ fn random_call_sequences_always_answer_with_a_status() {
         let mut time = 0.0;
         for _ in 0..CALLS {
             calls += 1;
-            let action = rng.below(16);
+            let action = rng.below(17);
             // SAFETY (whole block): the instance is live, every pointer
             // points at a live local of the right length.
             let status = unsafe {
@@ -140,6 +145,13 @@ fn random_call_sequences_always_answer_with_a_status() {
                             f64::INFINITY,
                             0.02,
                         ]);
+                        // Some masters pass h as the difference of two time
+                        // points on a grid: h then carries their round-off.
+                        let h = if rng.below(3) == 0 && h.is_finite() {
+                            (time + 1e3 + h) - (time + 1e3)
+                        } else {
+                            h
+                        };
                         let t = if rng.below(4) == 0 { time + 1.0 } else { time };
                         let s = fmi2DoStep(host.c, t, h, fmi2False);
                         if s == fmi2Status::fmi2OK {
@@ -221,6 +233,27 @@ fn random_call_sequences_always_answer_with_a_status() {
                         s
                     }
                     14 => fmi2Terminate(host.c),
+                    15 => {
+                        // Counts no host can mean, with one-element arrays:
+                        // refused before anything is read.
+                        let n = rng.pick(&[1usize << 25, 1 << 36, usize::MAX / 16]);
+                        let (r, v, order, b) = ([vr("wheel[1].F")], [1.0], [1], [fmi2True]);
+                        let mut out = [0.0];
+                        let s = match rng.below(4) {
+                            0 => fmi2SetReal(host.c, r.as_ptr(), n, v.as_ptr()),
+                            1 => fmi2GetReal(host.c, r.as_ptr(), n, out.as_mut_ptr()),
+                            2 => fmi2SetBoolean(host.c, r.as_ptr(), n, b.as_ptr()),
+                            _ => fmi2SetRealInputDerivatives(
+                                host.c,
+                                r.as_ptr(),
+                                n,
+                                order.as_ptr(),
+                                v.as_ptr(),
+                            ),
+                        };
+                        assert_eq!(s, fmi2Status::fmi2Error, "seed {seed}: count {n}");
+                        s
+                    }
                     _ => {
                         let mut t = f64::NAN;
                         fmi2GetRealStatus(host.c, fmi2LastSuccessfulTime, &mut t)
