@@ -49,6 +49,10 @@ def unzipped(fmu_path):
     shutil.rmtree(directory, ignore_errors=True)
 
 
+# Every logger handed to fmpy's logger proxy, kept alive (see Slave).
+_LOGGERS = []
+
+
 class Slave:
     """An FMU2Slave with a logger that records (status, category, message)."""
 
@@ -67,7 +71,11 @@ class Slave:
             self.messages.append((status, category.decode(), message.decode()))
 
         # The proxy formats the printf-style message before Python sees it.
+        # fmpy's proxy keeps one logger for the whole process, the last one
+        # registered, and every FMU instantiated with fmpy's default
+        # callbacks logs through it too: the logger must outlive this Slave.
         self._logger = fmi2CallbackLoggerTYPE(log)
+        _LOGGERS.append(self._logger)
         self.callbacks = fmi2CallbackFunctions()
         self.callbacks.logger = self._logger
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
