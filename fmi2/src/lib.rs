@@ -5,9 +5,10 @@
 //!
 //! `calls` holds the 34 functions, which check their arguments and the
 //! state mask and delegate; `instance` the Rust state behind an instance
-//! pointer (state machine, clock, inputs and their derivatives); `error`
-//! the one error type and its mapping to fmi2Status; `serialize` the frame
-//! of saved states; `params` the parameter tables with their valid ranges.
+//! pointer (state machine, clock, and the `inputs` with their
+//! derivatives); `error` the one error type and its mapping to fmi2Status;
+//! `serialize` the frame of saved states and `bytes` its codec; `policy`
+//! the substep bound every FMU shares.
 
 // Every unsafe operation sits in an explicit block that states why it is sound.
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
