@@ -20,7 +20,7 @@ use crate::vehicle_dynamics::VehicleIntegrator;
 
 /// The track of the runs: 100.8 m, irregularity on, a zone of `mud` m
 /// centred on the monitoring section, internal step `dt` s.
-pub fn track(mud: f64, dt: f64) -> Result<TrackModel, ModelError> {
+fn track(mud: f64, dt: f64) -> Result<TrackModel, ModelError> {
     let centre = 5.04 * (100.8f64 / 10.08).floor() + 2.52;
     TrackModel::new(TrackParams {
         track_length: 100.8,

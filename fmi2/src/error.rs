@@ -75,6 +75,15 @@ pub enum ModelFailure {
 }
 
 impl ModelFailure {
+    /// A divergence when `diverged`, else a value the model cannot use.
+    pub fn new(diverged: bool, message: String) -> Self {
+        if diverged {
+            ModelFailure::Diverged(message)
+        } else {
+            ModelFailure::Invalid(message)
+        }
+    }
+
     /// The message, whatever the kind.
     pub fn message(&self) -> &str {
         match self {

@@ -174,13 +174,7 @@ mod tests {
     type Instance = super::Instance<Counter>;
 
     fn silent_instance() -> Box<Instance> {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
+        let callbacks = fmi2CallbackFunctions::silent();
         Box::new(Instance::new(Logger::new(callbacks, "t", false), None))
     }
 

@@ -237,7 +237,9 @@ impl<M: Fmu2Model> Instance<M> {
                     .into(),
             );
         }
-        let mut pairs = Vec::with_capacity(knowns.len());
+        // Grown as each reference is validated, never sized by the
+        // caller's count.
+        let mut pairs = Vec::new();
         for (&vr, &dv) in knowns.iter().zip(dv_known) {
             let v = self.lookup(vr, Kind::Real)?;
             if v.causality != Causality::Input {
@@ -248,7 +250,7 @@ impl<M: Fmu2Model> Instance<M> {
             }
             pairs.push((v.binding, dv));
         }
-        let mut unknown_bindings = Vec::with_capacity(unknowns.len());
+        let mut unknown_bindings = Vec::new();
         for &vr in unknowns {
             let v = self.lookup(vr, Kind::Real)?;
             if v.causality != Causality::Output {

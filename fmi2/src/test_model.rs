@@ -197,13 +197,7 @@ mod tests {
     use crate::types::fmi2CallbackFunctions;
 
     fn instance() -> Instance<Counter> {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
+        let callbacks = fmi2CallbackFunctions::silent();
         let mut inst = Instance::new(Logger::new(callbacks, "t", false), None);
         inst.state = State::InitializationMode;
         inst.exit_initialization().unwrap();

@@ -101,6 +101,20 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+impl fmi2CallbackFunctions {
+    /// No callbacks at all: a host that wants to hear nothing (tests,
+    /// benchmarks).
+    pub const fn silent() -> Self {
+        Self {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        }
+    }
+}
+
 /// The platform string of `fmi2GetTypesPlatform`, NUL-terminated.
 pub const TYPES_PLATFORM: &[u8] = b"default\0";
 /// The version string of `fmi2GetVersion`, NUL-terminated.

@@ -25,6 +25,9 @@ pub struct ComplianceCache {
     dt: f64,
     /// A^-1 e_d by dof d.
     pub(super) columns: HashMap<usize, Vec<f64>>,
+    /// The rail interpolation at each wheel, kept so that a call allocates
+    /// no list.
+    interpolations: Vec<([Option<usize>; 4], nalgebra::SVector<f64, 4>)>,
 }
 
 /// Kept columns beyond which the cache starts afresh (each is one vector of
@@ -53,13 +56,13 @@ impl TrackModel {
 
     fn one_substep(&mut self, x: &[f64], dt: f64, out: &mut [f64]) {
         let n = x.len();
-        let interpolations: Vec<_> = x.iter().map(|&xi| self.rail_interpolation(xi)).collect();
         if self.compliance_cache.dt != dt || self.compliance_cache.columns.len() > MAX_COLUMNS {
-            self.compliance_cache = ComplianceCache {
-                dt,
-                columns: HashMap::new(),
-            };
+            self.compliance_cache.dt = dt;
+            self.compliance_cache.columns.clear();
         }
+        let mut interpolations = std::mem::take(&mut self.compliance_cache.interpolations);
+        interpolations.clear();
+        interpolations.extend(x.iter().map(|&xi| self.rail_interpolation(xi)));
         let length = self.params.track_length;
         let on_track = |x: f64| (0.0..=length).contains(&x);
         for ((dofs, _), _) in interpolations.iter().zip(x).filter(|(_, &xi)| on_track(xi)) {
@@ -96,6 +99,7 @@ impl TrackModel {
                 out[i * n + j] = scale * c;
             }
         }
+        self.compliance_cache.interpolations = interpolations;
     }
 
     fn through_substeps(

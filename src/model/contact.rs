@@ -28,6 +28,25 @@ pub struct ContactWheel {
     pub wheel_z: f64,
 }
 
+/// The buffers of a substep with the contact, kept in the model so that a
+/// step allocates no list.
+#[derive(Default)]
+pub struct ContactWork {
+    x: Vec<f64>,
+    compliance: Vec<f64>,
+    free: Vec<f64>,
+    newton: Newton,
+}
+
+/// The buffers of Newton's method on the contact forces.
+#[derive(Default)]
+struct Newton {
+    on_track: Vec<bool>,
+    top: Vec<f64>,
+    jacobian: Vec<f64>,
+    residual: Vec<f64>,
+}
+
 /// Newton iterations before the contact is declared unsolvable.
 const MAX_NEWTON: usize = 60;
 /// Force residual accepted, relative to the largest force (or 1 kN).
@@ -56,7 +75,9 @@ impl TrackModel {
         trial.u.copy_from_slice(&self.state.u);
         trial.v.copy_from_slice(&self.state.v);
         trial.a.copy_from_slice(&self.state.a);
-        let result = self.contact_substep(factorized, wheels, hertz, forces, &mut trial);
+        let mut work = std::mem::take(&mut self.contact_work);
+        let result = self.contact_substep(factorized, wheels, hertz, forces, &mut trial, &mut work);
+        self.contact_work = work;
         if result.is_ok() {
             std::mem::swap(&mut self.state, &mut trial);
             self.time += dt;
@@ -72,6 +93,7 @@ impl TrackModel {
         hertz: f64,
         forces: &mut [f64],
         trial: &mut Kinematics,
+        work: &mut ContactWork,
     ) -> Result<(), ModelError> {
         self.force.fill(0.0);
         self.integrator
@@ -86,12 +108,22 @@ impl TrackModel {
                 time: self.time + dt,
                 cause,
             })?;
-        let x: Vec<f64> = wheels.iter().map(|w| w.x).collect();
         let n = wheels.len();
-        let mut compliance = vec![0.0; n * n];
-        self.compliance(&x, dt, 1, &mut compliance)?;
-        let free: Vec<f64> = x.iter().map(|&xi| self.rail_value(xi, &trial.u)).collect();
-        self.solve_contact(wheels, &free, &compliance, hertz, forces)?;
+        work.x.clear();
+        work.x.extend(wheels.iter().map(|w| w.x));
+        work.compliance.resize(n * n, 0.0);
+        self.compliance(&work.x, dt, 1, &mut work.compliance)?;
+        work.free.clear();
+        work.free
+            .extend(work.x.iter().map(|&xi| self.rail_value(xi, &trial.u)));
+        self.solve_contact(
+            wheels,
+            &work.free,
+            &work.compliance,
+            hertz,
+            forces,
+            &mut work.newton,
+        )?;
         // The substep under the forces: the free one plus F_j A^-1 N_j.
         let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
         let length = self.params.track_length;
@@ -181,7 +213,15 @@ impl TrackModel {
                 compliance[i * n + j] = c;
             }
         }
-        self.solve_contact(wheels, &vec![0.0; n], &compliance, hertz, forces)?;
+        let free = vec![0.0; n];
+        self.solve_contact(
+            wheels,
+            &free,
+            &compliance,
+            hertz,
+            forces,
+            &mut Newton::default(),
+        )?;
         let loads: Vec<WheelLoad> = wheels
             .iter()
             .zip(forces.iter())
@@ -198,23 +238,30 @@ impl TrackModel {
         compliance: &[f64],
         hertz: f64,
         forces: &mut [f64],
+        work: &mut Newton,
     ) -> Result<(), ModelError> {
         let n = wheels.len();
         let length = self.params.track_length;
-        let on_track: Vec<bool> = wheels
-            .iter()
-            .map(|w| (0.0..=length).contains(&w.x))
-            .collect();
-        let top: Vec<f64> = wheels
-            .iter()
-            .zip(free)
-            .map(|(w, z)| w.wheel_z - self.irregularity(w.x) - z)
-            .collect();
-        for (f, &on) in forces.iter_mut().zip(&on_track) {
+        let Newton {
+            on_track,
+            top,
+            jacobian,
+            residual,
+        } = work;
+        on_track.clear();
+        on_track.extend(wheels.iter().map(|w| (0.0..=length).contains(&w.x)));
+        top.clear();
+        top.extend(
+            wheels
+                .iter()
+                .zip(free)
+                .map(|(w, z)| w.wheel_z - self.irregularity(w.x) - z),
+        );
+        for (f, &on) in forces.iter_mut().zip(on_track.iter()) {
             *f = if on && f.is_finite() { f.max(0.0) } else { 0.0 };
         }
-        let mut jacobian = vec![0.0; n * n];
-        let mut residual = vec![0.0; n];
+        jacobian.resize(n * n, 0.0);
+        residual.resize(n, 0.0);
         for _ in 0..MAX_NEWTON {
             let scale = forces.iter().fold(1e3f64, |a, f| a.max(f.abs()));
             for i in 0..n {
@@ -241,8 +288,8 @@ impl TrackModel {
             if residual.iter().all(|r| r.abs() <= FORCE_TOLERANCE * scale) {
                 return Ok(());
             }
-            solve_dense(n, &mut jacobian, &mut residual);
-            for (f, d) in forces.iter_mut().zip(&residual) {
+            solve_dense(n, jacobian, residual);
+            for (f, d) in forces.iter_mut().zip(residual.iter()) {
                 // A wheel that would pull on the rail has lost contact.
                 *f = (*f - d).max(0.0);
             }

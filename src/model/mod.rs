@@ -119,6 +119,8 @@ pub struct TrackModel {
     /// The trial state of a step with the contact, kept so that such a
     /// step allocates no model-sized vector.
     trial: Kinematics,
+    /// The lists of a step with the contact.
+    contact_work: contact::ContactWork,
 }
 
 impl TrackModel {
@@ -159,6 +161,7 @@ impl TrackModel {
             profile,
             compliance_cache: ComplianceCache::default(),
             trial: Kinematics::zeros(n),
+            contact_work: contact::ContactWork::default(),
         })
     }
 

@@ -387,3 +387,27 @@ impl TrackParams {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The residual below which a zone cannot hold the base, at the default
+    /// base, contact and slab period (docs/model.md gives it): the bending
+    /// length (4 E I / (r k w))^(1/4) equals the 5.04 m slab period at
+    /// r = 4 E I / (k w 5.04^4) = 2.27e-5.
+    #[test]
+    fn a_zone_holds_the_base_above_a_residual_of_about_2_3e_5() {
+        let with = |residual| {
+            let mut p = TrackParams::default();
+            p.mud_pumping.residual = residual;
+            p.zone_bending_length()
+        };
+        let period = TrackParams::default().slab_period();
+        assert!(with(2.2e-5) > period);
+        assert!(with(2.4e-5) < period);
+        assert_eq!(with(0.0), f64::INFINITY);
+        // At full support the base bends over about a third of a metre.
+        assert!((with(1.0) - 0.348).abs() < 1e-3, "{}", with(1.0));
+    }
+}

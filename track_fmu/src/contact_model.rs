@@ -9,7 +9,7 @@ use fmi2::error::ModelFailure;
 use fmi2::inputs::Inputs;
 use fmi2::model::Fmu2Model;
 use fmi2::variables::VariableTable;
-use track_subgrade::model::{ContactWheel, TrackModel, TrackState};
+use track_subgrade::model::{ContactWheel, TrackState};
 use track_subgrade::vehicle::hertz_coefficient;
 
 use crate::contact_variables::{contact_table, DEFAULT_WHEEL_RADIUS};
@@ -135,14 +135,10 @@ impl Fmu2Model for ContactFmu {
             .policy
             .validate()
             .map_err(ModelFailure::Invalid)?;
-        let params = &self.track.params;
-        let (mut model, solved_for) = match self.track.initial.take() {
-            Some((model, solved_for)) if model.params() == params => (model, solved_for),
-            _ => (
-                TrackModel::new(params.clone()).map_err(|e| ModelFailure::Invalid(message(&e)))?,
-                None,
-            ),
-        };
+        let (mut model, solved_for) = self
+            .track
+            .initial_model()
+            .map_err(|e| ModelFailure::Invalid(message(&e)))?;
         if solved_for.as_deref() == Some(inputs) {
             self.track.initial = Some((model, solved_for));
             return Ok(());
@@ -167,12 +163,10 @@ impl Fmu2Model for ContactFmu {
             .policy
             .validate()
             .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;
-        let params = &self.track.params;
-        let built = match self.track.initial.take() {
-            Some((model, _)) if model.params() == params => Ok(model),
-            _ => TrackModel::new(params.clone()),
-        };
-        let mut model = built.map_err(|e| failure(context, &e))?;
+        let (mut model, _) = self
+            .track
+            .initial_model()
+            .map_err(|e| failure(context, &e))?;
         wheels_at(inputs, &mut self.wheels);
         let mut forces = self.forces.clone();
         model

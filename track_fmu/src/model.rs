@@ -12,6 +12,7 @@ use track_subgrade::model::{TrackModel, TrackState, WheelLoad};
 use track_subgrade::params::{
     TrackParams, BOOLEAN_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS,
 };
+use track_subgrade::ModelError;
 
 use crate::names::{failure, message};
 use crate::outputs::Outputs;
@@ -58,6 +59,17 @@ impl TrackFmu {
     fn loads_for(&mut self, inputs: &[f64]) -> &[WheelLoad] {
         wheel_loads(inputs, &mut self.loads);
         &self.loads
+    }
+
+    /// The model of the outputs in initialization mode, with the inputs its
+    /// static state was solved for, when it was built for the current
+    /// parameters; else a new model. Building means factorizing, so a
+    /// model is built once however often the outputs are read.
+    pub(crate) fn initial_model(&mut self) -> Result<(TrackModel, Option<Vec<f64>>), ModelError> {
+        match self.initial.take() {
+            Some((model, solved_for)) if *model.params() == self.params => Ok((model, solved_for)),
+            _ => TrackModel::new(self.params.clone()).map(|model| (model, None)),
+        }
     }
 
     /// A warning, once per instance, when a wheel moved more than an element
@@ -194,14 +206,9 @@ impl Fmu2Model for TrackFmu {
     }
 
     fn initial_outputs(&mut self, inputs: &[f64]) -> Result<(), ModelFailure> {
-        let (mut model, solved_for) = match self.initial.take() {
-            Some((model, solved_for)) if *model.params() == self.params => (model, solved_for),
-            _ => (
-                TrackModel::new(self.params.clone())
-                    .map_err(|e| ModelFailure::Invalid(message(&e)))?,
-                None,
-            ),
-        };
+        let (mut model, solved_for) = self
+            .initial_model()
+            .map_err(|e| ModelFailure::Invalid(message(&e)))?;
         self.policy.validate().map_err(ModelFailure::Invalid)?;
         if solved_for.as_deref() == Some(inputs) {
             self.initial = Some((model, solved_for));
@@ -219,11 +226,7 @@ impl Fmu2Model for TrackFmu {
 
     fn build(&mut self, _start_time: f64, inputs: &[f64]) -> Result<String, ModelFailure> {
         let context = "the track model could not be initialized: ";
-        let built = match self.initial.take() {
-            Some((model, _)) if *model.params() == self.params => Ok(model),
-            _ => TrackModel::new(self.params.clone()),
-        };
-        let mut model = built.map_err(|e| failure(context, &e))?;
+        let (mut model, _) = self.initial_model().map_err(|e| failure(context, &e))?;
         self.policy
             .validate()
             .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;

@@ -35,10 +35,5 @@ pub fn message(e: &ModelError) -> String {
 
 /// `e` as the FMI layer classifies it, with `context` before the message.
 pub fn failure(context: &str, e: &ModelError) -> ModelFailure {
-    let text = format!("{context}{}", message(e));
-    if e.is_divergence() {
-        ModelFailure::Diverged(text)
-    } else {
-        ModelFailure::Invalid(text)
-    }
+    ModelFailure::new(e.is_divergence(), format!("{context}{}", message(e)))
 }

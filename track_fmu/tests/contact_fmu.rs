@@ -30,13 +30,7 @@ struct Slave {
 
 impl Slave {
     fn new() -> Self {
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        });
+        let callbacks = Box::new(fmi2CallbackFunctions::silent());
         let name = CString::new("contact").unwrap();
         let guid = CString::new(contact_table(WHEELS).guid()).unwrap();
         let c = unsafe {

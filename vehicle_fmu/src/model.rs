@@ -36,8 +36,12 @@ impl Names for VehicleNames {
     }
 }
 
-fn invalid(context: &str, e: &ModelError) -> ModelFailure {
-    ModelFailure::Invalid(format!("{context}{}", e.describe(&VehicleNames)))
+/// `e` as the FMI layer classifies it, with `context` before the message.
+fn failure(context: &str, e: &ModelError) -> ModelFailure {
+    ModelFailure::new(
+        e.is_divergence(),
+        format!("{context}{}", e.describe(&VehicleNames)),
+    )
 }
 
 /// Rail top (displacement plus irregularity) under each wheel `tau` s into
@@ -74,11 +78,11 @@ impl VehicleFmu {
     }
 
     fn validate(&self, context: &str) -> Result<VehicleIntegrator, ModelFailure> {
-        self.settings.validate().map_err(|e| invalid(context, &e))?;
+        self.settings.validate().map_err(|e| failure(context, &e))?;
         self.policy
             .validate()
             .map_err(|e| ModelFailure::Invalid(format!("{context}{e}")))?;
-        VehicleIntegrator::new(self.settings.vehicle.clone()).map_err(|e| invalid(context, &e))
+        VehicleIntegrator::new(self.settings.vehicle.clone()).map_err(|e| failure(context, &e))
     }
 }
 
@@ -151,7 +155,7 @@ impl Fmu2Model for VehicleFmu {
         let integrator = self.validate("")?;
         self.dynamics.motion = integrator
             .equilibrium(&rail_top_now(inputs))
-            .map_err(|e| invalid("", &e))?;
+            .map_err(|e| failure("", &e))?;
         Ok(())
     }
 
@@ -160,7 +164,7 @@ impl Fmu2Model for VehicleFmu {
         let integrator = self.validate(context)?;
         let motion = integrator
             .equilibrium(&rail_top_now(inputs))
-            .map_err(|e| invalid(context, &e))?;
+            .map_err(|e| failure(context, &e))?;
         self.dynamics = VehicleDynamics {
             time: start_time,
             motion,
@@ -189,14 +193,7 @@ impl Fmu2Model for VehicleFmu {
             .ok_or_else(|| ModelFailure::Invalid("no model".to_owned()))?;
         let motion = integrator
             .step(&self.dynamics.motion, h, &rail_top)
-            .map_err(|e| {
-                let text = e.describe(&VehicleNames);
-                if e.is_divergence() {
-                    ModelFailure::Diverged(text)
-                } else {
-                    ModelFailure::Invalid(text)
-                }
-            })?;
+            .map_err(|e| failure("", &e))?;
         self.dynamics = VehicleDynamics {
             time: self.dynamics.time + h,
             motion,
@@ -224,7 +221,7 @@ impl Fmu2Model for VehicleFmu {
         let integrator = match saved.dynamics {
             Some(_) => Some(
                 VehicleIntegrator::new(saved.settings.vehicle.clone())
-                    .map_err(|e| invalid("the saved parameters do not build a model: ", &e))?,
+                    .map_err(|e| failure("the saved parameters do not build a model: ", &e))?,
             ),
             None => None,
         };

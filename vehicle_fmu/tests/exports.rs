@@ -27,13 +27,7 @@ struct Slave {
 
 impl Slave {
     fn new() -> Self {
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        });
+        let callbacks = Box::new(fmi2CallbackFunctions::silent());
         let name = CString::new("vehicle").unwrap();
         let guid = CString::new(table().guid()).unwrap();
         let c = unsafe {

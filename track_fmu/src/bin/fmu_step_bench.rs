@@ -43,13 +43,7 @@ fn length() -> f64 {
 /// An initialized track at `start` s with the wheels at rest near 40 % of
 /// its length.
 fn instance(start: f64) -> Instance<TrackFmu> {
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = fmi2CallbackFunctions::silent();
     let mut inst = Instance::new(Logger::new(callbacks, "bench", false), None);
     inst.setup_experiment(start).expect("start time");
     inst.state = State::InitializationMode;

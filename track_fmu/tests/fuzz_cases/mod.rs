@@ -42,13 +42,7 @@ struct Instance(fmi2Component);
 
 impl Instance {
     fn new() -> Self {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        };
+        let callbacks = fmi2CallbackFunctions::silent();
         let guid = std::ffi::CString::new(table().guid()).unwrap();
         // SAFETY: valid NUL-terminated strings and a callback struct that
         // outlive the call (the FMU copies the struct).
