@@ -192,6 +192,9 @@ pub enum ModelError {
         /// What was seen.
         cause: Divergence,
     },
+    /// The matrix to factorize is not positive definite: the track is
+    /// (nearly) unsupported, so rounding wins over its weakest spring.
+    NotPositiveDefinite(String),
     /// The linear solver could not factorize or solve.
     Solver(String),
 }
@@ -218,7 +221,10 @@ impl ModelError {
     /// Whether the error is a numerical failure rather than a value the
     /// model cannot use.
     pub fn is_divergence(&self) -> bool {
-        matches!(self, Self::Diverged { .. } | Self::Solver(_))
+        matches!(
+            self,
+            Self::Diverged { .. } | Self::NotPositiveDefinite(_) | Self::Solver(_)
+        )
     }
 
     /// The message, with parameters and inputs named by `names`.
@@ -262,24 +268,34 @@ impl ModelError {
                 "the solution diverged at t = {time} s: {}",
                 describe_divergence(cause, names)
             ),
-            Self::Unsupported { cause } => {
-                let track = |p| names.parameter(Param::Track(p));
-                format!(
-                    "the static equilibrium under the initial wheel forces is unphysical: {}; \
-                     the track is nearly unsupported (see {}, {}, {}, {}, {}, {}) \
-                     or the wheel forces are far too large",
-                    describe_divergence(cause, names),
-                    track(TrackParam::FastenerK),
-                    track(TrackParam::CaK),
-                    track(TrackParam::ContactK),
-                    track(TrackParam::MudPumpingStart),
-                    track(TrackParam::MudPumpingLength),
-                    track(TrackParam::MudPumpingResidual),
-                )
-            }
+            Self::Unsupported { cause } => format!(
+                "the static equilibrium under the initial wheel forces is unphysical: {}; \
+                 {} or the wheel forces are far too large",
+                describe_divergence(cause, names),
+                unsupported_hint(names)
+            ),
+            Self::NotPositiveDefinite(detail) => format!(
+                "the matrix is not positive definite ({detail}): {}",
+                unsupported_hint(names)
+            ),
             Self::Solver(detail) => format!("linear solver failure: {detail}"),
         }
     }
+}
+
+/// The parameters that hold the track up, for messages about a track that
+/// is (nearly) unsupported.
+fn unsupported_hint(names: &dyn Names) -> String {
+    let track = |p| names.parameter(Param::Track(p));
+    format!(
+        "the track is nearly unsupported (see {}, {}, {}, {}, {}, {})",
+        track(TrackParam::FastenerK),
+        track(TrackParam::CaK),
+        track(TrackParam::ContactK),
+        track(TrackParam::MudPumpingStart),
+        track(TrackParam::MudPumpingLength),
+        track(TrackParam::MudPumpingResidual),
+    )
 }
 
 fn describe_divergence(cause: &Divergence, names: &dyn Names) -> String {

@@ -93,7 +93,7 @@ impl Factor {
                 MemStack::new(&mut buffer),
                 Default::default(),
             )
-            .map_err(|e| ModelError::Solver(format!("matrix is not positive definite ({e:?})")))?;
+            .map_err(|e| ModelError::NotPositiveDefinite(format!("{e:?}")))?;
         Ok(())
     }
 

@@ -85,6 +85,10 @@ pub struct Mesh {
 /// Halvings of the element length towards a mud-pumping zone edge.
 const EDGE_GRADING_LEVELS: u32 = 3;
 
+/// Half-width of the refined band around the monitoring section, in
+/// element lengths.
+const MONITOR_BAND_ELEMENTS: f64 = 2.0;
+
 /// Closest approach of an optional column to another, as a fraction of the
 /// element length: half the finest grading step.
 const MIN_GAP_FRACTION: f64 = 1.0 / (2 << EDGE_GRADING_LEVELS) as f64;
@@ -177,20 +181,16 @@ fn columns(
     x
 }
 
-/// Adds a node column at the monitoring section, so that its responses are
-/// nodal values rather than linear interpolations across an element (which
-/// would cut the peak of a curved deflection by a few per cent). Skipped
-/// when a column is already within a quarter element, where interpolation
-/// errs negligibly and a sliver element would be worse.
-fn insert_monitor_column(x: &mut Vec<f64>, monitor: f64) {
-    let i = x.partition_point(|&c| c < monitor);
-    if i == 0 || i == x.len() {
-        return;
-    }
-    let (left, right) = (x[i - 1], x[i]);
-    let quarter = 0.25 * (right - left);
-    if monitor - left > quarter && right - monitor > quarter {
-        x.insert(i, monitor);
+/// Adds the monitoring section to the mandatory columns, so that its
+/// responses are nodal values rather than linear interpolations across an
+/// element (which would cut the peak of a curved deflection by a few per
+/// cent). Mandatory, because a zone edge next to it must not displace it:
+/// the monitor's mesh would then depend on the zone. Skipped when a
+/// mandatory column is closer than `min_gap`, where interpolation errs
+/// negligibly and a sliver element would be worse.
+fn add_monitor_column(mandatory: &mut Vec<f64>, monitor: f64, min_gap: f64) {
+    if mandatory.iter().all(|&c| (c - monitor).abs() >= min_gap) {
+        mandatory.push(monitor);
     }
 }
 
@@ -239,19 +239,28 @@ impl Mesh {
             }
         }
         // Over the zone the slab and base span the void as plates in strong
-        // bending, and get elements of a quarter of the length.
+        // bending, and get elements of a quarter of the length. A band
+        // around the monitoring section gets the finest grading step in
+        // every mesh, zone or not, and no zone columns: a zone there would
+        // otherwise refine the monitor's mesh, and a short one would read
+        // stiffer than intact track.
         let margin = p.element_length;
         let (zone_lo, zone_hi) = (zone.start - margin, zone.end() + margin);
+        let band = MONITOR_BAND_ELEMENTS * p.element_length;
         let max_len = |xm: f64| {
-            if defect && xm > zone_lo && xm < zone_hi {
+            let in_zone = defect && xm > zone_lo && xm < zone_hi;
+            if (xm - p.monitor_x).abs() < band {
+                p.element_length / (1 << EDGE_GRADING_LEVELS) as f64
+            } else if in_zone {
                 0.25 * p.element_length
             } else {
                 p.element_length
             }
         };
+        optional.retain(|&x| (x - p.monitor_x).abs() >= band);
         let min_gap = MIN_GAP_FRACTION * p.element_length;
-        let mut x = columns(mandatory, optional, min_gap, max_len);
-        insert_monitor_column(&mut x, p.monitor_x);
+        add_monitor_column(&mut mandatory, p.monitor_x, min_gap);
+        let x = columns(mandatory, optional, min_gap, max_len);
         let column_of = |xv: f64| -> usize { x.partition_point(|&c| c < xv - 1e-9) };
         let divisions = p.rail_divisions as usize;
         let rail_count = (x.len() - 1) * divisions + 1;

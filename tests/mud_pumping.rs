@@ -116,6 +116,33 @@ fn deflection_grows_with_zone_length() {
     }
 }
 
+/// Removing support never stiffens the track: a zone of any length, down
+/// to a few centimetres, deflects the section at least as much as intact
+/// track. Short zones are where a mesh refined only for a defect would
+/// show up, as a stiffer section than the intact one.
+#[test]
+fn removing_support_never_decreases_the_deflection() {
+    let intact = solve(0.0, 0.0).section();
+    let mut previous = [intact.rail_z, intact.slab_z, intact.base_z];
+    for length in [0.02, 0.08, 0.16, 0.32, 0.63] {
+        let s = solve(length, 0.0).section();
+        let now = [s.rail_z, s.slab_z, s.base_z];
+        println!(
+            "{length:.2} m: rail {:.5} slab {:.5} base {:.5} mm",
+            1e3 * now[0],
+            1e3 * now[1],
+            1e3 * now[2]
+        );
+        for k in 0..3 {
+            assert!(
+                now[k] >= previous[k],
+                "{length} m: {now:?} after {previous:?}"
+            );
+        }
+        previous = now;
+    }
+}
+
 #[test]
 fn full_residual_support_is_the_normal_state() {
     let normal = solve(0.0, 0.0).section();

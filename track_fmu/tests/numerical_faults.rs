@@ -133,7 +133,12 @@ fn near_zero_mortar_stiffness_is_reported() {
     let h = configured(&[("ca.k", 1e-3), ("ca.c", 0.0)], WHEEL_LOAD);
     assert_eq!(exit_init(&h), fmi2Error);
     let text = error_text(&h);
-    assert!(text.contains("static equilibrium"), "{text}");
+    // Caught by the residual of the static solve or already by the
+    // factorization: either way the message points at the supports.
+    assert!(
+        text.contains("nearly unsupported") && text.contains("ca.k"),
+        "{text}"
+    );
     assert_recovers(&h);
 }
 
