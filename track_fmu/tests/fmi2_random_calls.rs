@@ -4,7 +4,11 @@
 //! serialized states, impossible array counts, step sizes with the
 //! round-off of a master's time grid) must come back with a status: never
 //! fmi2Fatal (which the panic boundary reports for a caught panic), never a
-//! crash, and every Real it hands back as fmi2OK is finite. The generator is
+//! crash, and every Real it hands back as fmi2OK is finite. A state saved
+//! by fmi2GetFMUstate and restored by fmi2SetFMUstate, in whatever state
+//! the instance was at either call, gives back the outputs it had when it
+//! was saved, bitwise (or, resumed in initialization mode from the error
+//! state, a warning that they cannot be computed yet). The generator is
 //! seeded, so a failing sequence can be replayed from the printed seed.
 //!
 //! The default run makes 40 000 calls; the long variant makes a million:
@@ -94,12 +98,15 @@ fn random_call_sequences_always_answer_with_a_status() {
         .collect();
     let fatal = fmi2Status::fmi2Fatal;
     let mut calls = 0;
+    let mut restores = 0;
     let count = sequences();
     for seed in 0..count {
         let mut rng = Rng(SplitMix64(seed));
         let host = Host::new();
         small_track(&host);
-        let mut states: Vec<fmi2FMUstate> = Vec::new();
+        // Each state with the outputs read when it was saved (None when
+        // they could not be read, or for a deserialized copy).
+        let mut states: Vec<(fmi2FMUstate, Option<Vec<f64>>)> = Vec::new();
         let mut time = 0.0;
         for _ in 0..CALLS {
             calls += 1;
@@ -163,16 +170,40 @@ fn random_call_sequences_always_answer_with_a_status() {
                         let mut state: fmi2FMUstate = ptr::null_mut();
                         let s = fmi2GetFMUstate(host.c, &mut state);
                         if !state.is_null() {
-                            states.push(state);
+                            states.push((state, host.try_outputs()));
                         }
                         s
                     }
                     9 => match states.last() {
-                        Some(&state) => fmi2SetFMUstate(host.c, state),
+                        Some((state, saved)) => {
+                            let s = fmi2SetFMUstate(host.c, *state);
+                            if let (fmi2Status::fmi2OK, Some(saved)) = (s, saved) {
+                                // A state saved in the error state before any
+                                // build resumes in initialization mode, where
+                                // outputs that cannot be computed are a warning.
+                                match host.try_outputs() {
+                                    Some(now) => {
+                                        assert_eq!(
+                                            &now, saved,
+                                            "seed {seed}: outputs after restoring a state"
+                                        );
+                                        restores += 1;
+                                    }
+                                    None => assert!(
+                                        host.messages().last().is_some_and(|m| m.status
+                                            == fmi2Status::fmi2Warning as i32
+                                            && m.text.contains("cannot be computed yet")),
+                                        "seed {seed}: {:?}",
+                                        host.messages().last()
+                                    ),
+                                }
+                            }
+                            s
+                        }
                         None => fmi2SetFMUstate(host.c, ptr::null_mut()),
                     },
                     10 => {
-                        let Some(&state) = states.last() else {
+                        let Some(&(state, _)) = states.last() else {
                             continue;
                         };
                         let mut size = 0usize;
@@ -200,13 +231,13 @@ fn random_call_sequences_always_answer_with_a_status() {
                                 &mut fresh,
                             );
                             if !fresh.is_null() {
-                                states.push(fresh);
+                                states.push((fresh, None));
                             }
                             s
                         }
                     }
                     11 => match states.pop() {
-                        Some(mut state) => fmi2FreeFMUstate(host.c, &mut state),
+                        Some((mut state, _)) => fmi2FreeFMUstate(host.c, &mut state),
                         None => continue,
                     },
                     12 => {
@@ -267,11 +298,15 @@ fn random_call_sequences_always_answer_with_a_status() {
                 host.messages().last()
             );
         }
-        for mut state in states {
+        for (mut state, _) in states {
             // SAFETY: each state came from this live instance and is freed once.
             let s = unsafe { fmi2FreeFMUstate(host.c, &mut state) };
             assert_eq!(s, fmi2Status::fmi2OK, "seed {seed}: freeing a state");
         }
     }
-    println!("{calls} random calls in {count} sequences, all answered");
+    println!(
+        "{calls} random calls in {count} sequences, all answered; \
+         {restores} restores gave back the saved outputs"
+    );
+    assert!(restores > 0, "no state was restored with readable outputs");
 }

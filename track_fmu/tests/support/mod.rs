@@ -177,6 +177,13 @@ impl Host {
     /// `wheel[i].compliance[j]`, which describes the next step and depends
     /// on the size of the last (tests/compliance_outputs.rs checks those).
     pub fn outputs(&self) -> Vec<f64> {
+        let values = self.try_outputs();
+        assert!(values.is_some(), "{:?}", self.messages());
+        values.unwrap_or_default()
+    }
+
+    /// [`Host::outputs`], or `None` where fmi2GetReal does not return fmi2OK.
+    pub fn try_outputs(&self) -> Option<Vec<f64>> {
         let t = table(WHEELS);
         let refs: Vec<u32> = t
             .variables
@@ -186,9 +193,9 @@ impl Host {
             .map(|v| v.vr)
             .collect();
         let mut values = vec![f64::NAN; refs.len()];
+        // SAFETY: refs and values are live and refs.len() long.
         let s = unsafe { fmi2GetReal(self.c, refs.as_ptr(), refs.len(), values.as_mut_ptr()) };
-        assert_eq!(s, fmi2Status::fmi2OK, "{:?}", self.messages());
-        values
+        (s == fmi2Status::fmi2OK).then_some(values)
     }
 }
 
