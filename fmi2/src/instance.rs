@@ -370,6 +370,9 @@ impl<M: Fmu2Model> Instance<M> {
             if v.causality != Causality::Input {
                 return Err(format!("{} is not an input", v.name).into());
             }
+            if let Some(why) = M::derivative_refusal(v.binding) {
+                return Err(format!("no derivative of {} can be set: {why}", v.name).into());
+            }
             if order != 1 {
                 return Err(format!(
                     "derivative order {order} of {} is not supported (only 1)",

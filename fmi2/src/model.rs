@@ -77,6 +77,13 @@ pub trait Fmu2Model: Sized + 'static {
     /// result is doubtful (the step then returns fmi2Warning).
     fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String>;
 
+    /// Why fmi2SetRealInputDerivatives refuses a derivative of this input,
+    /// if it does (an input whose slope over the step another input gives).
+    /// The default accepts every input.
+    fn derivative_refusal(_binding: Self::Binding) -> Option<&'static str> {
+        None
+    }
+
     /// d `unknown` / d `known` for fmi2GetDirectionalDerivative, an output
     /// with respect to an input, as of the last step; only called when the
     /// table provides directional derivatives. The default provides none.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{d1c8ff6c-a25d-b0d7-2288-9568079c7c5f}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{bf4ec259-6c01-043b-436d-c2ac7f2e2e07}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -100,8 +100,11 @@
     <ScalarVariable name="wheel[1].eta" valueReference="104" description="Vertical track irregularity under wheel 1 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[1].zWheel" valueReference="105" description="Vertical displacement of wheel 1 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[1].zWheel" valueReference="105" description="Vertical displacement of wheel 1 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].vWheel" valueReference="106" description="Vertical velocity of wheel 1 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].x" valueReference="110" description="Position of wheel 2 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -118,8 +121,11 @@
     <ScalarVariable name="wheel[2].eta" valueReference="114" description="Vertical track irregularity under wheel 2 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[2].zWheel" valueReference="115" description="Vertical displacement of wheel 2 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[2].zWheel" valueReference="115" description="Vertical displacement of wheel 2 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].vWheel" valueReference="116" description="Vertical velocity of wheel 2 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].x" valueReference="120" description="Position of wheel 3 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -136,8 +142,11 @@
     <ScalarVariable name="wheel[3].eta" valueReference="124" description="Vertical track irregularity under wheel 3 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[3].zWheel" valueReference="125" description="Vertical displacement of wheel 3 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[3].zWheel" valueReference="125" description="Vertical displacement of wheel 3 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].vWheel" valueReference="126" description="Vertical velocity of wheel 3 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].x" valueReference="130" description="Position of wheel 4 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -154,8 +163,11 @@
     <ScalarVariable name="wheel[4].eta" valueReference="134" description="Vertical track irregularity under wheel 4 (0 when irregularity.enabled is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[4].zWheel" valueReference="135" description="Vertical displacement of wheel 4 (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[4].zWheel" valueReference="135" description="Vertical displacement of wheel 4 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].vWheel" valueReference="136" description="Vertical velocity of wheel 4 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="track.length" valueReference="1000" description="Length of the modelled track" causality="parameter" variability="fixed" initial="exact">
       <Real start="500" unit="m"/>
@@ -347,18 +359,18 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
       <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -374,18 +386,18 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
+      <Unknown index="21"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,8 +1,9 @@
 //! `TrackSubgradeContact` as an [`Fmu2Model`]: the track of [`TrackFmu`]
 //! with the wheel–rail contact solved inside it (see
 //! `track_subgrade::model::ContactWheel`). The instance holds the inputs:
-//! slot 2i is `wheel[i+1].x`, slot 2i + 1 is `wheel[i+1].zWheel`; the
-//! contact forces are outputs and the state of the contact.
+//! slot 3i is `wheel[i+1].x`, 3i + 1 `wheel[i+1].zWheel` and 3i + 2
+//! `wheel[i+1].vWheel`; the contact forces are outputs and the state of the
+//! contact.
 
 use fmi2::bytes::{Reader, Writer};
 use fmi2::error::ModelFailure;
@@ -42,12 +43,26 @@ pub struct ContactSnapshot {
     pub forces: Vec<f64>,
 }
 
+/// Input slots per wheel: x, zWheel, vWheel.
+const SLOTS: usize = 3;
+
 fn wheels_at(inputs: &[f64], wheels: &mut [ContactWheel]) {
-    for (w, pair) in wheels.iter_mut().zip(inputs.chunks_exact(2)) {
+    for (w, slots) in wheels.iter_mut().zip(inputs.chunks_exact(SLOTS)) {
         *w = ContactWheel {
-            x: pair[0],
-            wheel_z: pair[1],
+            x: slots[0],
+            wheel_z: slots[1],
         };
+    }
+}
+
+/// Wheel `w` `tau` s into the step: its position, and its displacement
+/// moved on with its velocity (and the velocity's derivative, if given).
+fn wheel_in_step(inputs: &Inputs, w: usize, tau: f64) -> ContactWheel {
+    let (z, v) = (SLOTS * w + 1, SLOTS * w + 2);
+    let (u, du) = (inputs.values(), inputs.derivatives());
+    ContactWheel {
+        x: inputs.value_at(SLOTS * w, tau),
+        wheel_z: u[z] + (u[v] + 0.5 * du[v] * tau) * tau,
     }
 }
 
@@ -197,10 +212,7 @@ impl Fmu2Model for ContactFmu {
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
         let hertz = self.hertz()?;
         for (w, wheel) in self.wheels.iter_mut().enumerate() {
-            *wheel = ContactWheel {
-                x: inputs.value_at(2 * w, tau),
-                wheel_z: inputs.value_at(2 * w + 1, tau),
-            };
+            *wheel = wheel_in_step(inputs, w, tau);
         }
         match self.track.model.as_mut() {
             Some(model) => model
@@ -212,6 +224,13 @@ impl Fmu2Model for ContactFmu {
 
     fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String> {
         self.track.finish_step(inputs, h, substeps)
+    }
+
+    fn derivative_refusal(binding: Binding) -> Option<&'static str> {
+        matches!(binding, Binding::WheelDisplacement(_)).then_some(
+            "the wheel moves with its velocity input over the step; set wheel[i].vWheel \
+             (and its derivative, the acceleration) instead",
+        )
     }
 
     fn snapshot(&self) -> ContactSnapshot {

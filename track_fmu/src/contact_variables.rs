@@ -44,8 +44,10 @@ mod tests {
         assert_eq!((f.vr, f.causality), (111, Causality::Output));
         let z = t.by_name("wheel[2].zWheel").expect("zWheel");
         assert_eq!((z.vr, z.causality), (115, Causality::Input));
-        // Inputs in slot order: x, zWheel per wheel.
-        assert_eq!(t.input_slot(115), Some(3));
+        // Inputs in slot order: x, zWheel, vWheel per wheel.
+        assert_eq!(t.input_slot(115), Some(4));
+        let v = t.by_name("wheel[2].vWheel").expect("vWheel");
+        assert_eq!((v.vr, t.input_slot(v.vr)), (116, Some(5)));
         assert_ne!(t.guid(), crate::variables::table(4).guid());
     }
 }

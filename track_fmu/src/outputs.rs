@@ -30,9 +30,12 @@ impl Outputs {
     }
 
     /// The outputs of `model` with the wheels at the positions in the
-    /// input slots of `inputs` (x, F per wheel).
+    /// input slots of `inputs`: the same number of slots per wheel, the
+    /// position first (x, F in the force-in track; x, zWheel, vWheel in
+    /// the contact track).
     pub fn evaluate(&mut self, model: &TrackModel, inputs: &[f64]) {
-        for (w, x) in inputs.iter().step_by(2).enumerate() {
+        let per_wheel = inputs.len() / self.x.len();
+        for (w, x) in inputs.iter().step_by(per_wheel).enumerate() {
             self.x[w] = *x;
             self.z[w] = model.rail_displacement(*x);
             self.v[w] = model.rail_velocity(*x);

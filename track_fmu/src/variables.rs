@@ -133,6 +133,8 @@ pub enum Binding {
     Compliance(usize, usize),
     /// Input `wheel[i].zWheel` of the contact FMU.
     WheelDisplacement(usize),
+    /// Input `wheel[i].vWheel` of the contact FMU.
+    WheelVelocity(usize),
     /// Output `wheel[i].F` of the contact FMU.
     ContactForce(usize),
     /// Parameter `wheel.radius` of the contact FMU.
@@ -192,7 +194,8 @@ pub(crate) fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Bi
         output(4, "eta", "m", format!("Vertical track irregularity under wheel {n} (0 when irregularity.enabled is false)"), Binding::WheelEta(i)),
     ];
     if interface == Interface::Contact {
-        variables.push(input(5, "zWheel", "m", format!("Vertical displacement of wheel {n} (downward positive, measured like the rail's): the contact compression is zWheel - z - eta"), Binding::WheelDisplacement(i)));
+        variables.push(input(5, "zWheel", "m", format!("Vertical displacement of wheel {n} at the start of the step (downward positive, measured like the rail's): the contact compression is zWheel - z - eta"), Binding::WheelDisplacement(i)));
+        variables.push(input(6, "vWheel", "m/s", format!("Vertical velocity of wheel {n} at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)"), Binding::WheelVelocity(i)));
     }
     variables
 }

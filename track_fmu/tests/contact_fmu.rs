@@ -96,7 +96,9 @@ impl Slave {
         s
     }
 
-    fn assert_hertz(&self) {
+    /// The forces are Hertz of the wheels on the rail, wheel 1 moved on by
+    /// `moved` m from its zWheel input (by its velocity over the step).
+    fn assert_hertz(&self, moved: f64) {
         let g = hertz_coefficient(self.get("wheel.radius"));
         let forces: Vec<f64> = (1..=WHEELS)
             .map(|w| self.get(&format!("wheel[{w}].F")))
@@ -104,7 +106,8 @@ impl Slave {
         let largest = forces.iter().fold(0.0f64, |a, &b| a.max(b));
         assert!(largest > 10e3, "{forces:?}");
         for w in 1..=WHEELS {
-            let dz = self.get(&format!("wheel[{w}].zWheel"))
+            let moved = if w == 1 { moved } else { 0.0 };
+            let dz = self.get(&format!("wheel[{w}].zWheel")) + moved
                 - self.get(&format!("wheel[{w}].z"))
                 - self.get(&format!("wheel[{w}].eta"));
             let f = forces[w - 1];
@@ -126,12 +129,13 @@ impl Drop for Slave {
 #[test]
 fn forces_are_hertz_of_the_rail_in_initialization_and_after_steps() {
     let s = Slave::configured();
-    s.assert_hertz();
+    s.assert_hertz(0.0);
     assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
-    s.assert_hertz();
-    let h = 1e-4;
+    s.assert_hertz(0.0);
+    let (h, velocity, acceleration) = (1e-4, 2e-3, 50.0);
+    assert_eq!(s.set("wheel[1].vWheel", velocity), fmi2OK);
     for k in 0..10 {
-        let refs = [vr("wheel[1].zWheel"), vr("wheel[1].x")];
+        let refs = [vr("wheel[1].vWheel"), vr("wheel[1].x")];
         assert_eq!(
             unsafe {
                 fmi2SetRealInputDerivatives(
@@ -139,17 +143,33 @@ fn forces_are_hertz_of_the_rail_in_initialization_and_after_steps() {
                     refs.as_ptr(),
                     2,
                     [1, 1].as_ptr(),
-                    [2e-3, 69.4].as_ptr(),
+                    [acceleration, 69.4].as_ptr(),
                 )
             },
             fmi2OK
         );
+        let v = s.get("wheel[1].vWheel");
         assert_eq!(
             unsafe { fmi2DoStep(s.c, k as f64 * h, h, fmi2False) },
             fmi2OK
         );
-        s.assert_hertz();
+        let moved = v * h + 0.5 * acceleration * h * h;
+        s.assert_hertz(moved);
+        // The master passes the wheel's new displacement, as a vehicle
+        // would; the velocity input moved on with its derivative.
+        let z = s.get("wheel[1].zWheel");
+        assert_eq!(s.set("wheel[1].zWheel", z + moved), fmi2OK);
+        assert_eq!(s.get("wheel[1].vWheel"), v + acceleration * h);
     }
+}
+
+#[test]
+fn a_derivative_of_the_wheel_displacement_is_refused_by_name() {
+    let s = Slave::configured();
+    let reference = vr("wheel[3].zWheel");
+    let status =
+        unsafe { fmi2SetRealInputDerivatives(s.c, &reference, 1, [1].as_ptr(), [2e-3].as_ptr()) };
+    assert_eq!(status, fmi2Error);
 }
 
 #[test]
