@@ -286,3 +286,67 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
     finally:
         track.close()
         vehicle.close()
+
+
+V = [f"wheel[{i + 1}].v" for i in range(WHEELS)]
+Z_WHEEL = [f"wheel[{i + 1}].zWheel" for i in range(WHEELS)]
+V_WHEEL = [f"wheel[{i + 1}].vWheel" for i in range(WHEELS)]
+
+
+def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=2, zero_first_step=False):
+    """Runs `case` with TrackSubgradeContact.fmu (the contact in the track)
+    and VehicleCRH2CForceIn.fmu (forces in, wheel motion out), exchanged as
+    a plain fixed-step master does (Jacobi, values only, no rollback).
+
+    Both start in initialization mode with the outputs passed between them
+    `passes` times (libcosim makes two, fmpy's SSP player none); with
+    `zero_first_step` every input is 0 in the first step, as in fmpy's SSP
+    player. Returns the time histories of `run`.
+    """
+    h = h or case.dt
+    vehicle = Slave(vehicle_fmu, "vehicle")
+    vehicle.initialize(case.vehicle_parameters())
+    track = Slave(track_fmu, "track")
+    track.initialize(case.track_parameters())
+    track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
+    track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
+    track.set(X, vehicle.get(X))
+
+    for _ in range(passes):
+        vehicle_out = np.concatenate([vehicle.get(X), vehicle.get(Z), vehicle.get(V)])
+        track_out = np.concatenate([track.get(F), track.get(Z), track.get(ETA)])
+        track.set(X + Z_WHEEL + V_WHEEL, vehicle_out)
+        vehicle.set(F + Z_RAIL + ETA, track_out)
+    vehicle.fmu.exitInitializationMode()
+    track.fmu.exitInitializationMode()
+    try:
+        steps = int(round(case.travel / (case.speed_kmh / 3.6) / h))
+        history = {name: np.empty(steps + 1) for name in MONITOR + ["body.a", "time", "iterations"]}
+        for name in F + Z:
+            history[name] = np.empty(steps + 1)
+
+        def record(n, t):
+            history["time"][n] = t
+            history["iterations"][n] = 1
+            for name, value in zip(MONITOR + F + Z, track.get(MONITOR + F + Z)):
+                history[name][n] = value
+            history["body.a"][n] = vehicle.get(["body.a"])[0]
+
+        record(0, 0.0)
+        for n in range(1, steps + 1):
+            t = (n - 1) * h
+            if n == 1 and zero_first_step:
+                track.set(X + Z_WHEEL + V_WHEEL, np.zeros(3 * WHEELS))
+                vehicle.set(F + Z_RAIL + ETA, np.zeros(3 * WHEELS))
+            else:
+                vehicle_out = np.concatenate([vehicle.get(X), vehicle.get(Z), vehicle.get(V)])
+                track_out = np.concatenate([track.get(F), track.get(Z), track.get(ETA)])
+                track.set(X + Z_WHEEL + V_WHEEL, vehicle_out)
+                vehicle.set(F + Z_RAIL + ETA, track_out)
+            track.fmu.doStep(t, h)
+            vehicle.fmu.doStep(t, h)
+            record(n, n * h)
+        return history
+    finally:
+        track.close()
+        vehicle.close()

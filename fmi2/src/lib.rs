@@ -6,7 +6,8 @@
 //! `calls` holds the 34 functions, which check their arguments and the
 //! state mask and delegate; `instance` the Rust state behind an instance
 //! pointer (state machine, clock, and the `inputs` with their
-//! derivatives); `error` the one error type and its mapping to fmi2Status;
+//! derivatives, and `input_history` for models that extrapolate inputs a
+//! master passes without them); `error` the one error type and its mapping to fmi2Status;
 //! `serialize` the frame of saved states and `bytes` its codec; `policy`
 //! the substep bound every FMU shares.
 
@@ -20,6 +21,7 @@ pub mod error;
 pub mod exports;
 mod ffi;
 pub mod hash;
+pub mod input_history;
 pub mod inputs;
 pub mod instance;
 pub mod logger;

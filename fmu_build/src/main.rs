@@ -6,7 +6,10 @@
 //! (`TrackSubgrade-<N>wheels.fmu` for other counts). Then builds the
 //! vehicle_fmu cdylib, writes modelDescription/VehicleCRH2C/modelDescription.xml
 //! and packs `target/fmu/VehicleCRH2C.fmu`. For the default wheel count,
-//! finally packs both into `target/fmu/VehicleTrack.ssp` (SSP 1.0).
+//! also builds `TrackSubgradeContact.fmu` and `VehicleCRH2CForceIn.fmu`
+//! (their modelDescription.xml under modelDescription/), and packs the two
+//! systems `target/fmu/VehicleTrack.ssp` and `VehicleTrackContact.ssp`
+//! (SSP 1.0).
 
 use std::fs;
 use std::io::Write;
@@ -172,17 +175,44 @@ fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
-/// The SSP archive: SystemStructure.ssd at the root, the FMUs where its
-/// components' `source` attributes point.
-fn system(root: &Path, track: &Path, vehicle: &Path) -> Result<PathBuf, String> {
+/// VehicleCRH2CForceIn.fmu: the half car driven by wheel forces, the
+/// companion of TrackSubgradeContact.fmu.
+fn force_in_vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
+    let mut files = binaries(
+        root,
+        "vehicle_force_in_cdylib",
+        "VehicleCRH2CForceIn",
+        None,
+        &options.platforms,
+    )?;
+    let xml =
+        fmu_build::model_description::generate_force_in_vehicle().map_err(|e| e.to_string())?;
+    write_committed(root, "modelDescription/VehicleCRH2CForceIn", &xml)?;
+    let html = fmu_build::vehicle_documentation::generate_force_in();
+    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
+    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
+    let fmu = output_dir(root)?.join("VehicleCRH2CForceIn.fmu");
+    pack(&fmu, &files)?;
+    Ok(fmu)
+}
+
+/// An SSP archive: SystemStructure.ssd at the root, the FMUs (model
+/// identifier, packed file) where its components' `source` attributes
+/// point.
+fn system(
+    root: &Path,
+    kind: fmu_build::ssp::SystemKind,
+    ssd: std::io::Result<String>,
+    fmus: [(&str, &Path); 2],
+) -> Result<PathBuf, String> {
     use fmu_build::ssp;
-    let ssd = ssp::generate().map_err(|e| format!("SystemStructure.ssd: {e}"))?;
+    let ssd = ssd.map_err(|e| format!("{}: SystemStructure.ssd: {e}", kind.name))?;
     let mut files = vec![("SystemStructure.ssd".to_owned(), ssd.into_bytes())];
-    for (id, fmu) in [("TrackSubgrade", track), ("VehicleCRH2C", vehicle)] {
+    for (id, fmu) in fmus {
         let bytes = fs::read(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         files.push((ssp::source(id), bytes));
     }
-    let out = output_dir(root)?.join(format!("{}.ssp", ssp::SYSTEM_NAME));
+    let out = output_dir(root)?.join(format!("{}.ssp", kind.name));
     pack(&out, &files)?;
     Ok(out)
 }
@@ -202,9 +232,25 @@ fn run() -> Result<Vec<PathBuf>, String> {
     if options.wheels != DEFAULT_WHEELS {
         return Ok(vec![track, vehicle]);
     }
+    use fmu_build::ssp;
     let contact = contact_track(&root, &options)?;
-    let ssp = system(&root, &track, &vehicle)?;
-    Ok(vec![track, contact, vehicle, ssp])
+    let force_in = force_in_vehicle(&root, &options)?;
+    let pair = system(
+        &root,
+        ssp::VEHICLE_TRACK,
+        ssp::generate(),
+        [("TrackSubgrade", &track), ("VehicleCRH2C", &vehicle)],
+    )?;
+    let contact_pair = system(
+        &root,
+        ssp::VEHICLE_TRACK_CONTACT,
+        ssp::generate_contact(),
+        [
+            ("TrackSubgradeContact", &contact),
+            ("VehicleCRH2CForceIn", &force_in),
+        ],
+    )?;
+    Ok(vec![track, contact, vehicle, force_in, pair, contact_pair])
 }
 
 fn main() -> ExitCode {

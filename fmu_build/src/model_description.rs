@@ -62,6 +62,14 @@ pub fn generate_vehicle() -> io::Result<String> {
     )
 }
 
+/// The force-in vehicle FMU's modelDescription.xml.
+pub fn generate_force_in_vehicle() -> io::Result<String> {
+    generate_for(
+        &vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn),
+        "CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out",
+    )
+}
+
 /// The modelDescription.xml of the FMU with variable `table`.
 pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Result<String> {
     let model_identifier = table.model;

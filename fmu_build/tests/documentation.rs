@@ -102,6 +102,14 @@ fn the_contact_page_carries_docs_fmu_track_contact() {
 }
 
 #[test]
+fn the_force_in_vehicle_page_carries_docs_fmu_vehicle_force_in() {
+    assert_carries(
+        &fmu_build::vehicle_documentation::generate_force_in(),
+        "../docs/fmu-vehicle-force-in.md",
+    );
+}
+
+#[test]
 fn a_changed_text_is_noticed() {
     let page = fmu_build::documentation::generate(4);
     let text = html_text(&page);

@@ -72,3 +72,17 @@ fn vehicle_documentation_lists_every_variable() {
         track_fmu::variables::table(4).guid()
     );
 }
+
+#[test]
+fn committed_force_in_vehicle_model_description_is_current() {
+    let fresh = fmu_build::model_description::generate_force_in_vehicle().expect("generation");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../modelDescription/VehicleCRH2CForceIn/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path)
+        .expect("modelDescription/VehicleCRH2CForceIn/modelDescription.xml");
+    assert!(
+        committed == fresh,
+        "{} is stale: regenerate it with `cargo run --release -p fmu_build`",
+        path.display()
+    );
+}

@@ -3,10 +3,17 @@
 //! `track_subgrade::model::ContactWheel`). The instance holds the inputs:
 //! slot 3i is `wheel[i+1].x`, 3i + 1 `wheel[i+1].zWheel` and 3i + 2
 //! `wheel[i+1].vWheel`; the contact forces are outputs and the state of the
-//! contact.
+//! contact. Over a step a wheel's position follows its input derivative,
+//! or else the line through its last two values (a master that passes
+//! values only holds them over the step: at constant speed the line is
+//! exact, where holding would put the wheel a step behind). A last move of
+//! more than an element length per substep is a jump, not motion (a
+//! master that starts its inputs at 0 makes one), and the position is held
+//! for that step.
 
 use fmi2::bytes::{Reader, Writer};
 use fmi2::error::ModelFailure;
+use fmi2::input_history::InputHistory;
 use fmi2::inputs::Inputs;
 use fmi2::model::Fmu2Model;
 use fmi2::variables::VariableTable;
@@ -27,9 +34,14 @@ pub struct ContactFmu {
     pub wheel_radius: f64,
     /// Contact forces on the rail as of the last computation, N.
     pub forces: Vec<f64>,
+    /// The inputs of the last step, once one was made.
+    pub history: Option<InputHistory>,
     /// The wheels of the current substep, kept so that a step allocates
     /// no wheel list.
     wheels: Vec<ContactWheel>,
+    /// The inputs with the wheel positions where the last substep put
+    /// them, for the outputs at the end of a step.
+    at_end: Vec<f64>,
 }
 
 /// The contact track's part of a saved state.
@@ -41,6 +53,8 @@ pub struct ContactSnapshot {
     pub wheel_radius: f64,
     /// Contact forces, N.
     pub forces: Vec<f64>,
+    /// The inputs of the last step.
+    pub history: Option<InputHistory>,
 }
 
 /// Input slots per wheel: x, zWheel, vWheel.
@@ -55,13 +69,21 @@ fn wheels_at(inputs: &[f64], wheels: &mut [ContactWheel]) {
     }
 }
 
-/// Wheel `w` `tau` s into the step: its position, and its displacement
-/// moved on with its velocity (and the velocity's derivative, if given).
-fn wheel_in_step(inputs: &Inputs, w: usize, tau: f64) -> ContactWheel {
-    let (z, v) = (SLOTS * w + 1, SLOTS * w + 2);
+/// Wheel `w` `tau` s into the step: its position extrapolated, unless its
+/// last move exceeded `jump` m per s, and its displacement moved on with
+/// its velocity (and the velocity's derivative, if given).
+fn wheel_in_step(
+    inputs: &Inputs,
+    history: Option<&InputHistory>,
+    jump: f64,
+    w: usize,
+    tau: f64,
+) -> ContactWheel {
+    let (x, z, v) = (SLOTS * w, SLOTS * w + 1, SLOTS * w + 2);
     let (u, du) = (inputs.values(), inputs.derivatives());
+    let moving = history.filter(|h| (u[x] - h.values[x]).abs() <= jump * h.step);
     ContactWheel {
-        x: inputs.value_at(SLOTS * w, tau),
+        x: InputHistory::extrapolate(moving, inputs, x, tau),
         wheel_z: u[z] + (u[v] + 0.5 * du[v] * tau) * tau,
     }
 }
@@ -81,7 +103,7 @@ impl ContactFmu {
 impl Fmu2Model for ContactFmu {
     type Binding = Binding;
     type Snapshot = ContactSnapshot;
-    type Checkpoint = (TrackState, Vec<f64>);
+    type Checkpoint = (TrackState, Vec<f64>, Option<InputHistory>);
 
     const MODEL_IDENTIFIER: &'static str = "TrackSubgradeContact";
     const STATE_MAGIC: &'static [u8; 8] = b"TCFMUST\0";
@@ -95,6 +117,7 @@ impl Fmu2Model for ContactFmu {
             track: TrackFmu::new(table),
             wheel_radius: DEFAULT_WHEEL_RADIUS,
             forces: vec![0.0; WHEELS],
+            history: None,
             wheels: vec![
                 ContactWheel {
                     x: 0.0,
@@ -102,6 +125,7 @@ impl Fmu2Model for ContactFmu {
                 };
                 WHEELS
             ],
+            at_end: vec![0.0; SLOTS * WHEELS],
         }
     }
 
@@ -188,6 +212,7 @@ impl Fmu2Model for ContactFmu {
             .equilibrate_with_contact(&self.wheels, hertz, &mut forces)
             .map_err(|e| failure(context, &e))?;
         self.forces = forces;
+        self.history = None;
         let info = format!(
             "model built: {} degrees of freedom, static contact solved, wheel forces {:?} N",
             model.dof_count(),
@@ -198,21 +223,24 @@ impl Fmu2Model for ContactFmu {
         Ok(info)
     }
 
-    fn checkpoint(&self) -> Option<(TrackState, Vec<f64>)> {
+    fn checkpoint(&self) -> Option<Self::Checkpoint> {
         self.track
             .checkpoint()
-            .map(|state| (state, self.forces.clone()))
+            .map(|state| (state, self.forces.clone(), self.history.clone()))
     }
 
-    fn rollback(&mut self, checkpoint: &(TrackState, Vec<f64>)) -> Result<(), ModelFailure> {
+    fn rollback(&mut self, checkpoint: &Self::Checkpoint) -> Result<(), ModelFailure> {
         self.forces.clone_from(&checkpoint.1);
+        self.history.clone_from(&checkpoint.2);
         self.track.rollback(&checkpoint.0)
     }
 
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
         let hertz = self.hertz()?;
+        let params = &self.track.params;
+        let jump = params.element_length / params.dt;
         for (w, wheel) in self.wheels.iter_mut().enumerate() {
-            *wheel = wheel_in_step(inputs, w, tau);
+            *wheel = wheel_in_step(inputs, self.history.as_ref(), jump, w, tau);
         }
         match self.track.model.as_mut() {
             Some(model) => model
@@ -223,7 +251,14 @@ impl Fmu2Model for ContactFmu {
     }
 
     fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String> {
-        self.track.finish_step(inputs, h, substeps)
+        self.history = Some(InputHistory::after_step(inputs, h));
+        // The outputs under the wheels where the contact was solved, which
+        // is ahead of the held input for a position that was extrapolated.
+        self.at_end.copy_from_slice(inputs);
+        for (w, wheel) in self.wheels.iter().enumerate() {
+            self.at_end[SLOTS * w] = wheel.x;
+        }
+        self.track.finish_step(&self.at_end, h, substeps)
     }
 
     fn derivative_refusal(binding: Binding) -> Option<&'static str> {
@@ -238,6 +273,7 @@ impl Fmu2Model for ContactFmu {
             track: self.track.snapshot(),
             wheel_radius: self.wheel_radius,
             forces: self.forces.clone(),
+            history: self.history.clone(),
         }
     }
 
@@ -249,6 +285,7 @@ impl Fmu2Model for ContactFmu {
         restore(&mut self.track, &saved.track).map_err(ModelFailure::Invalid)?;
         self.wheel_radius = saved.wheel_radius;
         self.forces.clone_from(&saved.forces);
+        self.history.clone_from(&saved.history);
         Ok(())
     }
 
@@ -256,6 +293,7 @@ impl Fmu2Model for ContactFmu {
         snapshot.track.write(w);
         w.f64(snapshot.wheel_radius);
         w.reals(&snapshot.forces);
+        InputHistory::write(snapshot.history.as_ref(), w);
     }
 
     fn read_snapshot(
@@ -273,10 +311,12 @@ impl Fmu2Model for ContactFmu {
                 "contact forces {forces:?}: {WHEELS} finite, non-negative values expected"
             ));
         }
+        let history = InputHistory::read(r, SLOTS * WHEELS)?;
         Ok(ContactSnapshot {
             track,
             wheel_radius,
             forces,
+            history,
         })
     }
 }

@@ -211,3 +211,70 @@ fn a_saved_state_round_trips_through_bytes() {
         fmi2FreeFMUstate(s.c, &mut state);
     }
 }
+
+/// A master that passes values only: a wheel position is taken along the
+/// line through its last two values (the irregularity under the wheels
+/// shows where the contact was solved), a jump is held, not extrapolated.
+#[test]
+fn positions_follow_the_line_of_the_last_two_values_and_a_jump_is_held() {
+    use track_subgrade::params::MudPumping;
+    use track_subgrade::{TrackModel, TrackParams};
+    let s = Slave::configured();
+    let irregularity = vr("irregularity.enabled");
+    // SAFETY: c is live, the pointers point at locals.
+    assert_eq!(
+        unsafe { fmi2SetBoolean(s.c, &irregularity, 1, &fmi2True) },
+        fmi2OK
+    );
+    let oracle = TrackModel::new(TrackParams {
+        track_length: 60.48,
+        monitor_x: 32.76,
+        mud_pumping: MudPumping {
+            start: 29.61,
+            length: 6.3,
+            ..TrackParams::default().mud_pumping
+        },
+        irregularity_enabled: true,
+        ..TrackParams::default()
+    })
+    .unwrap();
+    let start: Vec<f64> = (1..=WHEELS)
+        .map(|w| s.get(&format!("wheel[{w}].x")))
+        .collect();
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    let (h, d) = (1e-4, 69.4e-4);
+    let eta_at = |offset: f64| -> Vec<f64> {
+        start
+            .iter()
+            .map(|x| oracle.irregularity(x + offset))
+            .collect()
+    };
+    let eta = |s: &Slave| -> Vec<f64> {
+        (1..=WHEELS)
+            .map(|w| s.get(&format!("wheel[{w}].eta")))
+            .collect()
+    };
+    let move_to = |s: &Slave, offset: f64| {
+        for (w, x) in start.iter().enumerate() {
+            assert_eq!(s.set(&format!("wheel[{}].x", w + 1), x + offset), fmi2OK);
+        }
+    };
+    // SAFETY: c is live.
+    let step = |s: &Slave, k: usize| unsafe { fmi2DoStep(s.c, k as f64 * h, h, fmi2False) };
+    // First step: nothing to extrapolate from, the positions are held.
+    assert_eq!(step(&s, 0), fmi2OK);
+    assert_eq!(eta(&s), eta_at(0.0));
+    // Then the line: the wheels end the step one more move ahead.
+    move_to(&s, d);
+    assert_eq!(step(&s, 1), fmi2OK);
+    let ahead = eta_at(2.0 * d);
+    for (got, want) in eta(&s).iter().zip(&ahead) {
+        assert!((got - want).abs() <= 1e-15, "{got} vs {want}");
+    }
+    s.assert_hertz(0.0);
+    // A jump of 10 m in one step is no motion: held for that step, with
+    // the warning of a wheel that skipped elements.
+    move_to(&s, 10.0);
+    assert_eq!(step(&s, 2), fmi2::types::fmi2Status::fmi2Warning);
+    assert_eq!(eta(&s), eta_at(10.0));
+}

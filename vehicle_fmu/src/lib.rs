@@ -1,11 +1,16 @@
-//! The CRH2C half car of `track_subgrade` as an FMI 2.0 Co-Simulation
-//! model: its variable table, parameters and part of a saved state.
-//! `cdylib/` turns it into `VehicleCRH2C.so`.
+//! The CRH2C half car of `track_subgrade` as FMI 2.0 Co-Simulation
+//! models: their variable tables, parameters and parts of a saved state.
+//! [`VehicleFmu`] takes the rail and holds the Hertz contact (`cdylib/`
+//! makes it `VehicleCRH2C.so`); [`ForceInVehicle`] takes the wheel forces
+//! of a track that holds the contact (`force_in_cdylib/`,
+//! `VehicleCRH2CForceIn.so`).
 
+mod force_in_model;
 mod model;
 pub mod snapshot;
 pub mod variables;
 
+pub use force_in_model::{ForceInSnapshot, ForceInVehicle};
 pub use model::VehicleFmu;
 
 /// The vehicle's 34 C functions with Rust-mangled names, for the tests;
@@ -13,4 +18,11 @@ pub use model::VehicleFmu;
 pub mod exports {
     #![allow(non_snake_case, clippy::missing_safety_doc)]
     fmi2::fmi2_functions!(crate::VehicleFmu);
+}
+
+/// The force-in vehicle's 34 C functions with Rust-mangled names, for the
+/// tests.
+pub mod force_in_exports {
+    #![allow(non_snake_case, clippy::missing_safety_doc)]
+    fmi2::fmi2_functions!(crate::ForceInVehicle);
 }

@@ -37,7 +37,7 @@ impl Names for VehicleNames {
 }
 
 /// `e` as the FMI layer classifies it, with `context` before the message.
-fn failure(context: &str, e: &ModelError) -> ModelFailure {
+pub(crate) fn failure(context: &str, e: &ModelError) -> ModelFailure {
     ModelFailure::new(
         e.is_divergence(),
         format!("{context}{}", e.describe(&VehicleNames)),
@@ -77,7 +77,7 @@ impl VehicleFmu {
         centre + self.settings.vehicle.wheel_offsets()[w]
     }
 
-    fn validate(&self, context: &str) -> Result<VehicleIntegrator, ModelFailure> {
+    pub(crate) fn validate(&self, context: &str) -> Result<VehicleIntegrator, ModelFailure> {
         self.settings.validate().map_err(|e| failure(context, &e))?;
         self.policy
             .validate()
@@ -114,6 +114,7 @@ impl Fmu2Model for VehicleFmu {
             Binding::WheelX(w) => self.wheel_x(w),
             Binding::WheelForce(w) => m.forces[w],
             Binding::WheelZ(w) => m.q[6 + w],
+            Binding::WheelV(w) => m.v[6 + w],
             Binding::BodyZ => m.q[0],
             Binding::BodyA => m.a[0],
             Binding::BodyPitch => m.q[1],

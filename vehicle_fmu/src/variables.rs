@@ -1,6 +1,7 @@
-//! The vehicle FMU's variables. Value references: body outputs 1..=3;
+//! The vehicle FMUs' variables. Value references: body outputs 1..=3;
 //! wheel i (1-based) at 100 + 10 (i - 1) + k with k = 0 zRail, 1 eta
-//! (inputs), 2 x, 3 F, 4 z (outputs); Real parameters 1000 + k, the run
+//! (inputs), 2 x, 3 F, 4 z (outputs), and in the force-in vehicle k = 3 F
+//! an input and k = 5 v an output; Real parameters 1000 + k, the run
 //! settings first, then the half-car data; the Integer parameter
 //! `solver.maxSubsteps` 2000.
 
@@ -24,10 +25,12 @@ pub enum Binding {
     Eta(usize),
     /// Output `wheel[i].x`.
     WheelX(usize),
-    /// Output `wheel[i].F`.
+    /// Output `wheel[i].F` (an input of the force-in vehicle).
     WheelForce(usize),
     /// Output `wheel[i].z`.
     WheelZ(usize),
+    /// Output `wheel[i].v` of the force-in vehicle.
+    WheelV(usize),
     /// Output `body.z`.
     BodyZ,
     /// Output `body.a`.
@@ -136,28 +139,69 @@ fn real(
     }
 }
 
-fn wheel_variables(i: usize) -> [Variable<Binding>; 5] {
+/// Which side of the wheel–rail contact a vehicle FMU takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// `VehicleCRH2C`: the rail in, the Hertz contact inside, forces out.
+    RailIn,
+    /// `VehicleCRH2CForceIn`: the forces of a track that holds the
+    /// contact in, wheel motion out.
+    ForceIn,
+}
+
+fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Binding>> {
     let n = i + 1;
     let vr = |k: usize| (100 + 10 * i + k) as u32;
     let name = |suffix: &str| format!("wheel[{n}].{suffix}");
-    [
-        real(name("zRail"), vr(0), Causality::Input, "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::RailZ(i)),
-        real(name("eta"), vr(1), Causality::Input, "m", format!("Vertical track irregularity under wheel {n} (downward positive); the rail top is zRail + eta"), Binding::Eta(i)),
-        real(name("x"), vr(2), Causality::Output, "m", format!("Position of wheel {n} along the track (wheel 1 leads)"), Binding::WheelX(i)),
-        real(name("F"), vr(3), Causality::Output, "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive), Hertzian"), Binding::WheelForce(i)),
-        real(name("z"), vr(4), Causality::Output, "m", format!("Displacement of wheelset {n} (downward positive, from the unloaded vehicle)"), Binding::WheelZ(i)),
-    ]
+    let x = real(
+        name("x"),
+        vr(2),
+        Causality::Output,
+        "m",
+        format!("Position of wheel {n} along the track (wheel 1 leads)"),
+        Binding::WheelX(i),
+    );
+    let z = real(
+        name("z"),
+        vr(4),
+        Causality::Output,
+        "m",
+        format!("Displacement of wheelset {n} (downward positive, from the unloaded vehicle)"),
+        Binding::WheelZ(i),
+    );
+    match interface {
+        Interface::RailIn => vec![
+            real(name("zRail"), vr(0), Causality::Input, "m", format!("Rail displacement under wheel {n} (downward positive)"), Binding::RailZ(i)),
+            real(name("eta"), vr(1), Causality::Input, "m", format!("Vertical track irregularity under wheel {n} (downward positive); the rail top is zRail + eta"), Binding::Eta(i)),
+            x,
+            real(name("F"), vr(3), Causality::Output, "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive), Hertzian"), Binding::WheelForce(i)),
+            z,
+        ],
+        Interface::ForceIn => vec![
+            real(name("zRail"), vr(0), Causality::Input, "m", format!("Rail displacement under wheel {n} (downward positive), read only for the static state before the first step"), Binding::RailZ(i)),
+            real(name("eta"), vr(1), Causality::Input, "m", format!("Vertical track irregularity under wheel {n} (downward positive), read only for the static state before the first step"), Binding::Eta(i)),
+            x,
+            real(name("F"), vr(3), Causality::Input, "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points"), Binding::WheelForce(i)),
+            z,
+            real(name("v"), vr(5), Causality::Output, "m/s", format!("Vertical velocity of wheelset {n} (downward positive)"), Binding::WheelV(i)),
+        ],
+    }
 }
 
-/// The vehicle FMU's table.
+/// The table of `VehicleCRH2C`.
 pub fn table() -> VariableTable<Binding> {
+    table_for(Interface::RailIn)
+}
+
+/// The table of the vehicle FMU with `interface`.
+pub fn table_for(interface: Interface) -> VariableTable<Binding> {
     let defaults = VehicleSettings::default();
     let mut variables = vec![
         real("body.z".into(), 1, Causality::Output, "m", "Car body vertical displacement at its centre (downward positive, from the unloaded vehicle)".into(), Binding::BodyZ),
         real("body.a".into(), 2, Causality::Output, "m/s2", "Car body vertical acceleration at its centre (downward positive)".into(), Binding::BodyA),
         real("body.pitch".into(), 3, Causality::Output, "rad", "Car body pitch angle (positive nose down)".into(), Binding::BodyPitch),
     ];
-    variables.extend((0..WHEELS).flat_map(wheel_variables));
+    variables.extend((0..WHEELS).flat_map(|i| wheel_variables(i, interface)));
     variables.extend((0..real_parameter_count()).map(|k| {
         let (key, unit) = real_parameter_key(k);
         let (name, description) = public(key);
@@ -180,7 +224,11 @@ pub fn table() -> VariableTable<Binding> {
         Start::Integer(StepPolicy::default().max_substeps),
         Binding::MaxSubsteps,
     ));
-    VariableTable::from_variables("VehicleCRH2C", UNITS, variables)
+    let model = match interface {
+        Interface::RailIn => "VehicleCRH2C",
+        Interface::ForceIn => "VehicleCRH2CForceIn",
+    };
+    VariableTable::from_variables(model, UNITS, variables)
 }
 
 #[cfg(test)]

@@ -1,0 +1,209 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2CForceIn" guid="{bfc78c4c-8be8-394e-8ff6-0a27772a27d7}" description="CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VehicleCRH2CForceIn" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: a call failed; the message names the variable, value and valid range"/>
+    <Category name="logStatusWarning" description="Warnings: the call succeeded but something is doubtful"/>
+    <Category name="logAll" description="Informational messages: initialization, model size, steps"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.z" valueReference="1" description="Car body vertical displacement at its centre (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="2" description="Car body vertical acceleration at its centre (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="3" description="Car body pitch angle (positive nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].zRail" valueReference="100" description="Rail displacement under wheel 1 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].eta" valueReference="101" description="Vertical track irregularity under wheel 1 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].x" valueReference="102" description="Position of wheel 1 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].F" valueReference="103" description="Wheel-rail force of wheel 1 on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points" causality="input" variability="continuous">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].z" valueReference="104" description="Displacement of wheelset 1 (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].v" valueReference="105" description="Vertical velocity of wheelset 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].zRail" valueReference="110" description="Rail displacement under wheel 2 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].eta" valueReference="111" description="Vertical track irregularity under wheel 2 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].x" valueReference="112" description="Position of wheel 2 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].F" valueReference="113" description="Wheel-rail force of wheel 2 on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points" causality="input" variability="continuous">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].z" valueReference="114" description="Displacement of wheelset 2 (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].v" valueReference="115" description="Vertical velocity of wheelset 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].zRail" valueReference="120" description="Rail displacement under wheel 3 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].eta" valueReference="121" description="Vertical track irregularity under wheel 3 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].x" valueReference="122" description="Position of wheel 3 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].F" valueReference="123" description="Wheel-rail force of wheel 3 on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points" causality="input" variability="continuous">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].z" valueReference="124" description="Displacement of wheelset 3 (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].v" valueReference="125" description="Vertical velocity of wheelset 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].zRail" valueReference="130" description="Rail displacement under wheel 4 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].eta" valueReference="131" description="Vertical track irregularity under wheel 4 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
+      <Real start="0" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].x" valueReference="132" description="Position of wheel 4 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].F" valueReference="133" description="Wheel-rail force of wheel 4 on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points" causality="input" variability="continuous">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].z" valueReference="134" description="Displacement of wheelset 4 (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].v" valueReference="135" description="Vertical velocity of wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.speed" valueReference="1000" description="Running speed (default 250 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="69.44444444444444" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.startX" valueReference="1001" description="Position of the car-body centre along the track at t = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="219.48" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.dt" valueReference="1002" description="Internal time step; a communication step h is done in ceil(h / solver.dt) equal substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0001" unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bodyMass" valueReference="1003" description="Car body mass carried by one rail (half of 41600 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="20800" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bodyPitchInertia" valueReference="1004" description="Car body pitch inertia, one rail (half of 2.08e6 kg m2; assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1040000" unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogieMass" valueReference="1005" description="Bogie mass, one rail (half of 3200 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1600" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogiePitchInertia" valueReference="1006" description="Bogie pitch inertia, one rail (half of 3.93e3 kg m2; assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1965" unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelMass" valueReference="1007" description="Wheelset mass, one rail (half of 2000 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1000" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.k" valueReference="1008" description="Primary suspension stiffness per axle box" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1176000" unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.c" valueReference="1009" description="Primary suspension damping per axle box" causality="parameter" variability="fixed" initial="exact">
+      <Real start="19600" unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.k" valueReference="1010" description="Secondary suspension stiffness per bogie side" causality="parameter" variability="fixed" initial="exact">
+      <Real start="600000" unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.c" valueReference="1011" description="Secondary suspension damping per bogie side" causality="parameter" variability="fixed" initial="exact">
+      <Real start="9800" unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.halfBogieDistance" valueReference="1012" description="Half distance between the bogie centres (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="8.75" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.halfWheelbase" valueReference="1013" description="Half wheelbase of a bogie (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.25" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelRadius" valueReference="1014" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.43" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxSubsteps" valueReference="2000" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="100000"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="6"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="12"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="18"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="24"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
