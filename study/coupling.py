@@ -293,15 +293,18 @@ Z_WHEEL = [f"wheel[{i + 1}].zWheel" for i in range(WHEELS)]
 V_WHEEL = [f"wheel[{i + 1}].vWheel" for i in range(WHEELS)]
 
 
-def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=2, zero_first_step=False):
+def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=True, zero_first_step=False):
     """Runs `case` with TrackSubgradeContact.fmu (the contact in the track)
     and VehicleCRH2CForceIn.fmu (forces in, wheel motion out), exchanged as
-    a plain fixed-step master does (Jacobi, values only, no rollback).
+    a plain fixed-step master does: Jacobi, values only, no rollback. Each
+    step both FMUs start from the other's outputs at the start of the step.
 
-    Both start in initialization mode with the outputs passed between them
-    `passes` times (libcosim makes two, fmpy's SSP player none); with
-    `zero_first_step` every input is 0 in the first step, as in fmpy's SSP
-    player. Returns the time histories of `run`.
+    Both start in initialization mode: with `place_wheels` the track's
+    wheel positions are set from the vehicle first, then the outputs are
+    passed between them `passes` times (six reach the joint static state
+    to 1e-4 of the wheel load). An SSP player does neither: libcosim makes
+    two passes, fmpy's player none, and it feeds 0 to every input in the
+    first step (`zero_first_step`). Returns the time histories of `run`.
     """
     h = h or case.dt
     vehicle = Slave(vehicle_fmu, "vehicle")
@@ -310,39 +313,42 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=2, zero_first_step=
     track.initialize(case.track_parameters())
     track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
     track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
-    track.set(X, vehicle.get(X))
+    # One getReal and one setReal per FMU and exchange: the vehicle's x, z,
+    # v feed the track's x, zWheel, vWheel; the track's F, z, eta feed the
+    # vehicle's F, zRail, eta.
+    vehicle_out, track_in = vehicle.refs(X + Z + V + ["body.a"]), track.refs(X + Z_WHEEL + V_WHEEL)
+    track_out, vehicle_in = track.refs(F + Z + ETA + MONITOR), vehicle.refs(F + Z_RAIL + ETA)
+    signals = 3 * WHEELS
 
+    def exchange(zero=False):
+        from_vehicle = vehicle.fmu.getReal(vehicle_out)[:signals]
+        from_track = track.fmu.getReal(track_out)[:signals]
+        track.fmu.setReal(track_in, [0.0] * signals if zero else from_vehicle)
+        vehicle.fmu.setReal(vehicle_in, [0.0] * signals if zero else from_track)
+
+    if place_wheels:
+        track.set(X, vehicle.get(X))
     for _ in range(passes):
-        vehicle_out = np.concatenate([vehicle.get(X), vehicle.get(Z), vehicle.get(V)])
-        track_out = np.concatenate([track.get(F), track.get(Z), track.get(ETA)])
-        track.set(X + Z_WHEEL + V_WHEEL, vehicle_out)
-        vehicle.set(F + Z_RAIL + ETA, track_out)
+        exchange()
     vehicle.fmu.exitInitializationMode()
     track.fmu.exitInitializationMode()
     try:
         steps = int(round(case.travel / (case.speed_kmh / 3.6) / h))
-        history = {name: np.empty(steps + 1) for name in MONITOR + ["body.a", "time", "iterations"]}
-        for name in F + Z:
-            history[name] = np.empty(steps + 1)
+        history = {name: np.empty(steps + 1) for name in F + Z + MONITOR + ["body.a", "time", "iterations"]}
+        history["iterations"][:] = 1
+        recorded = F + Z + MONITOR
 
         def record(n, t):
             history["time"][n] = t
-            history["iterations"][n] = 1
-            for name, value in zip(MONITOR + F + Z, track.get(MONITOR + F + Z)):
+            values = track.fmu.getReal(track_out)
+            for name, value in zip(recorded, values[:2 * WHEELS] + values[3 * WHEELS:]):
                 history[name][n] = value
-            history["body.a"][n] = vehicle.get(["body.a"])[0]
+            history["body.a"][n] = vehicle.fmu.getReal(vehicle_out)[-1]
 
         record(0, 0.0)
         for n in range(1, steps + 1):
             t = (n - 1) * h
-            if n == 1 and zero_first_step:
-                track.set(X + Z_WHEEL + V_WHEEL, np.zeros(3 * WHEELS))
-                vehicle.set(F + Z_RAIL + ETA, np.zeros(3 * WHEELS))
-            else:
-                vehicle_out = np.concatenate([vehicle.get(X), vehicle.get(Z), vehicle.get(V)])
-                track_out = np.concatenate([track.get(F), track.get(Z), track.get(ETA)])
-                track.set(X + Z_WHEEL + V_WHEEL, vehicle_out)
-                vehicle.set(F + Z_RAIL + ETA, track_out)
+            exchange(zero=zero_first_step and n == 1)
             track.fmu.doStep(t, h)
             vehicle.fmu.doStep(t, h)
             record(n, n * h)

@@ -31,4 +31,5 @@ cargo run --release -p fmu_build
 # CARGO_TARGET_DIR is.
 TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" VEHICLE_FMU="$PWD/target/fmu/VehicleCRH2C.fmu" \
     VEHICLE_TRACK_SSP="$PWD/target/fmu/VehicleTrack.ssp" CONTACT_FMU="$PWD/target/fmu/TrackSubgradeContact.fmu" \
+    VEHICLE_TRACK_CONTACT_SSP="$PWD/target/fmu/VehicleTrackContact.ssp" \
     .venv/bin/python -m pytest tests/python

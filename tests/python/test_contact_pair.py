@@ -1,0 +1,213 @@
+"""The contact inside the track: VehicleCRH2CForceIn.fmu on
+TrackSubgradeContact.fmu, exchanged as a plain fixed-step master does
+(Jacobi, values only, no rollback) at solver.dt = h = 1e-4 s, and their
+system VehicleTrackContact.ssp ($VEHICLE_TRACK_CONTACT_SSP or
+target/fmu/VehicleTrackContact.ssp) in fmpy's SSP player and in libcosim.
+
+Accuracy against the iterative scheme of the force-in pair (TrackSubgrade +
+VehicleCRH2C, study/coupling.py, which reproduces the monolithic reference
+to 1e-6): the issue asks for 1 % in the peak wheel force and the peak rail
+displacement, over the car on intact track and on 6.3 m of mud pumping, at
+250 and 350 km/h, with irregularity. 1 % is the tolerance here. The
+emulated exchange (src/exchange.rs, `cargo test --test contact_exchange`)
+errs by at most 0.16 % of the static load in the force at any step; the
+FMU pair differs from it only in its first step, where a plain master's
+wheel positions are held.
+"""
+
+import os
+import pathlib
+import sys
+import zipfile
+
+import fmpy.ssp
+import numpy as np
+import pytest
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import Parameter, ParameterSet
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+from lxml import etree
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "study"))
+from coupling import F, MONITOR, Z, Case, run, run_contact  # noqa: E402
+
+FMU_DIR = ROOT / "target" / "fmu"
+TRACK = os.environ.get("TRACK_FMU", str(FMU_DIR / "TrackSubgrade.fmu"))
+VEHICLE = os.environ.get("VEHICLE_FMU", str(FMU_DIR / "VehicleCRH2C.fmu"))
+SSP = pathlib.Path(os.environ.get("VEHICLE_TRACK_CONTACT_SSP", FMU_DIR / "VehicleTrackContact.ssp"))
+SCHEMA = pathlib.Path(fmpy.ssp.__file__).parent / "schema" / "SystemStructureDescription.xsd"
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
+STEP = 1e-4  # s: the default solver.dt, and the communication step
+STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    """The FMUs inside the SSP, so that coupling.py runs exactly those."""
+    assert SSP.is_file(), f"{SSP} is missing: run `cargo run --release -p fmu_build` first"
+    directory = tmp_path_factory.mktemp("contact_ssp")
+    with zipfile.ZipFile(SSP) as archive:
+        archive.extractall(directory)
+    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
+            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+
+
+def peaks(history):
+    return (max(history[n].max() for n in F), max(history[n].max() for n in Z), history["monitor.rail.z"].max())
+
+
+@pytest.mark.parametrize("mud, kmh", [(0.0, 250.0), (6.3, 250.0), (0.0, 350.0), (6.3, 350.0)])
+def test_plain_exchange_matches_the_iterative_reference(fmus, mud, kmh):
+    """The car from 10 m before the zone over 15 m, on the 100.8 m track."""
+    case = Case(mud_length=mud, speed_kmh=kmh, approach=0.5 * mud + 10.0, travel=15.0)
+    contact = run_contact(fmus["track"], fmus["vehicle"], case)
+    reference = run(TRACK, VEHICLE, case, scheme="iterative")
+    got, want = peaks(contact), peaks(reference)
+    errors = [abs(g / w - 1) for g, w in zip(got, want)]
+    print(f"{mud} m, {kmh:.0f} km/h: peak force {got[0] / 1e3:.3f} vs {want[0] / 1e3:.3f} kN, rail under the "
+          f"wheels {got[1] * 1e3:.4f} vs {want[1] * 1e3:.4f} mm, at the section {got[2] * 1e3:.4f} vs "
+          f"{want[2] * 1e3:.4f} mm; errors {', '.join(f'{100 * e:.3f} %' for e in errors)}")
+    assert 60e3 < got[0] < 120e3, "a plausible run"
+    assert max(errors) < 0.01
+
+
+def test_initialization_passes_reach_the_joint_static_state(fmus):
+    """Before the first step the force-in vehicle takes one Newton step on
+    the track's static solve per pass. Expected from its contraction (the
+    rail's coupling between wheels, which the step leaves out): under 15 %
+    of the static load after libcosim's two passes, under 1 % after four
+    and 0.1 % after six."""
+    case = Case(mud_length=6.3, approach=13.15, travel=0.0)
+    for passes, tolerance in ((2, 0.15), (4, 0.01), (6, 0.001)):
+        history = run_contact(fmus["track"], fmus["vehicle"], case, passes=passes)
+        start = np.array([history[n][0] for n in F])
+        worst = np.max(np.abs(start - STATIC)) / STATIC
+        print(f"{passes} passes: wheel loads {np.round(start / 1e3, 3)} kN, {100 * worst:.3f} % off")
+        assert worst < tolerance, passes
+
+
+# The SSP, on the short intact track of conftest.QUICK with irregularity
+# (monitor at 32.76 m): the car centre starts at 22.76 m and runs 10 m.
+SSP_CASE = Case(mud_length=0.0, irregularity=True, track_length=60.48, dt=STEP, approach=10.0, travel=10.0)
+SSP_STEPS = round(SSP_CASE.travel / (SSP_CASE.speed_kmh / 3.6) / STEP)
+TRACK_SIGNALS = F + Z + MONITOR
+
+
+def case_parameters():
+    """The case without solver.dt, which comes from the SSP's bindings."""
+    values = {f"track.{k}": v for k, v in SSP_CASE.track_parameters().items()}
+    values.update({f"vehicle.{k}": v for k, v in SSP_CASE.vehicle_parameters().items()})
+    values["track.irregularity.enabled"] = SSP_CASE.irregularity
+    values["track.irregularity.seed"] = SSP_CASE.seed
+    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
+
+
+def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
+    with zipfile.ZipFile(SSP) as archive:
+        names = set(archive.namelist())
+        root = etree.fromstring(archive.read("SystemStructure.ssd"))
+    assert names == {"SystemStructure.ssd", "resources/", "resources/TrackSubgradeContact.fmu",
+                     "resources/VehicleCRH2CForceIn.fmu"}
+    schema = etree.XMLSchema(file=str(SCHEMA))
+    assert schema.validate(root), schema.error_log
+    for component in root.iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
+        value = component.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet/"
+                               "ssv:Parameters/ssv:Parameter/ssv:Real", NS).get("value")
+        assert float(value) == STEP
+    connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+                   for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    expected = set()
+    for i in range(1, 5):
+        w = f"wheel[{i}]"
+        expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
+                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("track", f"{w}.F", "vehicle", f"{w}.F"),
+                     ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
+    assert connections == expected
+    algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"
+                          "osp:FixedStepAlgorithm", NS)
+    assert float(algorithm.get("baseStepSize")) == STEP
+
+
+# m of travel before the players' runs are checked, as for VehicleTrack.ssp:
+# neither player starts in the joint static state. fmpy's first step puts
+# the track's wheels at x = 0 (up to 5.1 MN there, against the
+# irregularity at the track end); libcosim's first pass reads the track's
+# forces for wheels still at x = 0 (up to 1.5 MN in the first metre).
+RUN_IN = 5.0
+
+
+def assert_stable(force, rail):
+    """The wheels carry the car's weight to 2 %, every load within 15 % of
+    the static one, the rail under them 0.5 to 1 mm down."""
+    assert abs(force.mean() - STATIC) < 0.02 * STATIC
+    assert np.all(np.abs(force - STATIC) < 0.15 * STATIC), (force.min(), force.max())
+    assert 0.5e-3 < rail.max() < 1.0e-3
+
+
+def test_fmpy_ssp_player_runs_the_pair_stably_at_the_default_step(fmus):
+    """fmpy passes nothing before the first step and feeds 0 to every input
+    in it; coupling.run_contact(passes=0, zero_first_step=True) makes the
+    same calls, so the runs are bitwise equal."""
+    values = {"track.solver.dt": STEP, "vehicle.solver.dt": STEP}
+    values.update(case_parameters())
+    parameters = ParameterSet(name="case", parameters=[Parameter(name=k, value=v) for k, v in values.items()])
+    result = simulate_ssp(str(SSP), stop_time=(SSP_STEPS - 0.5) * STEP, step_size=STEP, parameter_set=parameters)
+    reference = run_contact(fmus["track"], fmus["vehicle"], SSP_CASE, passes=0, place_wheels=False,
+                            zero_first_step=True)
+    assert len(result) == SSP_STEPS
+    for name in TRACK_SIGNALS:
+        np.testing.assert_array_equal(result[f"track.{name}"], reference[name][1:], err_msg=name)
+    rolling = reference["time"][1:] * SSP_CASE.speed_kmh / 3.6 >= RUN_IN
+    force = np.array([result[f"track.{n}"][rolling] for n in F])
+    rail = np.array([result[f"track.{n}"][rolling] for n in Z])
+    print(f"fmpy: wheel loads {force.min() / 1e3:.1f} to {force.max() / 1e3:.1f} kN after {RUN_IN} m; "
+          f"before, up to {max(result[f'track.{n}'].max() for n in F) / 1e3:.1f} kN")
+    assert_stable(force, rail)
+
+
+def test_libcosim_runs_the_pair_stably_at_the_default_step(fmus):
+    """libcosim passes the outputs twice before the first step; it hands the
+    FMUs h as the difference of nanosecond time points (1e-4 s is 100 000
+    ns, exactly the same double), so its run is coupling.run_contact with
+    two passes, to round-off (1e-9 of a signal's peak, as for
+    VehicleTrack.ssp)."""
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_ssp_file(str(SSP))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
+    for full_name, value in case_parameters().items():
+        component, name = full_name.split(".", 1)
+        args = {"slave_index": index[component], "variable_reference": refs[component][name], "value": value}
+        if isinstance(value, bool):
+            execution.boolean_initial_value(**args)
+        elif isinstance(value, int):
+            execution.integer_initial_value(**args)
+        else:
+            execution.real_initial_value(**args)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    signals = {n: np.empty(SSP_STEPS) for n in TRACK_SIGNALS}
+    track_refs = [refs["track"][n] for n in TRACK_SIGNALS]
+    for k in range(SSP_STEPS):
+        assert execution.step(step_count=1)
+        for n, value in zip(TRACK_SIGNALS, observer.last_real_values(slave_index=index["track"],
+                                                                     variable_references=track_refs)):
+            signals[n][k] = value
+    reference = run_contact(fmus["track"], fmus["vehicle"], SSP_CASE, passes=2, place_wheels=False)
+    worst = max(np.max(np.abs(signals[n] - reference[n][1:])) / np.max(np.abs(reference[n][1:]))
+                for n in TRACK_SIGNALS)
+    force = np.array([signals[n] for n in F])
+    rolling = reference["time"][1:] * SSP_CASE.speed_kmh / 3.6 >= RUN_IN
+    print(f"libcosim vs run_contact: {worst:.3e} of a signal's peak; wheel loads {force[:, rolling].min() / 1e3:.1f} "
+          f"to {force[:, rolling].max() / 1e3:.1f} kN after {RUN_IN} m, up to {force.max() / 1e3:.1f} kN before")
+    assert worst < 1e-9
+    assert_stable(force[:, rolling], np.array([signals[n][rolling] for n in Z]))
