@@ -74,7 +74,9 @@ pub fn worst_error(mud: f64, kmh: f64, dt: f64, h: f64) -> Result<f64, ModelErro
             for (w, wheel) in wheels.iter_mut().enumerate() {
                 *wheel = ContactWheel {
                     x: start_x + speed * time + offsets[w],
-                    wheel_z: start.q[6 + w] + start.v[6 + w] * tau,
+                    wheel_z: start.q[6 + w]
+                        + start.v[6 + w] * tau
+                        + 0.5 * start.a[6 + w] * tau * tau,
                 };
             }
             rail.step_with_contact(dt, &wheels, hertz, &mut forces)?;

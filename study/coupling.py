@@ -289,8 +289,10 @@ def run(track_fmu, vehicle_fmu, case, scheme="iterative", tolerance=1e-9, h=None
 
 
 V = [f"wheel[{i + 1}].v" for i in range(WHEELS)]
+A = [f"wheel[{i + 1}].a" for i in range(WHEELS)]
 Z_WHEEL = [f"wheel[{i + 1}].zWheel" for i in range(WHEELS)]
 V_WHEEL = [f"wheel[{i + 1}].vWheel" for i in range(WHEELS)]
+A_WHEEL = [f"wheel[{i + 1}].aWheel" for i in range(WHEELS)]
 
 
 def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=True, zero_first_step=False):
@@ -314,17 +316,17 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
     track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
     track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
     # One getReal and one setReal per FMU and exchange: the vehicle's x, z,
-    # v feed the track's x, zWheel, vWheel; the track's F, z, eta feed the
-    # vehicle's F, zRail, eta.
-    vehicle_out, track_in = vehicle.refs(X + Z + V + ["body.a"]), track.refs(X + Z_WHEEL + V_WHEEL)
+    # v, a feed the track's x, zWheel, vWheel, aWheel; the track's F, z, eta
+    # feed the vehicle's F, zRail, eta.
+    vehicle_out = vehicle.refs(X + Z + V + A + ["body.a"])
+    track_in = track.refs(X + Z_WHEEL + V_WHEEL + A_WHEEL)
     track_out, vehicle_in = track.refs(F + Z + ETA + MONITOR), vehicle.refs(F + Z_RAIL + ETA)
-    signals = 3 * WHEELS
 
     def exchange(zero=False):
-        from_vehicle = vehicle.fmu.getReal(vehicle_out)[:signals]
-        from_track = track.fmu.getReal(track_out)[:signals]
-        track.fmu.setReal(track_in, [0.0] * signals if zero else from_vehicle)
-        vehicle.fmu.setReal(vehicle_in, [0.0] * signals if zero else from_track)
+        from_vehicle = vehicle.fmu.getReal(vehicle_out)[:4 * WHEELS]
+        from_track = track.fmu.getReal(track_out)[:3 * WHEELS]
+        track.fmu.setReal(track_in, [0.0] * len(from_vehicle) if zero else from_vehicle)
+        vehicle.fmu.setReal(vehicle_in, [0.0] * len(from_track) if zero else from_track)
 
     if place_wheels:
         track.set(X, vehicle.get(X))

@@ -170,8 +170,8 @@ pub fn connections(
     })
 }
 
-/// VehicleTrackContact: position, wheel displacement and velocity from the
-/// vehicle to the track; force, and for the static start rail displacement
+/// VehicleTrackContact: position, wheel displacement, velocity and
+/// acceleration from the vehicle to the track; force, and for the static start rail displacement
 /// and irregularity, back.
 pub fn contact_connections(
     track: &VariableTable<TrackBinding>,
@@ -185,6 +185,10 @@ pub fn contact_connections(
                 TrackBinding::WheelDisplacement(w),
             ),
             Link::ToTrack(VehicleBinding::WheelV(w), TrackBinding::WheelVelocity(w)),
+            Link::ToTrack(
+                VehicleBinding::WheelA(w),
+                TrackBinding::WheelAcceleration(w),
+            ),
             Link::ToVehicle(TrackBinding::ContactForce(w), VehicleBinding::WheelForce(w)),
             Link::ToVehicle(TrackBinding::WheelZ(w), VehicleBinding::RailZ(w)),
             Link::ToVehicle(TrackBinding::WheelEta(w), VehicleBinding::Eta(w)),
@@ -486,7 +490,7 @@ mod tests {
         let vehicle = vehicle::table_for(Interface::ForceIn);
         let track = track_fmu::contact_table(4);
         let links = contact_connections(&track, &vehicle).expect("connections");
-        assert_eq!(links.len(), 24);
+        assert_eq!(links.len(), 28);
         for (element, table_inputs) in [(TRACK, inputs_of(&track)), (VEHICLE, inputs_of(&vehicle))]
         {
             for name in table_inputs {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{bf4ec259-6c01-043b-436d-c2ac7f2e2e07}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{85d2ba9f-446f-a5af-ffa0-2994e8d4a3a0}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -103,8 +103,11 @@
     <ScalarVariable name="wheel[1].zWheel" valueReference="105" description="Vertical displacement of wheel 1 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[1].vWheel" valueReference="106" description="Vertical velocity of wheel 1 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[1].vWheel" valueReference="106" description="Vertical velocity of wheel 1 at the start of the step (downward positive)" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[1].aWheel" valueReference="107" description="Vertical acceleration of wheel 1 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].x" valueReference="110" description="Position of wheel 2 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -124,8 +127,11 @@
     <ScalarVariable name="wheel[2].zWheel" valueReference="115" description="Vertical displacement of wheel 2 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[2].vWheel" valueReference="116" description="Vertical velocity of wheel 2 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[2].vWheel" valueReference="116" description="Vertical velocity of wheel 2 at the start of the step (downward positive)" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].aWheel" valueReference="117" description="Vertical acceleration of wheel 2 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].x" valueReference="120" description="Position of wheel 3 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -145,8 +151,11 @@
     <ScalarVariable name="wheel[3].zWheel" valueReference="125" description="Vertical displacement of wheel 3 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[3].vWheel" valueReference="126" description="Vertical velocity of wheel 3 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[3].vWheel" valueReference="126" description="Vertical velocity of wheel 3 at the start of the step (downward positive)" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[3].aWheel" valueReference="127" description="Vertical acceleration of wheel 3 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].x" valueReference="130" description="Position of wheel 4 along the track" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -166,8 +175,11 @@
     <ScalarVariable name="wheel[4].zWheel" valueReference="135" description="Vertical displacement of wheel 4 at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel[4].vWheel" valueReference="136" description="Vertical velocity of wheel 4 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[4].vWheel" valueReference="136" description="Vertical velocity of wheel 4 at the start of the step (downward positive)" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].aWheel" valueReference="137" description="Vertical acceleration of wheel 4 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="track.length" valueReference="1000" description="Length of the modelled track" causality="parameter" variability="fixed" initial="exact">
       <Real start="500" unit="m"/>
@@ -359,18 +371,18 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
       <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -386,18 +398,18 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
-      <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
+      <Unknown index="22"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
       <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

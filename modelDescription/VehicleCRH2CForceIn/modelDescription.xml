@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2CForceIn" guid="{bfc78c4c-8be8-394e-8ff6-0a27772a27d7}" description="CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2CForceIn" guid="{157f4dd3-a415-122a-b7da-8b574dbc4046}" description="CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleCRH2CForceIn" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -67,6 +67,9 @@
     <ScalarVariable name="wheel[1].v" valueReference="105" description="Vertical velocity of wheelset 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="wheel[1].a" valueReference="106" description="Vertical acceleration of wheelset 1 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="wheel[2].zRail" valueReference="110" description="Rail displacement under wheel 2 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
@@ -84,6 +87,9 @@
     </ScalarVariable>
     <ScalarVariable name="wheel[2].v" valueReference="115" description="Vertical velocity of wheelset 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[2].a" valueReference="116" description="Vertical acceleration of wheelset 2 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].zRail" valueReference="120" description="Rail displacement under wheel 3 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -103,6 +109,9 @@
     <ScalarVariable name="wheel[3].v" valueReference="125" description="Vertical velocity of wheelset 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="wheel[3].a" valueReference="126" description="Vertical acceleration of wheelset 3 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="wheel[4].zRail" valueReference="130" description="Rail displacement under wheel 4 (downward positive), read only for the static state before the first step" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
@@ -120,6 +129,9 @@
     </ScalarVariable>
     <ScalarVariable name="wheel[4].v" valueReference="135" description="Vertical velocity of wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel[4].a" valueReference="136" description="Vertical acceleration of wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.speed" valueReference="1000" description="Running speed (default 250 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real start="69.44444444444444" unit="m/s"/>
@@ -178,15 +190,19 @@
       <Unknown index="6" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
       <Unknown index="15" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -195,15 +211,19 @@
       <Unknown index="6"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
-      <Unknown index="12"/>
-      <Unknown index="14"/>
+      <Unknown index="10"/>
+      <Unknown index="13"/>
       <Unknown index="15"/>
-      <Unknown index="18"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
       <Unknown index="20"/>
-      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
       <Unknown index="24"/>
-      <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

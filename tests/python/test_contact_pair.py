@@ -129,7 +129,8 @@ def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
     for i in range(1, 5):
         w = f"wheel[{i}]"
         expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
-                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("track", f"{w}.F", "vehicle", f"{w}.F"),
+                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
+                     ("track", f"{w}.F", "vehicle", f"{w}.F"),
                      ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
     assert connections == expected
     algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"

@@ -1,8 +1,8 @@
 //! `TrackSubgradeContact` as an [`Fmu2Model`]: the track of [`TrackFmu`]
 //! with the wheel–rail contact solved inside it (see
 //! `track_subgrade::model::ContactWheel`). The instance holds the inputs:
-//! slot 3i is `wheel[i+1].x`, 3i + 1 `wheel[i+1].zWheel` and 3i + 2
-//! `wheel[i+1].vWheel`; the contact forces are outputs and the state of the
+//! slot 4i is `wheel[i+1].x`, 4i + 1 `wheel[i+1].zWheel`, 4i + 2
+//! `wheel[i+1].vWheel` and 4i + 3 `wheel[i+1].aWheel`; the contact forces are outputs and the state of the
 //! contact. Over a step a wheel's position follows its input derivative,
 //! or else the line through its last two values (a master that passes
 //! values only holds them over the step: at constant speed the line is
@@ -57,8 +57,8 @@ pub struct ContactSnapshot {
     pub history: Option<InputHistory>,
 }
 
-/// Input slots per wheel: x, zWheel, vWheel.
-const SLOTS: usize = 3;
+/// Input slots per wheel: x, zWheel, vWheel, aWheel.
+const SLOTS: usize = 4;
 
 fn wheels_at(inputs: &[f64], wheels: &mut [ContactWheel]) {
     for (w, slots) in wheels.iter_mut().zip(inputs.chunks_exact(SLOTS)) {
@@ -71,7 +71,8 @@ fn wheels_at(inputs: &[f64], wheels: &mut [ContactWheel]) {
 
 /// Wheel `w` `tau` s into the step: its position extrapolated, unless its
 /// last move exceeded `jump` m per s, and its displacement moved on with
-/// its velocity (and the velocity's derivative, if given).
+/// its velocity and acceleration (and the acceleration's derivative, if
+/// given).
 fn wheel_in_step(
     inputs: &Inputs,
     history: Option<&InputHistory>,
@@ -79,12 +80,12 @@ fn wheel_in_step(
     w: usize,
     tau: f64,
 ) -> ContactWheel {
-    let (x, z, v) = (SLOTS * w, SLOTS * w + 1, SLOTS * w + 2);
+    let (x, z, v, a) = (SLOTS * w, SLOTS * w + 1, SLOTS * w + 2, SLOTS * w + 3);
     let (u, du) = (inputs.values(), inputs.derivatives());
     let moving = history.filter(|h| (u[x] - h.values[x]).abs() <= jump * h.step);
     ContactWheel {
         x: InputHistory::extrapolate(moving, inputs, x, tau),
-        wheel_z: u[z] + (u[v] + 0.5 * du[v] * tau) * tau,
+        wheel_z: u[z] + (u[v] + (0.5 * u[a] + du[a] * tau / 6.0) * tau) * tau,
     }
 }
 
@@ -262,9 +263,13 @@ impl Fmu2Model for ContactFmu {
     }
 
     fn derivative_refusal(binding: Binding) -> Option<&'static str> {
-        matches!(binding, Binding::WheelDisplacement(_)).then_some(
-            "the wheel moves with its velocity input over the step; set wheel[i].vWheel \
-             (and its derivative, the acceleration) instead",
+        matches!(
+            binding,
+            Binding::WheelDisplacement(_) | Binding::WheelVelocity(_)
+        )
+        .then_some(
+            "the wheel moves with its velocity and acceleration inputs over the step; set \
+             wheel[i].vWheel and wheel[i].aWheel (and the derivative of aWheel) instead",
         )
     }
 

@@ -44,10 +44,10 @@ mod tests {
         assert_eq!((f.vr, f.causality), (111, Causality::Output));
         let z = t.by_name("wheel[2].zWheel").expect("zWheel");
         assert_eq!((z.vr, z.causality), (115, Causality::Input));
-        // Inputs in slot order: x, zWheel, vWheel per wheel.
-        assert_eq!(t.input_slot(115), Some(4));
-        let v = t.by_name("wheel[2].vWheel").expect("vWheel");
-        assert_eq!((v.vr, t.input_slot(v.vr)), (116, Some(5)));
+        // Inputs in slot order: x, zWheel, vWheel, aWheel per wheel.
+        assert_eq!(t.input_slot(115), Some(5));
+        let a = t.by_name("wheel[2].aWheel").expect("aWheel");
+        assert_eq!((a.vr, t.input_slot(a.vr)), (117, Some(7)));
         assert_ne!(t.guid(), crate::variables::table(4).guid());
     }
 }

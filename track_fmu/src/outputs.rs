@@ -31,8 +31,8 @@ impl Outputs {
 
     /// The outputs of `model` with the wheels at the positions in the
     /// input slots of `inputs`: the same number of slots per wheel, the
-    /// position first (x, F in the force-in track; x, zWheel, vWheel in
-    /// the contact track).
+    /// position first (x, F in the force-in track; x, zWheel, vWheel,
+    /// aWheel in the contact track).
     pub fn evaluate(&mut self, model: &TrackModel, inputs: &[f64]) {
         let per_wheel = inputs.len() / self.x.len();
         for (w, x) in inputs.iter().step_by(per_wheel).enumerate() {

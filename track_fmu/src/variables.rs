@@ -135,6 +135,8 @@ pub enum Binding {
     WheelDisplacement(usize),
     /// Input `wheel[i].vWheel` of the contact FMU.
     WheelVelocity(usize),
+    /// Input `wheel[i].aWheel` of the contact FMU.
+    WheelAcceleration(usize),
     /// Output `wheel[i].F` of the contact FMU.
     ContactForce(usize),
     /// Parameter `wheel.radius` of the contact FMU.
@@ -195,7 +197,14 @@ pub(crate) fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Bi
     ];
     if interface == Interface::Contact {
         variables.push(input(5, "zWheel", "m", format!("Vertical displacement of wheel {n} at the start of the step (downward positive, measured like the rail's): the contact compression is zWheel - z - eta"), Binding::WheelDisplacement(i)));
-        variables.push(input(6, "vWheel", "m/s", format!("Vertical velocity of wheel {n} at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t (+ a t^2 / 2 with the input derivative a of vWheel)"), Binding::WheelVelocity(i)));
+        variables.push(input(
+            6,
+            "vWheel",
+            "m/s",
+            format!("Vertical velocity of wheel {n} at the start of the step (downward positive)"),
+            Binding::WheelVelocity(i),
+        ));
+        variables.push(input(7, "aWheel", "m/s2", format!("Vertical acceleration of wheel {n} at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)"), Binding::WheelAcceleration(i)));
     }
     variables
 }

@@ -132,10 +132,11 @@ fn forces_are_hertz_of_the_rail_in_initialization_and_after_steps() {
     s.assert_hertz(0.0);
     assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
     s.assert_hertz(0.0);
-    let (h, velocity, acceleration) = (1e-4, 2e-3, 50.0);
+    let (h, velocity, acceleration, jerk) = (1e-4, 2e-3, 50.0, 1e4);
     assert_eq!(s.set("wheel[1].vWheel", velocity), fmi2OK);
+    assert_eq!(s.set("wheel[1].aWheel", acceleration), fmi2OK);
     for k in 0..10 {
-        let refs = [vr("wheel[1].vWheel"), vr("wheel[1].x")];
+        let refs = [vr("wheel[1].aWheel"), vr("wheel[1].x")];
         assert_eq!(
             unsafe {
                 fmi2SetRealInputDerivatives(
@@ -143,33 +144,42 @@ fn forces_are_hertz_of_the_rail_in_initialization_and_after_steps() {
                     refs.as_ptr(),
                     2,
                     [1, 1].as_ptr(),
-                    [acceleration, 69.4].as_ptr(),
+                    [jerk, 69.4].as_ptr(),
                 )
             },
             fmi2OK
         );
-        let v = s.get("wheel[1].vWheel");
+        let (v, a) = (s.get("wheel[1].vWheel"), s.get("wheel[1].aWheel"));
         assert_eq!(
             unsafe { fmi2DoStep(s.c, k as f64 * h, h, fmi2False) },
             fmi2OK
         );
-        let moved = v * h + 0.5 * acceleration * h * h;
+        let moved = v * h + 0.5 * a * h * h + jerk * h * h * h / 6.0;
         s.assert_hertz(moved);
-        // The master passes the wheel's new displacement, as a vehicle
-        // would; the velocity input moved on with its derivative.
+        // The master passes the wheel's new displacement and velocity, as
+        // a vehicle would; the acceleration input moved on with its
+        // derivative.
         let z = s.get("wheel[1].zWheel");
         assert_eq!(s.set("wheel[1].zWheel", z + moved), fmi2OK);
-        assert_eq!(s.get("wheel[1].vWheel"), v + acceleration * h);
+        assert_eq!(
+            s.set("wheel[1].vWheel", v + a * h + 0.5 * jerk * h * h),
+            fmi2OK
+        );
+        assert_eq!(s.get("wheel[1].aWheel"), a + jerk * h);
     }
 }
 
 #[test]
-fn a_derivative_of_the_wheel_displacement_is_refused_by_name() {
+fn a_derivative_of_the_wheel_displacement_or_velocity_is_refused() {
     let s = Slave::configured();
-    let reference = vr("wheel[3].zWheel");
-    let status =
-        unsafe { fmi2SetRealInputDerivatives(s.c, &reference, 1, [1].as_ptr(), [2e-3].as_ptr()) };
-    assert_eq!(status, fmi2Error);
+    for name in ["wheel[3].zWheel", "wheel[3].vWheel"] {
+        let reference = vr(name);
+        // SAFETY: c is live, the pointers point at one-element locals.
+        let status = unsafe {
+            fmi2SetRealInputDerivatives(s.c, &reference, 1, [1].as_ptr(), [2e-3].as_ptr())
+        };
+        assert_eq!(status, fmi2Error, "{name}");
+    }
 }
 
 #[test]

@@ -115,6 +115,7 @@ impl Fmu2Model for VehicleFmu {
             Binding::WheelForce(w) => m.forces[w],
             Binding::WheelZ(w) => m.q[6 + w],
             Binding::WheelV(w) => m.v[6 + w],
+            Binding::WheelA(w) => m.a[6 + w],
             Binding::BodyZ => m.q[0],
             Binding::BodyA => m.a[0],
             Binding::BodyPitch => m.q[1],

@@ -1,7 +1,7 @@
 //! The vehicle FMUs' variables. Value references: body outputs 1..=3;
 //! wheel i (1-based) at 100 + 10 (i - 1) + k with k = 0 zRail, 1 eta
 //! (inputs), 2 x, 3 F, 4 z (outputs), and in the force-in vehicle k = 3 F
-//! an input and k = 5 v an output; Real parameters 1000 + k, the run
+//! an input and k = 5 v, 6 a outputs; Real parameters 1000 + k, the run
 //! settings first, then the half-car data; the Integer parameter
 //! `solver.maxSubsteps` 2000.
 
@@ -31,6 +31,8 @@ pub enum Binding {
     WheelZ(usize),
     /// Output `wheel[i].v` of the force-in vehicle.
     WheelV(usize),
+    /// Output `wheel[i].a` of the force-in vehicle.
+    WheelA(usize),
     /// Output `body.z`.
     BodyZ,
     /// Output `body.a`.
@@ -184,6 +186,7 @@ fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Binding>> {
             real(name("F"), vr(3), Causality::Input, "N", format!("Wheel-rail force of wheel {n} on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points"), Binding::WheelForce(i)),
             z,
             real(name("v"), vr(5), Causality::Output, "m/s", format!("Vertical velocity of wheelset {n} (downward positive)"), Binding::WheelV(i)),
+            real(name("a"), vr(6), Causality::Output, "m/s2", format!("Vertical acceleration of wheelset {n} (downward positive)"), Binding::WheelA(i)),
         ],
     }
 }
