@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from coupling import F, Case, run
+from coupling import F, Case, run, run_contact
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SPANS = [round(0.63 * k, 2) for k in range(11)]
@@ -82,14 +82,32 @@ def peaks(history, static_load, speed):
     }
 
 
+# The FMUs each scheme couples: the contact inside the track (plain
+# exchange, one track solve per step) or inside the vehicle.
+FMUS = {
+    "contact": ("TrackSubgradeContact.fmu", "VehicleCRH2CForceIn.fmu"),
+    "iterative": ("TrackSubgrade.fmu", "VehicleCRH2C.fmu"),
+    "explicit": ("TrackSubgrade.fmu", "VehicleCRH2C.fmu"),
+}
+SCHEMES = {
+    "contact": "TrackSubgradeContact + VehicleCRH2CForceIn, plain Jacobi exchange at h = solver.dt: the fastest "
+               "scheme within 1 % of the iterative one (peaks within 0.06 %, tests/python/test_contact_pair.py)",
+    "iterative": "TrackSubgrade + VehicleCRH2C, saved states and iterations to 1e-9 of the wheel load per step",
+    "explicit": "TrackSubgrade + VehicleCRH2C, plain Gauss-Seidel exchange: not stable at solver.dt = 1e-4 s",
+}
+
+
 def run_case(track_bytes, vehicle_bytes, case, scheme):
     """One case on a worker: the FMUs arrive as bytes."""
     with tempfile.TemporaryDirectory() as tmp:
-        track, vehicle = os.path.join(tmp, "TrackSubgrade.fmu"), os.path.join(tmp, "VehicleCRH2C.fmu")
+        track, vehicle = (os.path.join(tmp, name) for name in FMUS[scheme])
         pathlib.Path(track).write_bytes(track_bytes)
         pathlib.Path(vehicle).write_bytes(vehicle_bytes)
         start = time.perf_counter()
-        history = run(track, vehicle, case, scheme=scheme)
+        if scheme == "contact":
+            history = run_contact(track, vehicle, case)
+        else:
+            history = run(track, vehicle, case, scheme=scheme)
         wall = time.perf_counter() - start
     static_load = float(np.mean([history[name][0] for name in F]))
     result = {"case": case, "wall": wall, "iterations": float(np.mean(history["iterations"][1:]))}
@@ -193,7 +211,7 @@ def main():
     parser.add_argument("--full", action="store_true", help="the whole study (88 cases)")
     parser.add_argument("--scheduler", help="address of an existing Dask scheduler")
     parser.add_argument("--workers", type=int, default=os.cpu_count(), help="local cluster size")
-    parser.add_argument("--scheme", choices=["iterative", "explicit"], default="iterative")
+    parser.add_argument("--scheme", choices=list(SCHEMES), default="contact")
     parser.add_argument("--track-length", type=float, default=100.8, help="m")
     parser.add_argument("--fmu-dir", default=str(ROOT / "target" / "fmu"))
     parser.add_argument("--out", default=str(ROOT / "out" / "study"))
@@ -206,8 +224,8 @@ def main():
     else:
         cases = [Case(m, 250.0, True, args.track_length) for m in (0.0, 6.3)]
     fmu_dir = pathlib.Path(args.fmu_dir)
-    track_bytes = (fmu_dir / "TrackSubgrade.fmu").read_bytes()
-    vehicle_bytes = (fmu_dir / "VehicleCRH2C.fmu").read_bytes()
+    track_bytes, vehicle_bytes = ((fmu_dir / name).read_bytes() for name in FMUS[args.scheme])
+    print(f"scheme {args.scheme}: {SCHEMES[args.scheme]}", flush=True)
 
     cluster = None
     if args.scheduler:
