@@ -86,8 +86,7 @@ fn row(
             .collect()
     });
     format!(
-        "| {coupling:?} | {exchange:?} | {:.1e} | {} |",
-        k as f64 * dt,
+        "| {coupling:?} | {exchange:?} | {k} dt | {} |",
         cells.join(" | ")
     )
 }
@@ -115,7 +114,7 @@ fn main() {
                 .collect()
         });
         println!("\nsolver.dt = {dt:e} s\n");
-        println!("| coupling | exchange | h s | intact, 250 km/h | 6.3 m, 250 km/h | intact, 350 km/h | 6.3 m, 350 km/h |");
+        println!("| coupling | exchange | h | intact, 250 km/h | 6.3 m, 250 km/h | intact, 350 km/h | 6.3 m, 350 km/h |");
         println!("|---|---|---|---|---|---|---|");
         for coupling in [Coupling::Force, Coupling::ContactInside] {
             for exchange in [Exchange::Jacobi, Exchange::GaussSeidel] {

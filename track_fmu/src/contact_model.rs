@@ -2,8 +2,8 @@
 //! with the wheel–rail contact solved inside it (see
 //! `track_subgrade::model::ContactWheel`). The instance holds the inputs:
 //! slot 4i is `wheel[i+1].x`, 4i + 1 `wheel[i+1].zWheel`, 4i + 2
-//! `wheel[i+1].vWheel` and 4i + 3 `wheel[i+1].aWheel`; the contact forces are outputs and the state of the
-//! contact. Over a step a wheel's position follows its input derivative,
+//! `wheel[i+1].vWheel` and 4i + 3 `wheel[i+1].aWheel`; the contact forces
+//! are outputs and the state of the contact. Over a step a wheel's position follows its input derivative,
 //! or else the line through its last two values (a master that passes
 //! values only holds them over the step: at constant speed the line is
 //! exact, where holding would put the wheel a step behind). A last move of
