@@ -124,6 +124,12 @@ fn deflection_grows_with_zone_length() {
 fn removing_support_never_decreases_the_deflection() {
     let intact = solve(0.0, 0.0).section();
     let mut previous = [intact.rail_z, intact.slab_z, intact.base_z];
+    println!(
+        "intact: rail {:.5} slab {:.5} base {:.5} mm",
+        1e3 * previous[0],
+        1e3 * previous[1],
+        1e3 * previous[2]
+    );
     for length in [0.02, 0.08, 0.16, 0.32, 0.63] {
         let s = solve(length, 0.0).section();
         let now = [s.rail_z, s.slab_z, s.base_z];
