@@ -64,6 +64,8 @@ pub struct Series {
     pub force: Vec<[f64; WHEELS]>,
     /// Rail displacement under each wheel.
     pub rail: Vec<[f64; WHEELS]>,
+    /// Whether the run left physical bounds and was stopped there.
+    pub diverged: bool,
 }
 
 /// How an exchanged run compares with the reference at its communication
@@ -176,7 +178,7 @@ pub fn exchanged(
         motion,
     };
     let substeps = (h / dt).round() as usize;
-    let steps = (case.travel / speed / h) as usize;
+    let steps = (case.travel / speed / h).round() as usize;
     let mut previous = s.forces;
     let mut series = Series::default();
     let mut wheels = vec![
@@ -243,6 +245,7 @@ pub fn exchanged(
             s.forces = s.motion.forces;
         }
         if s.forces.iter().any(|f| f.is_nan() || f.abs() >= DIVERGED) {
+            series.diverged = true;
             break;
         }
         series.force.push(s.forces);
@@ -284,13 +287,12 @@ fn peak(values: &[[f64; WHEELS]]) -> f64 {
 }
 
 /// `run` (at communication steps of `substeps` reference steps) against
-/// `reference` at the same times; `None` when the run diverged before its
-/// end.
+/// `reference` at the same times; `None` when the run diverged.
 pub fn compare(run: &Series, reference: &Series, substeps: usize) -> Option<Comparison> {
-    let steps = reference.force.len() / substeps;
-    if run.force.len() < steps {
+    if run.diverged {
         return None;
     }
+    let steps = (reference.force.len() / substeps).min(run.force.len());
     let at = |k: usize| (k + 1) * substeps - 1;
     let sampled = |series: &[[f64; WHEELS]]| -> Vec<[f64; WHEELS]> {
         (0..steps).map(|k| series[at(k)]).collect()
