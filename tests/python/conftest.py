@@ -119,3 +119,38 @@ def slave(model, unzipped):
     s = Slave(model, unzipped)
     yield s
     s.close()
+
+
+def ssp_case_parameters(case):
+    """A study/coupling.py Case as the values of an SSP's components
+    ("track.<name>", "vehicle.<name>"), without solver.dt, which must come
+    from the SSP's own bindings."""
+    values = {f"track.{k}": v for k, v in case.track_parameters().items()}
+    values.update({f"vehicle.{k}": v for k, v in case.vehicle_parameters().items()})
+    values["track.irregularity.enabled"] = case.irregularity
+    values["track.irregularity.seed"] = case.seed
+    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
+
+
+def libcosim_execution(ssp, parameters):
+    """libcosim's execution of the SSP file `ssp` with `parameters` (as from
+    `ssp_case_parameters`) set as initial values. Returns the execution,
+    the slave index by component name and the value references by
+    component and variable name."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_ssp_file(str(ssp))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
+    for full_name, value in parameters.items():
+        component, name = full_name.split(".", 1)
+        args = {"slave_index": index[component], "variable_reference": refs[component][name], "value": value}
+        if isinstance(value, bool):
+            execution.boolean_initial_value(**args)
+        elif isinstance(value, int):
+            execution.integer_initial_value(**args)
+        else:
+            execution.real_initial_value(**args)
+    return execution, index, refs

@@ -25,12 +25,10 @@ import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from lxml import etree
 
-from conftest import ROOT
+from conftest import ROOT, libcosim_execution, ssp_case_parameters
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run, run_contact  # noqa: E402
@@ -102,15 +100,6 @@ SSP_STEPS = round(SSP_CASE.travel / (SSP_CASE.speed_kmh / 3.6) / STEP)
 TRACK_SIGNALS = F + Z + MONITOR
 
 
-def case_parameters():
-    """The case without solver.dt, which comes from the SSP's bindings."""
-    values = {f"track.{k}": v for k, v in SSP_CASE.track_parameters().items()}
-    values.update({f"vehicle.{k}": v for k, v in SSP_CASE.vehicle_parameters().items()})
-    values["track.irregularity.enabled"] = SSP_CASE.irregularity
-    values["track.irregularity.seed"] = SSP_CASE.seed
-    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
-
-
 def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
     with zipfile.ZipFile(SSP) as archive:
         names = set(archive.namelist())
@@ -159,7 +148,7 @@ def test_fmpy_ssp_player_runs_the_pair_stably_at_the_default_step(fmus):
     in it; coupling.run_contact(passes=0, zero_first_step=True) makes the
     same calls, so the runs are bitwise equal."""
     values = {"track.solver.dt": STEP, "vehicle.solver.dt": STEP}
-    values.update(case_parameters())
+    values.update(ssp_case_parameters(SSP_CASE))
     parameters = ParameterSet(name="case", parameters=[Parameter(name=k, value=v) for k, v in values.items()])
     result = simulate_ssp(str(SSP), stop_time=(SSP_STEPS - 0.5) * STEP, step_size=STEP, parameter_set=parameters)
     reference = run_contact(fmus["track"], fmus["vehicle"], SSP_CASE, passes=0, place_wheels=False,
@@ -181,19 +170,7 @@ def test_libcosim_runs_the_pair_stably_at_the_default_step(fmus):
     ns, exactly the same double), so its run is coupling.run_contact with
     two passes, to round-off (1e-9 of a signal's peak, as for
     VehicleTrack.ssp)."""
-    log_output_level(CosimLogLevel.WARNING)
-    execution = CosimExecution.from_ssp_file(str(SSP))
-    index = {s.name.decode(): s.index for s in execution.slave_infos()}
-    refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
-    for full_name, value in case_parameters().items():
-        component, name = full_name.split(".", 1)
-        args = {"slave_index": index[component], "variable_reference": refs[component][name], "value": value}
-        if isinstance(value, bool):
-            execution.boolean_initial_value(**args)
-        elif isinstance(value, int):
-            execution.integer_initial_value(**args)
-        else:
-            execution.real_initial_value(**args)
+    execution, index, refs = libcosim_execution(str(SSP), ssp_case_parameters(SSP_CASE))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     signals = {n: np.empty(SSP_STEPS) for n in TRACK_SIGNALS}

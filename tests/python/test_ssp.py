@@ -45,12 +45,10 @@ import pytest
 from fmpy import read_model_description
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from lxml import etree
 
-from conftest import ROOT
+from conftest import ROOT, libcosim_execution, ssp_case_parameters
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run  # noqa: E402
@@ -100,16 +98,6 @@ def references(fmus):
     """study/coupling.py's Jacobi runs from both importers' starts."""
     return {start: run(fmus["track"], fmus["vehicle"], CASE, scheme="jacobi", start=start)
             for start in ("separate", "separate_zero")}
-
-
-def case_parameters():
-    """The case in `Case`'s terms, but without solver.dt, which must come
-    from the SSP's bindings."""
-    values = {f"track.{k}": v for k, v in CASE.track_parameters().items()}
-    values.update({f"vehicle.{k}": v for k, v in CASE.vehicle_parameters().items()})
-    values["track.irregularity.enabled"] = CASE.irregularity
-    values["track.irregularity.seed"] = CASE.seed
-    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
 
 
 def differences(signals, reference):
@@ -191,7 +179,7 @@ def fmpy_parameter_set(ssp):
                 for p in parameter_set.parameters:
                     values[f"{component.name}.{p.name}"] = typed[p.type](p.value)
     assert values == {"track.solver.dt": STEP, "vehicle.solver.dt": STEP}
-    values.update(case_parameters())
+    values.update(ssp_case_parameters(CASE))
     return ParameterSet(name="case", parameters=[Parameter(name=k, value=v) for k, v in values.items()])
 
 
@@ -219,19 +207,7 @@ def test_fmpy_ssp_player_repeats_the_jacobi_coupling(ssp, references):
 def run_libcosim(ssp):
     """The SSP as it stands: step and solver.dt from the file, the case as
     initial values; every signal recorded after each step."""
-    log_output_level(CosimLogLevel.WARNING)
-    execution = CosimExecution.from_ssp_file(ssp)
-    index = {s.name.decode(): s.index for s in execution.slave_infos()}
-    refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
-    for full_name, value in case_parameters().items():
-        component, name = full_name.split(".", 1)
-        args = {"slave_index": index[component], "variable_reference": refs[component][name], "value": value}
-        if isinstance(value, bool):
-            execution.boolean_initial_value(**args)
-        elif isinstance(value, int):
-            execution.integer_initial_value(**args)
-        else:
-            execution.real_initial_value(**args)
+    execution, index, refs = libcosim_execution(ssp, ssp_case_parameters(CASE))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     groups = [("track", TRACK_SIGNALS), ("vehicle", VEHICLE_SIGNALS)]
@@ -280,10 +256,8 @@ def test_libcosim_starts_the_ssp_as_shipped_in_equilibrium(ssp):
     static equilibrium, so the wheel loads stay near the static load from
     the first step. Measured 66.7 to 70.2 kN over the first 3 m (the load
     moving over discrete fasteners at speed); 5 % asserted."""
-    log_output_level(CosimLogLevel.WARNING)
-    execution = CosimExecution.from_ssp_file(ssp)
-    vehicle = next(s.index for s in execution.slave_infos() if s.name.decode() == "vehicle")
-    refs = {v.name.decode(): v.reference for v in execution.slave_variables(vehicle)}
+    execution, index, all_refs = libcosim_execution(ssp, {})
+    vehicle, refs = index["vehicle"], all_refs["vehicle"]
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     steps = round(3.0 / (250 / 3.6) / STEP)
