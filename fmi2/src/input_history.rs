@@ -28,6 +28,18 @@ impl InputHistory {
         }
     }
 
+    /// Makes `history` that after a step of `h` s that ended with
+    /// `values`, reusing its buffer: no allocation once a step was made.
+    pub fn record(history: &mut Option<Self>, values: &[f64], h: f64) {
+        match history {
+            Some(last) if last.values.len() == values.len() => {
+                last.values.copy_from_slice(values);
+                last.step = h;
+            }
+            _ => *history = Some(Self::after_step(values, h)),
+        }
+    }
+
     /// Input `slot` `tau` s into the step: along its derivative where the
     /// master set one, else along the line through its value of the last
     /// step (`history`) and its value now, else held.
@@ -95,6 +107,14 @@ mod tests {
         assert_eq!(InputHistory::extrapolate(Some(&last), &now, 0, 0.25), 2.5);
         assert_eq!(InputHistory::extrapolate(Some(&last), &now, 1, 0.25), 7.5);
         assert_eq!(InputHistory::extrapolate(None, &now, 0, 0.25), 2.0);
+    }
+
+    #[test]
+    fn recording_replaces_the_last_step() {
+        let mut history = None;
+        InputHistory::record(&mut history, &[1.0, 2.0], 1e-4);
+        InputHistory::record(&mut history, &[3.0, 4.0], 2e-4);
+        assert_eq!(history, Some(InputHistory::after_step(&[3.0, 4.0], 2e-4)));
     }
 
     #[test]

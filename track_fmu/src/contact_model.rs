@@ -252,7 +252,7 @@ impl Fmu2Model for ContactFmu {
     }
 
     fn finish_step(&mut self, inputs: &[f64], h: f64, substeps: u64) -> Option<String> {
-        self.history = Some(InputHistory::after_step(inputs, h));
+        InputHistory::record(&mut self.history, inputs, h);
         // The outputs under the wheels where the contact was solved, which
         // is ahead of the held input for a position that was extrapolated.
         self.at_end.copy_from_slice(inputs);

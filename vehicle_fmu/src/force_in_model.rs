@@ -189,7 +189,7 @@ impl Fmu2Model for ForceInVehicle {
     }
 
     fn finish_step(&mut self, inputs: &[f64], h: f64, _substeps: u64) -> Option<String> {
-        self.history = Some(InputHistory::after_step(inputs, h));
+        InputHistory::record(&mut self.history, inputs, h);
         None
     }
 
