@@ -33,6 +33,9 @@ pub enum Coupling {
     Force,
     /// The track: wheel motion to the track, forces back.
     ContactInside,
+    /// The vehicle, solving its contact against the rail linearized by the
+    /// track's compliance: forces to the track, rail and compliance back.
+    ComplianceCorrected,
 }
 
 /// When each side sees the other's outputs.
@@ -164,6 +167,9 @@ pub fn exchanged(
     dt: f64,
     h: f64,
 ) -> Result<Series, ModelError> {
+    if coupling == Coupling::ComplianceCorrected {
+        return compliance_corrected(case, exchange, dt, h);
+    }
     let (joint, speed, start_x) = start(case, dt)?;
     let vehicle = VehicleParams::default();
     let (rail, motion) = joint.into_parts();
@@ -204,7 +210,7 @@ pub fn exchanged(
                     });
                     s.rail.step(dt, &loads)?;
                 }
-                Coupling::ContactInside => {
+                Coupling::ContactInside | Coupling::ComplianceCorrected => {
                     for (w, wheel) in wheels.iter_mut().enumerate() {
                         let (z, v, a) = (
                             wheel_state.q[6 + w],
@@ -221,7 +227,13 @@ pub fn exchanged(
                 }
             }
             if exchange == Exchange::Jacobi {
-                vehicle_substep(&mut s, coupling, &given, &previous, &rail_given, tau, h, dt)?;
+                let inputs = VehicleInputs {
+                    rail: &rail_given,
+                    forces: &given,
+                    previous: &previous,
+                    at_end: false,
+                };
+                vehicle_substep(&mut s, coupling, &inputs, tau, h, dt)?;
             }
         }
         if coupling == Coupling::ContactInside {
@@ -230,12 +242,17 @@ pub fn exchanged(
         if exchange == Exchange::GaussSeidel {
             let new_given = match coupling {
                 Coupling::Force => given,
-                Coupling::ContactInside => s.forces,
+                Coupling::ContactInside | Coupling::ComplianceCorrected => s.forces,
             };
             let rail_new = s.rail_top(t0 + h);
+            let inputs = VehicleInputs {
+                rail: &rail_new,
+                forces: &new_given,
+                previous: &given,
+                at_end: true,
+            };
             for m in 1..=substeps {
-                let tau = m as f64 * dt;
-                vehicle_substep(&mut s, coupling, &new_given, &given, &rail_new, tau, h, dt)?;
+                vehicle_substep(&mut s, coupling, &inputs, m as f64 * dt, h, dt)?;
             }
             previous = new_given;
         } else {
@@ -254,29 +271,176 @@ pub fn exchanged(
     Ok(series)
 }
 
+/// What the vehicle has over a step: the rail top at its end (force
+/// coupling), or the forces, of the step's start or, `at_end`, of its end
+/// (the track stepped first), and the ones before (contact inside).
+struct VehicleInputs<'a> {
+    rail: &'a [f64; WHEELS],
+    forces: &'a [f64; WHEELS],
+    previous: &'a [f64; WHEELS],
+    at_end: bool,
+}
+
 /// One vehicle substep ending `tau` s into a step of `h`: on the rail top
-/// `rail` held (force coupling), or under the forces along the line from
-/// `previous` to `given` (contact inside).
-#[allow(clippy::too_many_arguments)]
+/// held (force coupling), or under the forces as the force-in vehicle
+/// takes them: forces of the step's start along the line from the ones
+/// before, forces of its end along the line from the ones of its start.
 fn vehicle_substep(
     s: &mut Sides,
     coupling: Coupling,
-    given: &[f64; WHEELS],
-    previous: &[f64; WHEELS],
-    rail: &[f64; WHEELS],
+    inputs: &VehicleInputs,
     tau: f64,
     h: f64,
     dt: f64,
 ) -> Result<(), ModelError> {
     s.motion = match coupling {
-        Coupling::Force => s.car.step(&s.motion, dt, rail)?,
-        Coupling::ContactInside => {
-            let load: [f64; WHEELS] =
-                std::array::from_fn(|w| given[w] + (given[w] - previous[w]) * tau / h);
+        Coupling::Force => s.car.step(&s.motion, dt, inputs.rail)?,
+        Coupling::ContactInside | Coupling::ComplianceCorrected => {
+            let (f, p) = (inputs.forces, inputs.previous);
+            let load: [f64; WHEELS] = if inputs.at_end {
+                std::array::from_fn(|w| p[w] + (f[w] - p[w]) * tau / h)
+            } else {
+                std::array::from_fn(|w| f[w] + (f[w] - p[w]) * tau / h)
+            };
             s.car.step_with_forces(&s.motion, dt, &load)?
         }
     };
     Ok(())
+}
+
+/// What a vehicle reads from the force-in track at one time: the outputs
+/// `wheel[i].z`, `wheel[i].v`, `wheel[i].eta` and `wheel[i].compliance[j]`
+/// at the wheels' positions then.
+#[derive(Clone, Copy)]
+struct RailReading {
+    time: f64,
+    z: [f64; WHEELS],
+    v: [f64; WHEELS],
+    eta: [f64; WHEELS],
+    compliance: [[f64; WHEELS]; WHEELS],
+}
+
+fn read_rail(
+    s: &mut Sides,
+    time: f64,
+    dt: f64,
+    substeps: usize,
+) -> Result<RailReading, ModelError> {
+    let x = s.x(time);
+    let mut c = [0.0; WHEELS * WHEELS];
+    s.rail.compliance(&x, dt, substeps, &mut c)?;
+    Ok(RailReading {
+        time,
+        z: std::array::from_fn(|w| s.rail.rail_displacement(x[w])),
+        v: std::array::from_fn(|w| s.rail.rail_velocity(x[w])),
+        eta: std::array::from_fn(|w| s.rail.irregularity(x[w])),
+        compliance: std::array::from_fn(|i| std::array::from_fn(|j| c[i * WHEELS + j])),
+    })
+}
+
+/// The rail top under the wheels at `target` s as a vehicle predicts it
+/// from `reading` and `eta_before` (the irregularity one step of `h` s
+/// before it): displacement and irregularity along their lines, plus the
+/// response to `held` N where it differs from `before` N, the forces the
+/// rail carried up to the reading. That response grows as the square of
+/// the time a held force has acted, as for a mass: the compliance over
+/// `target - reading.time` is taken as (that / h)^2 times the compliance
+/// over h.
+fn predicted_rail_top(
+    reading: &RailReading,
+    eta_before: &[f64; WHEELS],
+    held: &[f64; WHEELS],
+    before: &[f64; WHEELS],
+    target: f64,
+    h: f64,
+) -> [f64; WHEELS] {
+    let span = target - reading.time;
+    let ratio = span / h;
+    std::array::from_fn(|w| {
+        let response: f64 = (0..WHEELS)
+            .map(|j| reading.compliance[w][j] * (held[j] - before[j]))
+            .sum();
+        reading.z[w]
+            + reading.v[w] * span
+            + ratio * ratio * response
+            + reading.eta[w]
+            + (reading.eta[w] - eta_before[w]) * ratio
+    })
+}
+
+/// The force-in track and a vehicle that holds the contact and corrects it
+/// with the track's compliance. The track holds the forces over a step, so
+/// the vehicle gives it, at the end of each of its steps, the forces of the
+/// next one: those that close the Hertz contact at that step's end on the
+/// rail it predicts there from the track's latest outputs, linearized by
+/// the compliance in the forces (`VehicleIntegrator::forces_for_next_step`).
+/// Under Jacobi the latest outputs are of the step's start, two steps before
+/// the predicted time; under Gauss–Seidel of its end, one step before.
+fn compliance_corrected(
+    case: &Case,
+    exchange: Exchange,
+    dt: f64,
+    h: f64,
+) -> Result<Series, ModelError> {
+    let (joint, speed, start_x) = start(case, dt)?;
+    let vehicle = VehicleParams::default();
+    let (rail, motion) = joint.into_parts();
+    let mut s = Sides {
+        rail,
+        car: VehicleIntegrator::new(vehicle.clone())?,
+        hertz: vehicle.hertz_coefficient(),
+        offsets: vehicle.wheel_offsets(),
+        speed,
+        start_x,
+        forces: motion.forces,
+        motion,
+    };
+    let substeps = (h / dt).round() as usize;
+    let steps = (case.travel / speed / h).round() as usize;
+    let mut series = Series::default();
+    let mut eta_before = read_rail(&mut s, -h, dt, substeps)?.eta;
+    let mut latest = read_rail(&mut s, 0.0, dt, substeps)?;
+    // The forces of the first step, predicted from the static state.
+    let top = predicted_rail_top(&latest, &eta_before, &s.forces, &s.forces, h, h);
+    let mut held =
+        s.car
+            .forces_for_next_step(&s.motion, dt, substeps, &top, &latest.compliance, &s.forces)?;
+    let mut before = held;
+    for k in 0..steps {
+        let t0 = k as f64 * h;
+        let at_start = latest;
+        for m in 1..=substeps {
+            let x = s.x(t0 + m as f64 * dt);
+            let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
+                x: x[w],
+                force: held[w],
+            });
+            s.rail.step(dt, &loads)?;
+        }
+        let at_end = read_rail(&mut s, t0 + h, dt, substeps)?;
+        for _ in 0..substeps {
+            s.motion = s.car.step_with_forces(&s.motion, dt, &held)?;
+        }
+        let (used, eta_used, carried) = match exchange {
+            Exchange::Jacobi => (&at_start, &eta_before, &before),
+            Exchange::GaussSeidel => (&at_end, &at_start.eta, &held),
+        };
+        let top = predicted_rail_top(used, eta_used, &held, carried, t0 + 2.0 * h, h);
+        let next =
+            s.car
+                .forces_for_next_step(&s.motion, dt, substeps, &top, &used.compliance, &held)?;
+        series.force.push(held);
+        series.rail.push(s.rail_under(t0 + h));
+        before = held;
+        held = next;
+        eta_before = at_start.eta;
+        latest = at_end;
+        if held.iter().any(|f| f.is_nan() || f.abs() >= DIVERGED) {
+            series.diverged = true;
+            break;
+        }
+    }
+    Ok(series)
 }
 
 fn peak(values: &[[f64; WHEELS]]) -> f64 {

@@ -128,6 +128,82 @@ impl VehicleIntegrator {
         })
     }
 
+    /// The wheel forces, N, to hold over the next step of `substeps`
+    /// substeps of `dt` s from `m`, such that the Hertz contact closes at
+    /// that step's end on a rail whose top there is `rail_top` m plus
+    /// `compliance` (m/N, row-major) times the forces' change from `held`
+    /// N: the vehicle's side of a track that takes the forces and reports
+    /// its compliance. The wheels follow the forces linearly, so their end
+    /// displacements are probed with one zero and one unit force each.
+    pub fn forces_for_next_step(
+        &mut self,
+        m: &VehicleMotion,
+        dt: f64,
+        substeps: usize,
+        rail_top: &[f64; WHEELS],
+        compliance: &[[f64; WHEELS]; WHEELS],
+        held: &[f64; WHEELS],
+    ) -> Result<[f64; WHEELS], ModelError> {
+        let scale = self.params.weight() / WHEELS as f64;
+        let hertz = self.hertz;
+        let mut end = |forces: &[f64; WHEELS]| -> Result<[f64; WHEELS], ModelError> {
+            let mut motion = *m;
+            for _ in 0..substeps {
+                motion = self.step_with_forces(&motion, dt, forces)?;
+            }
+            Ok(std::array::from_fn(|w| motion.q[6 + w]))
+        };
+        let free = end(&[0.0; WHEELS])?;
+        // sensitivity[w][j]: m of wheel w's end displacement per N of force j.
+        let mut sensitivity = [[0.0; WHEELS]; WHEELS];
+        for j in 0..WHEELS {
+            let mut unit = [0.0; WHEELS];
+            unit[j] = scale;
+            let probed = end(&unit)?;
+            for w in 0..WHEELS {
+                sensitivity[w][j] = (probed[w] - free[w]) / scale;
+            }
+        }
+        let mut f = held.map(|x| x.max(0.0));
+        for _ in 0..MAX_NEWTON {
+            let mut residual = nalgebra::SVector::<f64, WHEELS>::zeros();
+            let mut jacobian = nalgebra::SMatrix::<f64, WHEELS, WHEELS>::identity();
+            for w in 0..WHEELS {
+                let wheel = free[w] + (0..WHEELS).map(|j| sensitivity[w][j] * f[j]).sum::<f64>();
+                let rail = rail_top[w]
+                    + (0..WHEELS)
+                        .map(|j| compliance[w][j] * (f[j] - held[j]))
+                        .sum::<f64>();
+                let dz = wheel - rail;
+                residual[w] = f[w] - vehicle::hertz_force(dz, hertz);
+                let slope = if dz > 0.0 {
+                    1.5 * dz.sqrt() / hertz.powf(1.5)
+                } else {
+                    0.0
+                };
+                for j in 0..WHEELS {
+                    jacobian[(w, j)] -= slope * (sensitivity[w][j] - compliance[w][j]);
+                }
+            }
+            if residual.amax() < FORCE_TOLERANCE * scale {
+                return Ok(f);
+            }
+            let delta = jacobian
+                .lu()
+                .solve(&residual)
+                .ok_or_else(|| ModelError::Solver("vehicle contact Jacobian is singular".into()))?;
+            for w in 0..WHEELS {
+                f[w] -= delta[w];
+            }
+            if f.iter().any(|x| !x.is_finite()) {
+                break;
+            }
+        }
+        Err(ModelError::Solver(format!(
+            "the wheel-rail forces did not converge in {MAX_NEWTON} Newton iterations"
+        )))
+    }
+
     /// One step of `h` s from `m` to a rail whose top at the end of the
     /// step is `rail_top` m; the forces of `m` start the Newton iteration.
     pub fn step(

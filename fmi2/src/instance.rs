@@ -159,6 +159,9 @@ impl<M: Fmu2Model> Instance<M> {
             .into());
         }
         let n = n as u64;
+        self.fmu
+            .begin_step(t, h, &self.inputs)
+            .map_err(|e| CallError::Refused(format!("step from t = {t} s with h = {h} s: {e}")))?;
         let before = self
             .fmu
             .checkpoint()
@@ -213,6 +216,9 @@ impl<M: Fmu2Model> Instance<M> {
     /// Reads a Real variable.
     pub fn get_real(&mut self, vr: u32) -> Result<f64, CallError> {
         let binding = self.lookup(vr, Kind::Real)?.binding;
+        if self.table.time_output == Some(vr) {
+            return Ok(self.time);
+        }
         if let Some(slot) = self.table.input_slot(vr) {
             return Ok(self.inputs.values()[slot]);
         }

@@ -68,6 +68,14 @@ pub trait Fmu2Model: Sized + 'static {
     fn checkpoint(&self) -> Option<Self::Checkpoint>;
     /// Puts the dynamic state back after a failed substep.
     fn rollback(&mut self, checkpoint: &Self::Checkpoint) -> Result<(), ModelFailure>;
+    /// Before the substeps of the communication step from `t` s of `h` s:
+    /// checks what the step needs from `inputs` beyond finite values and
+    /// notes what it depends on, without changing the dynamic state. An
+    /// error fails the step (fmi2Error) with the model as it was. The
+    /// default needs nothing.
+    fn begin_step(&mut self, _t: f64, _h: f64, _inputs: &Inputs) -> Result<(), ModelFailure> {
+        Ok(())
+    }
     /// One substep of `h` s ending `tau` s after the start of the
     /// communication step, where the model evaluates `inputs`.
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure>;

@@ -140,6 +140,9 @@ pub struct VariableTable<B> {
     /// (`providesDirectionalDerivative`), see
     /// [`crate::model::Fmu2Model::partial_derivative`].
     pub provides_directional_derivative: bool,
+    /// The Real output, if any, that gives the instance's current time, s:
+    /// the time its other outputs hold for, answered by the instance.
+    pub time_output: Option<u32>,
 }
 
 impl<B> VariableTable<B> {
@@ -167,12 +170,19 @@ impl<B> VariableTable<B> {
             variables,
             input_slots,
             provides_directional_derivative: false,
+            time_output: None,
         }
     }
 
     /// The table of an FMU that provides directional derivatives.
     pub fn with_directional_derivatives(mut self) -> Self {
         self.provides_directional_derivative = true;
+        self
+    }
+
+    /// The table of an FMU whose Real output `vr` gives its current time.
+    pub fn with_time_output(mut self, vr: u32) -> Self {
+        self.time_output = Some(vr);
         self
     }
 

@@ -1,6 +1,7 @@
 //! The stability map of a fixed-step master's exchange between track and
-//! vehicle (`track_subgrade::exchange`): plain force exchange and the
-//! contact inside the track, Jacobi and Gauss–Seidel, internal steps
+//! vehicle (`track_subgrade::exchange`): plain force exchange, force
+//! exchange with the vehicle's contact corrected by the track's compliance,
+//! and the contact inside the track, Jacobi and Gauss–Seidel, internal steps
 //! solver.dt = 2.5e-5, 5e-5 and 1e-4 s, communication steps h = dt, 2 dt,
 //! 5 dt, 10 dt and 1e-3 s; the car with irregularity over the intact track
 //! and over 6.3 m of mud pumping at 250 and 350 km/h, 20 m of travel. Each
@@ -11,7 +12,7 @@
 //! the run left physical bounds or its solver failed.
 //!
 //! Run with `cargo run --release --bin stability_map [-- dt ...]` (solver.dt
-//! values in s, default all three; about 15 minutes on 2 cores for all).
+//! values in s, default all three; about 25 minutes on 2 cores for all).
 
 use track_subgrade::exchange::{compare, exchanged, reference, Case, Coupling, Exchange};
 use track_subgrade::vehicle::{VehicleParams, WHEELS};
@@ -116,7 +117,11 @@ fn main() {
         println!("\nsolver.dt = {dt:e} s\n");
         println!("| coupling | exchange | h | intact, 250 km/h | 6.3 m, 250 km/h | intact, 350 km/h | 6.3 m, 350 km/h |");
         println!("|---|---|---|---|---|---|---|");
-        for coupling in [Coupling::Force, Coupling::ContactInside] {
+        for coupling in [
+            Coupling::Force,
+            Coupling::ComplianceCorrected,
+            Coupling::ContactInside,
+        ] {
             for exchange in [Exchange::Jacobi, Exchange::GaussSeidel] {
                 for k in multiples(dt) {
                     println!("{}", row(dt, k, coupling, exchange, &references));

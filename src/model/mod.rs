@@ -313,6 +313,11 @@ impl TrackModel {
         self.rail_value(x, &self.state.v)
     }
 
+    /// Rail acceleration at `x` m, m/s^2 (0 outside the track).
+    pub fn rail_acceleration(&self, x: f64) -> f64 {
+        self.rail_value(x, &self.state.a)
+    }
+
     /// Vertical track irregularity at `x` m, m (0 when disabled).
     pub fn irregularity(&self, x: f64) -> f64 {
         self.profile.as_ref().map_or(0.0, |p| p.at(x))

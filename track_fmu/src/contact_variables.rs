@@ -2,9 +2,12 @@
 //! contact inside: value references as the force-in track's (monitoring
 //! outputs 1..=9, wheel i at 100 + 10 (i - 1) + k, parameters from 1000),
 //! with k = 1 the contact force `wheel[i].F` (an output here) and k = 5 the
-//! wheel displacement `wheel[i].zWheel` (an input); `wheel.radius` at 1900.
+//! wheel displacement `wheel[i].zWheel` (an input); `track.time` at 900,
+//! `wheel.radius` at 1900.
 
-use fmi2::variables::{parameter, Kind, Start, VariableTable};
+use fmi2::variables::{
+    parameter, Causality, Initial, Kind, Start, Variability, Variable, VariableTable,
+};
 
 use crate::variables::{
     monitor_variables, parameter_variables, wheel_variables, Binding, Interface, UNITS,
@@ -14,10 +17,25 @@ use crate::variables::{
 /// gives the Hertz law, not the radius).
 pub const DEFAULT_WHEEL_RADIUS: f64 = 0.43;
 
+/// Value reference of `track.time`.
+pub const TIME_VR: u32 = 900;
+
 /// The contact track's table for `wheels` wheels.
 pub fn contact_table(wheels: usize) -> VariableTable<Binding> {
     let mut variables = monitor_variables();
     variables.extend((0..wheels).flat_map(|i| wheel_variables(i, Interface::Contact)));
+    variables.push(Variable {
+        name: "track.time".to_owned(),
+        vr: TIME_VR,
+        kind: Kind::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        unit: "s",
+        description: "Time the outputs hold for: the start time, then the end of the last step. Connected to the force-in vehicle's track.time, it tells the vehicle whether the forces it gets are of its step's start (a Jacobi master) or of its end (a Gauss-Seidel master that steps the track first)".to_owned(),
+        start: None,
+        binding: Binding::Time,
+    });
     variables.extend(parameter_variables());
     variables.push(parameter(
         "wheel.radius",
@@ -29,6 +47,7 @@ pub fn contact_table(wheels: usize) -> VariableTable<Binding> {
         Binding::WheelRadius,
     ));
     VariableTable::from_variables("TrackSubgradeContact", UNITS, variables)
+        .with_time_output(TIME_VR)
 }
 
 #[cfg(test)]

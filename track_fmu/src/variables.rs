@@ -139,6 +139,9 @@ pub enum Binding {
     WheelAcceleration(usize),
     /// Output `wheel[i].F` of the contact FMU.
     ContactForce(usize),
+    /// Output `track.time` of the contact FMU, answered by the instance
+    /// (see [`fmi2::variables::VariableTable::with_time_output`]).
+    Time,
     /// Parameter `wheel.radius` of the contact FMU.
     WheelRadius,
 }

@@ -288,3 +288,22 @@ fn positions_follow_the_line_of_the_last_two_values_and_a_jump_is_held() {
     assert_eq!(step(&s, 2), fmi2::types::fmi2Status::fmi2Warning);
     assert_eq!(eta(&s), eta_at(10.0));
 }
+
+#[test]
+fn track_time_is_the_start_time_then_the_end_of_the_last_step() {
+    let s = Slave::configured();
+    assert_eq!(s.get("track.time"), 0.0);
+    // SAFETY: c is live.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    let h = 1e-4;
+    for k in 0..3 {
+        let t = k as f64 * h;
+        // SAFETY: c is live.
+        assert_eq!(unsafe { fmi2DoStep(s.c, t, h, fmi2False) }, fmi2OK);
+        assert_eq!(s.get("track.time"), t + h);
+    }
+    // A step from the wrong time is refused and leaves the time as it was.
+    // SAFETY: c is live.
+    assert_ne!(unsafe { fmi2DoStep(s.c, 0.0, h, fmi2False) }, fmi2OK);
+    assert_eq!(s.get("track.time"), 3.0 * h);
+}

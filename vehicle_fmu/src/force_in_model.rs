@@ -3,12 +3,16 @@
 //! contact (`TrackSubgradeContact`), returning the wheel motion. The
 //! instance holds the inputs: slot 3i is `wheel[i+1].zRail`, 3i + 1
 //! `wheel[i+1].eta` (both read only for the static state) and 3i + 2
-//! `wheel[i+1].F`.
+//! `wheel[i+1].F`, and slot 3 WHEELS `track.time`.
 //!
 //! Over a step the forces follow their input derivatives where the master
 //! sets them; otherwise they are extrapolated along the line through their
 //! values at the last two communication points, which is what makes a plain
-//! master's one-step-late forces second order in time.
+//! master's one-step-late forces second order in time. When `track.time`
+//! says the forces are already those of the step's end (a Gauss–Seidel
+//! master that stepped the track first), they go along the line from the
+//! last step's values to them instead: extrapolating them a step further
+//! would put them a step ahead.
 
 use fmi2::bytes::{Reader, Writer};
 use fmi2::error::ModelFailure;
@@ -21,10 +25,39 @@ use track_subgrade::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
 
 use crate::model::{failure, VehicleFmu};
 use crate::snapshot::{VehicleDynamics, VehicleSnapshot};
-use crate::variables::{table_for, Binding, Interface};
+use crate::variables::{table_for, Binding, Interface, TRACK_TIME_UNSET};
 
 /// Input slots per wheel: zRail, eta, F.
 const SLOTS: usize = 3;
+
+/// Input slot of `track.time`.
+const TRACK_TIME: usize = SLOTS * WHEELS;
+
+/// Which time the force inputs of a step hold for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ForceTiming {
+    /// The step's start: a Jacobi master, or `track.time` not connected.
+    StepStart,
+    /// The step's end, a step of this length, s.
+    StepEnd(f64),
+}
+
+/// The timing `track.time` = `time` s gives the forces of a step from `t`
+/// of `h` s. Both sides compute t + h in the same arithmetic, and the
+/// track's time is its instance's, so a millionth of the step is ample.
+fn force_timing(time: f64, t: f64, h: f64) -> Result<ForceTiming, String> {
+    let tolerance = 1e-6 * h;
+    if (time - (t + h)).abs() <= tolerance {
+        Ok(ForceTiming::StepEnd(h))
+    } else if (time - t).abs() <= tolerance || time == TRACK_TIME_UNSET {
+        Ok(ForceTiming::StepStart)
+    } else {
+        Err(format!(
+            "input track.time = {time} s is neither the step's start t = {t} s, nor its end t + h = {} s, nor {TRACK_TIME_UNSET} (not connected)",
+            t + h
+        ))
+    }
+}
 
 /// The force-in vehicle behind the FMU.
 pub struct ForceInVehicle {
@@ -32,6 +65,8 @@ pub struct ForceInVehicle {
     pub vehicle: VehicleFmu,
     /// The inputs of the last step, once one was made.
     pub history: Option<InputHistory>,
+    /// Which time this step's forces hold for.
+    timing: ForceTiming,
 }
 
 /// The force-in vehicle's part of a saved state.
@@ -78,10 +113,26 @@ fn static_state(
 }
 
 impl ForceInVehicle {
-    /// Wheel forces `tau` s into the step, N.
+    /// Wheel forces `tau` s into the step, N. Forces of the step's end
+    /// start from the last step's, or before the first step from the
+    /// static state's.
     fn forces_at(&self, inputs: &Inputs, tau: f64) -> [f64; WHEELS] {
         std::array::from_fn(|w| {
-            InputHistory::extrapolate(self.history.as_ref(), inputs, SLOTS * w + 2, tau)
+            let slot = SLOTS * w + 2;
+            match self.timing {
+                ForceTiming::StepStart => {
+                    InputHistory::extrapolate(self.history.as_ref(), inputs, slot, tau)
+                }
+                ForceTiming::StepEnd(h) => {
+                    let last = self
+                        .history
+                        .as_ref()
+                        .map_or(self.vehicle.dynamics.motion.forces[w], |history| {
+                            history.values[slot]
+                        });
+                    last + (inputs.values()[slot] - last) * tau / h
+                }
+            }
         })
     }
 }
@@ -102,6 +153,7 @@ impl Fmu2Model for ForceInVehicle {
         Self {
             vehicle: VehicleFmu::new(table),
             history: None,
+            timing: ForceTiming::StepStart,
         }
     }
 
@@ -171,6 +223,21 @@ impl Fmu2Model for ForceInVehicle {
         self.vehicle.rollback(&checkpoint.0)
     }
 
+    fn begin_step(&mut self, t: f64, h: f64, inputs: &Inputs) -> Result<(), ModelFailure> {
+        let timing =
+            force_timing(inputs.values()[TRACK_TIME], t, h).map_err(ModelFailure::Invalid)?;
+        if timing != ForceTiming::StepStart {
+            if let Some(w) = (0..WHEELS).find(|w| inputs.derivatives()[SLOTS * w + 2] != 0.0) {
+                return Err(ModelFailure::Invalid(format!(
+                    "wheel[{}].F has an input derivative, but track.time says the forces are the step's end values, which have none",
+                    w + 1
+                )));
+            }
+        }
+        self.timing = timing;
+        Ok(())
+    }
+
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
         let forces = self.forces_at(inputs, tau);
         let v = &mut self.vehicle;
@@ -220,7 +287,7 @@ impl Fmu2Model for ForceInVehicle {
         _table: &VariableTable<Binding>,
     ) -> Result<ForceInSnapshot, String> {
         let vehicle = VehicleSnapshot::read(r)?;
-        let history = InputHistory::read(r, SLOTS * WHEELS)?;
+        let history = InputHistory::read(r, TRACK_TIME + 1)?;
         Ok(ForceInSnapshot { vehicle, history })
     }
 }

@@ -119,7 +119,9 @@ impl Fmu2Model for VehicleFmu {
             Binding::BodyZ => m.q[0],
             Binding::BodyA => m.a[0],
             Binding::BodyPitch => m.q[1],
-            Binding::RailZ(_) | Binding::Eta(_) | Binding::MaxSubsteps => return None,
+            Binding::RailZ(_) | Binding::Eta(_) | Binding::TrackTime | Binding::MaxSubsteps => {
+                return None
+            }
         })
     }
 

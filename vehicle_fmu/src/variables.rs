@@ -1,7 +1,8 @@
 //! The vehicle FMUs' variables. Value references: body outputs 1..=3;
 //! wheel i (1-based) at 100 + 10 (i - 1) + k with k = 0 zRail, 1 eta
 //! (inputs), 2 x, 3 F, 4 z (outputs), and in the force-in vehicle k = 3 F
-//! an input and k = 5 v, 6 a outputs; Real parameters 1000 + k, the run
+//! an input and k = 5 v, 6 a outputs, and its input `track.time` at 900;
+//! Real parameters 1000 + k, the run
 //! settings first, then the half-car data; the Integer parameter
 //! `solver.maxSubsteps` 2000.
 
@@ -33,6 +34,8 @@ pub enum Binding {
     WheelV(usize),
     /// Output `wheel[i].a` of the force-in vehicle.
     WheelA(usize),
+    /// Input `track.time` of the force-in vehicle.
+    TrackTime,
     /// Output `body.z`.
     BodyZ,
     /// Output `body.a`.
@@ -141,6 +144,12 @@ fn real(
     }
 }
 
+/// Value reference of the force-in vehicle's input `track.time`.
+pub const TRACK_TIME_VR: u32 = 900;
+
+/// Start value of `track.time`, s: the input is not connected.
+pub const TRACK_TIME_UNSET: f64 = -1.0;
+
 /// Which side of the wheel–rail contact a vehicle FMU takes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interface {
@@ -205,6 +214,18 @@ pub fn table_for(interface: Interface) -> VariableTable<Binding> {
         real("body.pitch".into(), 3, Causality::Output, "rad", "Car body pitch angle (positive nose down)".into(), Binding::BodyPitch),
     ];
     variables.extend((0..WHEELS).flat_map(|i| wheel_variables(i, interface)));
+    if interface == Interface::ForceIn {
+        let mut time = real(
+            "track.time".into(),
+            TRACK_TIME_VR,
+            Causality::Input,
+            "s",
+            "Time the wheel[i].F inputs hold for: connect the contact track's track.time. Equal to the step's start t (a Jacobi master), the forces are extrapolated over the step; equal to its end t + h (a Gauss-Seidel master that steps the track first), they go along the line from the last step's values to these; at its start value -1, not connected, as at t".into(),
+            Binding::TrackTime,
+        );
+        time.start = Some(Start::Real(TRACK_TIME_UNSET));
+        variables.push(time);
+    }
     variables.extend((0..real_parameter_count()).map(|k| {
         let (key, unit) = real_parameter_key(k);
         let (name, description) = public(key);

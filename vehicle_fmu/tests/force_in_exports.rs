@@ -1,7 +1,9 @@
 //! VehicleCRH2CForceIn through its exported C functions: the static state
 //! it starts from, the forces over a step (derivative, else the line
 //! through the last two values, else held), checked against the physics'
-//! integrator; a saved state carries that line; a non-finite force is
+//! integrator; forces the track's time marks as of the step's end go along
+//! the line from the last ones; a saved state carries that line; a
+//! non-finite force and a track time of neither end of the step are
 //! refused.
 
 use std::ffi::CString;
@@ -80,9 +82,18 @@ impl Slave {
         names(suffix).map(|n| self.get(&n))
     }
 
-    fn step(&self, t: f64, h: f64) {
+    fn set(&self, name: &str, value: f64) -> fmi2Status {
+        // SAFETY: c is live, the pointers point at locals.
+        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+    }
+
+    fn try_step(&self, t: f64, h: f64) -> fmi2Status {
         // SAFETY: c is live.
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, fmi2True) }, fmi2OK);
+        unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
+    }
+
+    fn step(&self, t: f64, h: f64) {
+        assert_eq!(self.try_step(t, h), fmi2OK);
     }
 }
 
@@ -188,6 +199,64 @@ fn forces_are_held_then_follow_the_line_through_the_last_two_values() {
     let load: [f64; WHEELS] = std::array::from_fn(|w| last[w] + slope[w] * h);
     m = i.step_with_forces(&m, h, &load).unwrap();
     assert_eq!(s.get_all("z"), std::array::from_fn(|w| m.q[6 + w]));
+}
+
+#[test]
+fn forces_of_the_step_end_go_along_the_line_from_the_last_ones() {
+    let s = Slave::new();
+    // SAFETY: c is live.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    let mut i = integrator();
+    let mut m = i.equilibrium(&[0.0; WHEELS]).unwrap();
+    // Two substeps per step, so that the line shows between its ends.
+    let h = 2e-4;
+    let mut last = m.forces;
+    for (k, f) in [[68e3, 69e3, 70e3, 71e3], [69e3, 68e3, 72e3, 70e3]]
+        .iter()
+        .enumerate()
+    {
+        let t = k as f64 * h;
+        s.set_all("F", *f);
+        assert_eq!(s.set("track.time", t + h), fmi2OK);
+        s.step(t, h);
+        for tau in [0.5 * h, h] {
+            let load: [f64; WHEELS] =
+                std::array::from_fn(|w| last[w] + (f[w] - last[w]) * tau / h);
+            m = i.step_with_forces(&m, 0.5 * h, &load).unwrap();
+        }
+        assert_eq!(
+            s.get_all("z"),
+            std::array::from_fn(|w| m.q[6 + w]),
+            "step {k}"
+        );
+        last = *f;
+    }
+}
+
+#[test]
+fn a_track_time_of_neither_end_of_the_step_is_refused() {
+    let s = Slave::new();
+    // SAFETY: c is live.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
+    let h = 1e-4;
+    s.set_all("F", [68e3; WHEELS]);
+    s.step(0.0, h);
+    let z = s.get_all("z");
+    // The time of two steps back: a master that lost a step.
+    assert_eq!(s.set("track.time", 0.0), fmi2OK);
+    assert_eq!(s.try_step(h, h), fmi2Error);
+    assert_eq!(s.get_all("z"), z, "the state stays at t = h");
+    // With the time right, the same step is done.
+    assert_eq!(s.set("track.time", h), fmi2OK);
+    s.step(h, h);
+    // End-of-step forces have no derivative.
+    assert_eq!(s.set("track.time", 3.0 * h), fmi2OK);
+    let slope = 1e6;
+    // SAFETY: c is live, the pointers point at locals.
+    let status =
+        unsafe { fmi2SetRealInputDerivatives(s.c, &vr("wheel[1].F"), 1, &1, &slope) };
+    assert_eq!(status, fmi2OK);
+    assert_eq!(s.try_step(2.0 * h, h), fmi2Error);
 }
 
 #[test]
