@@ -474,18 +474,24 @@ pub fn compare(run: &Series, reference: &Series, substeps: usize) -> Option<Comp
     })
 }
 
-/// Largest force error, N, of the contact-inside Jacobi exchange against
-/// the reference at the ends of the communication steps of `h` s (a whole
-/// number of `dt`), the car at `kmh` km/h over a zone of `mud` m, 20 m of
-/// travel.
-pub fn worst_error(mud: f64, kmh: f64, dt: f64, h: f64) -> Result<f64, ModelError> {
+/// Largest force error, N, of the contact-inside exchange in `exchange`
+/// order against the reference at the ends of the communication steps of
+/// `h` s (a whole number of `dt`), the car at `kmh` km/h over a zone of
+/// `mud` m, 20 m of travel.
+pub fn worst_error(
+    mud: f64,
+    kmh: f64,
+    exchange: Exchange,
+    dt: f64,
+    h: f64,
+) -> Result<f64, ModelError> {
     let case = Case {
         mud,
         kmh,
         travel: 20.0,
     };
     let reference = reference(&case, dt)?;
-    let run = exchanged(&case, Coupling::ContactInside, Exchange::Jacobi, dt, h)?;
+    let run = exchanged(&case, Coupling::ContactInside, exchange, dt, h)?;
     let substeps = (h / dt).round() as usize;
     Ok(compare(&run, &reference, substeps).map_or(f64::INFINITY, |c| c.worst_force))
 }

@@ -295,11 +295,15 @@ V_WHEEL = [f"wheel[{i + 1}].vWheel" for i in range(WHEELS)]
 A_WHEEL = [f"wheel[{i + 1}].aWheel" for i in range(WHEELS)]
 
 
-def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=True, zero_first_step=False):
+def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=True, zero_first_step=False,
+                order="jacobi"):
     """Runs `case` with TrackSubgradeContact.fmu (the contact in the track)
     and VehicleCRH2CForceIn.fmu (forces in, wheel motion out), exchanged as
-    a plain fixed-step master does: Jacobi, values only, no rollback. Each
-    step both FMUs start from the other's outputs at the start of the step.
+    a plain fixed-step master does: values only, no rollback. With `order`
+    "jacobi" both FMUs step from the other's outputs at the start of the
+    step; with "gauss-seidel" the track steps first and the vehicle then
+    gets its outputs of the step's end (and `track.time`, which tells the
+    vehicle so).
 
     Both start in initialization mode: with `place_wheels` the track's
     wheel positions are set from the vehicle first, then the outputs are
@@ -308,6 +312,8 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
     two passes, fmpy's player none, and it feeds 0 to every input in the
     first step (`zero_first_step`). Returns the time histories of `run`.
     """
+    if order not in ("jacobi", "gauss-seidel"):
+        raise ValueError(f"order = {order!r} is neither 'jacobi' nor 'gauss-seidel'")
     h = h or case.dt
     vehicle = Slave(vehicle_fmu, "vehicle")
     vehicle.initialize(case.vehicle_parameters())
@@ -316,22 +322,26 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
     track.fmu.setBoolean(track.refs(["irregularity.enabled"]), [case.irregularity])
     track.fmu.setInteger(track.refs(["irregularity.seed"]), [case.seed])
     # One getReal and one setReal per FMU and exchange: the vehicle's x, z,
-    # v, a feed the track's x, zWheel, vWheel, aWheel; the track's F, z, eta
-    # feed the vehicle's F, zRail, eta.
+    # v, a feed the track's x, zWheel, vWheel, aWheel; the track's F, z,
+    # eta and time feed the vehicle's F, zRail, eta and track.time.
     vehicle_out = vehicle.refs(X + Z + V + A + ["body.a"])
     track_in = track.refs(X + Z_WHEEL + V_WHEEL + A_WHEEL)
-    track_out, vehicle_in = track.refs(F + Z + ETA + MONITOR), vehicle.refs(F + Z_RAIL + ETA)
+    track_out = track.refs(F + Z + ETA + ["track.time"] + MONITOR)
+    vehicle_in = vehicle.refs(F + Z_RAIL + ETA + ["track.time"])
 
-    def exchange(zero=False):
-        from_vehicle = vehicle.fmu.getReal(vehicle_out)[:4 * WHEELS]
-        from_track = track.fmu.getReal(track_out)[:3 * WHEELS]
-        track.fmu.setReal(track_in, [0.0] * len(from_vehicle) if zero else from_vehicle)
-        vehicle.fmu.setReal(vehicle_in, [0.0] * len(from_track) if zero else from_track)
+    def to_track(zero=False):
+        values = vehicle.fmu.getReal(vehicle_out)[:4 * WHEELS]
+        track.fmu.setReal(track_in, [0.0] * len(values) if zero else values)
+
+    def to_vehicle(zero=False):
+        values = track.fmu.getReal(track_out)[:len(vehicle_in)]
+        vehicle.fmu.setReal(vehicle_in, [0.0] * len(values) if zero else values)
 
     if place_wheels:
         track.set(X, vehicle.get(X))
     for _ in range(passes):
-        exchange()
+        to_track()
+        to_vehicle()
     vehicle.fmu.exitInitializationMode()
     track.fmu.exitInitializationMode()
     try:
@@ -343,16 +353,24 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
         def record(n, t):
             history["time"][n] = t
             values = track.fmu.getReal(track_out)
-            for name, value in zip(recorded, values[:2 * WHEELS] + values[3 * WHEELS:]):
+            for name, value in zip(recorded, values[:2 * WHEELS] + values[len(vehicle_in):]):
                 history[name][n] = value
             history["body.a"][n] = vehicle.fmu.getReal(vehicle_out)[-1]
 
         record(0, 0.0)
         for n in range(1, steps + 1):
             t = (n - 1) * h
-            exchange(zero=zero_first_step and n == 1)
-            track.fmu.doStep(t, h)
-            vehicle.fmu.doStep(t, h)
+            zero = zero_first_step and n == 1
+            if order == "jacobi":
+                to_track(zero)
+                to_vehicle(zero)
+                track.fmu.doStep(t, h)
+                vehicle.fmu.doStep(t, h)
+            else:
+                to_track(zero)
+                track.fmu.doStep(t, h)
+                to_vehicle()
+                vehicle.fmu.doStep(t, h)
             record(n, n * h)
         return history
     finally:

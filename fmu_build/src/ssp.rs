@@ -171,13 +171,15 @@ pub fn connections(
 }
 
 /// VehicleTrackContact: position, wheel displacement, velocity and
-/// acceleration from the vehicle to the track; force, and for the static start rail displacement
-/// and irregularity, back.
+/// acceleration from the vehicle to the track; force, and for the static
+/// start rail displacement and irregularity, back; and the track's time,
+/// which tells the vehicle whether the forces are of its step's start or
+/// end.
 pub fn contact_connections(
     track: &VariableTable<TrackBinding>,
     vehicle: &VariableTable<VehicleBinding>,
 ) -> io::Result<Vec<Connection>> {
-    wheel_connections(track, vehicle, |w| {
+    let mut all = wheel_connections(track, vehicle, |w| {
         vec![
             Link::ToTrack(VehicleBinding::WheelX(w), TrackBinding::WheelX(w)),
             Link::ToTrack(
@@ -193,7 +195,14 @@ pub fn contact_connections(
             Link::ToVehicle(TrackBinding::WheelZ(w), VehicleBinding::RailZ(w)),
             Link::ToVehicle(TrackBinding::WheelEta(w), VehicleBinding::Eta(w)),
         ]
-    })
+    })?;
+    all.push(Connection {
+        from: TRACK,
+        start: name_of(track, TrackBinding::Time)?,
+        to: VEHICLE,
+        end: name_of(vehicle, VehicleBinding::TrackTime)?,
+    });
+    Ok(all)
 }
 
 /// The SystemStructure.ssd of VehicleTrack.ssp: the vehicle on the track
@@ -490,7 +499,7 @@ mod tests {
         let vehicle = vehicle::table_for(Interface::ForceIn);
         let track = track_fmu::contact_table(4);
         let links = contact_connections(&track, &vehicle).expect("connections");
-        assert_eq!(links.len(), 28);
+        assert_eq!(links.len(), 29);
         for (element, table_inputs) in [(TRACK, inputs_of(&track)), (VEHICLE, inputs_of(&vehicle))]
         {
             for name in table_inputs {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{85d2ba9f-446f-a5af-ffa0-2994e8d4a3a0}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{68158d29-c94c-f609-b297-fa6004607870}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -180,6 +180,9 @@
     </ScalarVariable>
     <ScalarVariable name="wheel[4].aWheel" valueReference="137" description="Vertical acceleration of wheel 4 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.time" valueReference="900" description="Time the outputs hold for: the start time, then the end of the last step. Connected to the force-in vehicle&apos;s track.time, it tells the vehicle whether the forces it gets are of its step&apos;s start (a Jacobi master) or of its end (a Gauss-Seidel master that steps the track first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="track.length" valueReference="1000" description="Length of the modelled track" causality="parameter" variability="fixed" initial="exact">
       <Real start="500" unit="m"/>
@@ -383,6 +386,7 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -410,6 +414,7 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="42"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2CForceIn" guid="{157f4dd3-a415-122a-b7da-8b574dbc4046}" description="CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleCRH2CForceIn" guid="{a4113185-8546-2988-1e81-4abd4074e872}" description="CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleCRH2CForceIn" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -132,6 +132,9 @@
     </ScalarVariable>
     <ScalarVariable name="wheel[4].a" valueReference="136" description="Vertical acceleration of wheelset 4 (downward positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.time" valueReference="900" description="Time the wheel[i].F inputs hold for: connect the contact track&apos;s track.time. Equal to the step&apos;s start t (a Jacobi master), the forces are extrapolated over the step; equal to its end t + h (a Gauss-Seidel master that steps the track first), they go along the line from the last step&apos;s values to these; at its start value -1, not connected, as at t" causality="input" variability="continuous">
+      <Real start="-1" unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.speed" valueReference="1000" description="Running speed (default 250 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real start="69.44444444444444" unit="m/s"/>

@@ -8,8 +8,9 @@
 //! cell: the errors of the peak wheel force and of the peak rail
 //! displacement under the wheels against the iterative reference at the
 //! same internal step, in %, and the largest force error at any
-//! communication point in % of the static wheel load; "diverged" where
-//! the run left physical bounds or its solver failed.
+//! communication point in % of the static wheel load; "unstable (that
+//! error)" where it exceeds the static load, "diverged" where the run left
+//! physical bounds or its solver failed.
 //!
 //! Run with `cargo run --release --bin stability_map [-- dt ...]` (solver.dt
 //! values in s, default all three; about 25 minutes on 2 cores for all).
@@ -70,6 +71,9 @@ fn row(
                         .ok()
                         .and_then(|run| compare(&run, reference, k))
                     {
+                        Some(c) if c.worst_force > load => {
+                            format!("unstable ({:.0} %)", 100.0 * c.worst_force / load)
+                        }
                         Some(c) => format!(
                             "{:.3} / {:.3} / {:.2}",
                             100.0 * c.peak_force,
@@ -86,8 +90,18 @@ fn row(
             .map(|h| h.join().unwrap_or_else(|_| "panicked".to_owned()))
             .collect()
     });
+    let coupling = match coupling {
+        Coupling::Force => "force",
+        Coupling::ComplianceCorrected => "compliance-corrected",
+        Coupling::ContactInside => "contact inside",
+    };
+    let exchange = match exchange {
+        Exchange::Jacobi => "Jacobi",
+        Exchange::GaussSeidel => "Gauss–Seidel",
+    };
     format!(
-        "| {coupling:?} | {exchange:?} | {k} dt | {} |",
+        "| {coupling} | {exchange} | {:e} s ({k} dt) | {} |",
+        k as f64 * dt,
         cells.join(" | ")
     )
 }

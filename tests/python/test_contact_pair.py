@@ -1,8 +1,9 @@
 """The contact inside the track: VehicleCRH2CForceIn.fmu on
 TrackSubgradeContact.fmu, exchanged as a plain fixed-step master does
-(Jacobi, values only, no rollback) at solver.dt = h = 1e-4 s, and their
-system VehicleTrackContact.ssp ($VEHICLE_TRACK_CONTACT_SSP or
-target/fmu/VehicleTrackContact.ssp) in fmpy's SSP player and in libcosim.
+(Jacobi or Gauss–Seidel, values only, no rollback) at solver.dt = h =
+1e-4 s, and their system VehicleTrackContact.ssp
+($VEHICLE_TRACK_CONTACT_SSP or target/fmu/VehicleTrackContact.ssp) in
+fmpy's SSP player and in libcosim.
 
 Accuracy against the iterative scheme of the force-in pair (TrackSubgrade +
 VehicleCRH2C, study/coupling.py, which reproduces the monolithic reference
@@ -10,9 +11,9 @@ to 1e-6): the issue asks for 1 % in the peak wheel force and the peak rail
 displacement, over the car on intact track and on 6.3 m of mud pumping, at
 250 and 350 km/h, with irregularity. 1 % is the tolerance here. The
 emulated exchange (src/exchange.rs, `cargo test --test contact_exchange`)
-errs by at most 0.16 % of the static load in the force at any step; the
-FMU pair differs from it only in its first step, where a plain master's
-wheel positions are held.
+errs by under 1 % of the static load in the force at any step; the FMU
+pair differs from it only in its first step, where a plain master's wheel
+positions are held.
 """
 
 import os
@@ -63,15 +64,27 @@ def peaks(history):
     return (max(history[n].max() for n in F), max(history[n].max() for n in Z), history["monitor.rail.z"].max())
 
 
+REFERENCES = {}
+
+
+def reference_peaks(case):
+    """The iterative run's peaks, once per case for both orders."""
+    key = (case.mud_length, case.speed_kmh)
+    if key not in REFERENCES:
+        REFERENCES[key] = peaks(run(TRACK, VEHICLE, case, scheme="iterative"))
+    return REFERENCES[key]
+
+
+@pytest.mark.parametrize("order", ["jacobi", "gauss-seidel"])
 @pytest.mark.parametrize("mud, kmh", [(0.0, 250.0), (6.3, 250.0), (0.0, 350.0), (6.3, 350.0)])
-def test_plain_exchange_matches_the_iterative_reference(fmus, mud, kmh):
-    """The car from 10 m before the zone over 15 m, on the 100.8 m track."""
+def test_plain_exchange_matches_the_iterative_reference(fmus, mud, kmh, order):
+    """The car from 10 m before the zone over 15 m, on the 100.8 m track,
+    in either order of a plain master."""
     case = Case(mud_length=mud, speed_kmh=kmh, approach=0.5 * mud + 10.0, travel=15.0)
-    contact = run_contact(fmus["track"], fmus["vehicle"], case)
-    reference = run(TRACK, VEHICLE, case, scheme="iterative")
-    got, want = peaks(contact), peaks(reference)
+    contact = run_contact(fmus["track"], fmus["vehicle"], case, order=order)
+    got, want = peaks(contact), reference_peaks(case)
     errors = [abs(g / w - 1) for g, w in zip(got, want)]
-    print(f"{mud} m, {kmh:.0f} km/h: peak force {got[0] / 1e3:.3f} vs {want[0] / 1e3:.3f} kN, rail under the "
+    print(f"{order}, {mud} m, {kmh:.0f} km/h: peak force {got[0] / 1e3:.3f} vs {want[0] / 1e3:.3f} kN, rail under the "
           f"wheels {got[1] * 1e3:.4f} vs {want[1] * 1e3:.4f} mm, at the section {got[2] * 1e3:.4f} vs "
           f"{want[2] * 1e3:.4f} mm; errors {', '.join(f'{100 * e:.3f} %' for e in errors)}")
     assert 60e3 < got[0] < 120e3, "a plausible run"
@@ -121,6 +134,7 @@ def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
                      ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
                      ("track", f"{w}.F", "vehicle", f"{w}.F"),
                      ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
+    expected.add(("track", "track.time", "vehicle", "track.time"))
     assert connections == expected
     algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"
                           "osp:FixedStepAlgorithm", NS)

@@ -220,8 +220,7 @@ fn forces_of_the_step_end_go_along_the_line_from_the_last_ones() {
         assert_eq!(s.set("track.time", t + h), fmi2OK);
         s.step(t, h);
         for tau in [0.5 * h, h] {
-            let load: [f64; WHEELS] =
-                std::array::from_fn(|w| last[w] + (f[w] - last[w]) * tau / h);
+            let load: [f64; WHEELS] = std::array::from_fn(|w| last[w] + (f[w] - last[w]) * tau / h);
             m = i.step_with_forces(&m, 0.5 * h, &load).unwrap();
         }
         assert_eq!(
@@ -253,8 +252,7 @@ fn a_track_time_of_neither_end_of_the_step_is_refused() {
     assert_eq!(s.set("track.time", 3.0 * h), fmi2OK);
     let slope = 1e6;
     // SAFETY: c is live, the pointers point at locals.
-    let status =
-        unsafe { fmi2SetRealInputDerivatives(s.c, &vr("wheel[1].F"), 1, &1, &slope) };
+    let status = unsafe { fmi2SetRealInputDerivatives(s.c, &vr("wheel[1].F"), 1, &1, &slope) };
     assert_eq!(status, fmi2OK);
     assert_eq!(s.try_step(2.0 * h, h), fmi2Error);
 }
