@@ -7,11 +7,17 @@
 //! - [`Coupling::Force`]: TrackSubgrade and VehicleCRH2C. The track holds
 //!   the wheel forces over the step, the vehicle the rail top (rail
 //!   displacement plus irregularity) under its wheels.
+//! - [`Coupling::ComplianceCorrected`]: TrackSubgrade and a vehicle that
+//!   reads the track's compliance and, at the end of each step, gives the
+//!   track the forces of the next one, predicted against the rail
+//!   linearized by it (built here only, not as an FMU: see
+//!   docs/coupling.md).
 //! - [`Coupling::ContactInside`]: TrackSubgradeContact and
 //!   VehicleCRH2CForceIn. The track moves each wheel from its displacement
 //!   with its velocity and acceleration and solves the contact with the
-//!   rail in every substep; the vehicle takes the forces along the line
-//!   through their last two values.
+//!   rail in every substep; the vehicle takes forces of the step's start
+//!   along the line through their last two values, forces of its end
+//!   along the line from those of its start.
 //!
 //! [`Exchange::Jacobi`] steps both on the other's outputs at the start of
 //! the step, as fixed-step SSP players do; [`Exchange::GaussSeidel`] steps
@@ -167,9 +173,22 @@ pub fn exchanged(
     dt: f64,
     h: f64,
 ) -> Result<Series, ModelError> {
-    if coupling == Coupling::ComplianceCorrected {
-        return compliance_corrected(case, exchange, dt, h);
+    match coupling {
+        Coupling::Force => held_or_contact(case, false, exchange, dt, h),
+        Coupling::ContactInside => held_or_contact(case, true, exchange, dt, h),
+        Coupling::ComplianceCorrected => compliance_corrected(case, exchange, dt, h),
     }
+}
+
+/// The force pair (the track holds the forces, the vehicle the rail top),
+/// or with `contact` the contact pair.
+fn held_or_contact(
+    case: &Case,
+    contact: bool,
+    exchange: Exchange,
+    dt: f64,
+    h: f64,
+) -> Result<Series, ModelError> {
     let (joint, speed, start_x) = start(case, dt)?;
     let vehicle = VehicleParams::default();
     let (rail, motion) = joint.into_parts();
@@ -202,29 +221,26 @@ pub fn exchanged(
         for m in 1..=substeps {
             let tau = m as f64 * dt;
             let x = s.x(t0 + tau);
-            match coupling {
-                Coupling::Force => {
-                    let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
+            if !contact {
+                let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
+                    x: x[w],
+                    force: given[w],
+                });
+                s.rail.step(dt, &loads)?;
+            } else {
+                for (w, wheel) in wheels.iter_mut().enumerate() {
+                    let (z, v, a) = (
+                        wheel_state.q[6 + w],
+                        wheel_state.v[6 + w],
+                        wheel_state.a[6 + w],
+                    );
+                    *wheel = ContactWheel {
                         x: x[w],
-                        force: given[w],
-                    });
-                    s.rail.step(dt, &loads)?;
+                        wheel_z: z + (v + 0.5 * a * tau) * tau,
+                    };
                 }
-                Coupling::ContactInside | Coupling::ComplianceCorrected => {
-                    for (w, wheel) in wheels.iter_mut().enumerate() {
-                        let (z, v, a) = (
-                            wheel_state.q[6 + w],
-                            wheel_state.v[6 + w],
-                            wheel_state.a[6 + w],
-                        );
-                        *wheel = ContactWheel {
-                            x: x[w],
-                            wheel_z: z + (v + 0.5 * a * tau) * tau,
-                        };
-                    }
-                    s.rail
-                        .step_with_contact(dt, &wheels, s.hertz, &mut contact_forces)?;
-                }
+                s.rail
+                    .step_with_contact(dt, &wheels, s.hertz, &mut contact_forces)?;
             }
             if exchange == Exchange::Jacobi {
                 let inputs = VehicleInputs {
@@ -233,17 +249,14 @@ pub fn exchanged(
                     previous: &previous,
                     at_end: false,
                 };
-                vehicle_substep(&mut s, coupling, &inputs, tau, h, dt)?;
+                vehicle_substep(&mut s, contact, &inputs, tau, h, dt)?;
             }
         }
-        if coupling == Coupling::ContactInside {
+        if contact {
             s.forces = std::array::from_fn(|w| contact_forces[w]);
         }
         if exchange == Exchange::GaussSeidel {
-            let new_given = match coupling {
-                Coupling::Force => given,
-                Coupling::ContactInside | Coupling::ComplianceCorrected => s.forces,
-            };
+            let new_given = if contact { s.forces } else { given };
             let rail_new = s.rail_top(t0 + h);
             let inputs = VehicleInputs {
                 rail: &rail_new,
@@ -252,13 +265,13 @@ pub fn exchanged(
                 at_end: true,
             };
             for m in 1..=substeps {
-                vehicle_substep(&mut s, coupling, &inputs, m as f64 * dt, h, dt)?;
+                vehicle_substep(&mut s, contact, &inputs, m as f64 * dt, h, dt)?;
             }
             previous = new_given;
         } else {
             previous = given;
         }
-        if coupling == Coupling::Force {
+        if !contact {
             s.forces = s.motion.forces;
         }
         if s.forces.iter().any(|f| f.is_nan() || f.abs() >= DIVERGED) {
@@ -287,23 +300,22 @@ struct VehicleInputs<'a> {
 /// before, forces of its end along the line from the ones of its start.
 fn vehicle_substep(
     s: &mut Sides,
-    coupling: Coupling,
+    contact: bool,
     inputs: &VehicleInputs,
     tau: f64,
     h: f64,
     dt: f64,
 ) -> Result<(), ModelError> {
-    s.motion = match coupling {
-        Coupling::Force => s.car.step(&s.motion, dt, inputs.rail)?,
-        Coupling::ContactInside | Coupling::ComplianceCorrected => {
-            let (f, p) = (inputs.forces, inputs.previous);
-            let load: [f64; WHEELS] = if inputs.at_end {
-                std::array::from_fn(|w| p[w] + (f[w] - p[w]) * tau / h)
-            } else {
-                std::array::from_fn(|w| f[w] + (f[w] - p[w]) * tau / h)
-            };
-            s.car.step_with_forces(&s.motion, dt, &load)?
-        }
+    s.motion = if contact {
+        let (f, p) = (inputs.forces, inputs.previous);
+        let load: [f64; WHEELS] = if inputs.at_end {
+            std::array::from_fn(|w| p[w] + (f[w] - p[w]) * tau / h)
+        } else {
+            std::array::from_fn(|w| f[w] + (f[w] - p[w]) * tau / h)
+        };
+        s.car.step_with_forces(&s.motion, dt, &load)?
+    } else {
+        s.car.step(&s.motion, dt, inputs.rail)?
     };
     Ok(())
 }

@@ -306,4 +306,59 @@ mod tests {
         }
         assert!(m.forces[0] < m0.forces[0], "a lower rail unloads the wheel");
     }
+
+    /// Held over the next step (two substeps), the predicted forces close
+    /// the Hertz contact at its end with the wheels where the car's own
+    /// steps put them and the rail where the compliance says, to the
+    /// Newton tolerance.
+    #[test]
+    fn forces_for_the_next_step_close_the_contact_at_its_end() {
+        let p = VehicleParams::default();
+        let mut i = VehicleIntegrator::new(p.clone()).unwrap();
+        let m0 = i.equilibrium(&[0.0; WHEELS]).unwrap();
+        let rail = [1e-5, 0.0, -5e-6, 2e-6];
+        let held = [60e3, 70e3, 65e3, 75e3];
+        let mut compliance = [[0.0; WHEELS]; WHEELS];
+        for (w, row) in compliance.iter_mut().enumerate() {
+            row[w] = 1.1e-10;
+            row[(w + 1) % WHEELS] = 1e-13;
+        }
+        let (dt, substeps) = (5e-5, 2);
+        let f = i
+            .forces_for_next_step(&m0, dt, substeps, &rail, &compliance, &held)
+            .unwrap();
+        let mut m = m0;
+        for _ in 0..substeps {
+            m = i.step_with_forces(&m, dt, &f).unwrap();
+        }
+        let load = p.weight() / WHEELS as f64;
+        for w in 0..WHEELS {
+            let top = rail[w]
+                + (0..WHEELS)
+                    .map(|j| compliance[w][j] * (f[j] - held[j]))
+                    .sum::<f64>();
+            let hertz = vehicle::hertz_force(m.q[6 + w] - top, p.hertz_coefficient());
+            assert!(
+                (f[w] - hertz).abs() < 1e-9 * load,
+                "wheel {w}: {} vs {hertz} N",
+                f[w]
+            );
+        }
+    }
+
+    /// On a rail that does not yield, the prediction for one substep is
+    /// the implicit step's own end-of-step force.
+    #[test]
+    fn without_compliance_the_prediction_is_the_implicit_step() {
+        let mut i = VehicleIntegrator::new(VehicleParams::default()).unwrap();
+        let m0 = i.equilibrium(&[0.0; WHEELS]).unwrap();
+        let rail = [1e-5, 0.0, -5e-6, 2e-6];
+        let f = i
+            .forces_for_next_step(&m0, 1e-4, 1, &rail, &[[0.0; WHEELS]; WHEELS], &m0.forces)
+            .unwrap();
+        let m = i.step(&m0, 1e-4, &rail).unwrap();
+        for ((f, implicit), start) in f.iter().zip(m.forces).zip(m0.forces) {
+            assert!((f - implicit).abs() < 1e-9 * start);
+        }
+    }
 }
