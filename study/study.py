@@ -112,7 +112,47 @@ def run_case(track_bytes, vehicle_bytes, case, scheme):
     static_load = float(np.mean([history[name][0] for name in F]))
     result = {"case": case, "wall": wall, "iterations": float(np.mean(history["iterations"][1:]))}
     result.update(peaks(history, static_load, case.speed_kmh / 3.6))
+    # Every tenth step of what a railway engineer looks at first, for the
+    # reference case's time histories.
+    result["history"] = {name: history[name][::10].copy() for name in HISTORY + ["time"]}
     return result
+
+
+# Signals kept for the time-history figure.
+HISTORY = ["monitor.rail.z", "monitor.slab.z", "monitor.base.z", F[0]]
+
+
+def plot_reference_histories(results, out, plt):
+    """Rail, slab and base displacement at the monitoring section and the
+    leading wheel's force along the line, normal state against the 6.3 m
+    zone, at 250 km/h with irregularity; False when those runs are
+    missing."""
+    pair = {r["case"].mud_length: r for r in results
+            if r["case"].irregularity and r["case"].speed_kmh == 250.0 and r["case"].mud_length in (0.0, 6.3)}
+    if len(pair) < 2:
+        return False
+    panels = [("monitor.rail.z", "rail displacement at the section, mm", 1e3),
+              ("monitor.slab.z", "slab displacement at the section, mm", 1e3),
+              ("monitor.base.z", "base displacement at the section, mm", 1e3),
+              (F[0], "leading wheel force, kN", 1e-3)]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 10), sharex=True)
+    for mud in (0.0, 6.3):
+        r = pair[mud]
+        case, history = r["case"], r["history"]
+        # Car centre relative to the monitoring section, m.
+        x = history["time"] * case.speed_kmh / 3.6 - case.approach
+        for ax, (name, label, scale) in zip(axes, panels):
+            ax.plot(x, history[name] * scale, lw=0.8,
+                    label="normal state" if mud == 0.0 else "6.3 m of mud pumping")
+            ax.set_ylabel(label, fontsize=8)
+            ax.grid(True)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("car centre relative to the monitoring section, m (zone centred at 0)")
+    fig.suptitle("250 km/h with irregularity", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "reference_time_histories.png", dpi=110)
+    plt.close(fig)
+    return True
 
 
 def limiting_length(lengths, values, threshold):
@@ -125,6 +165,10 @@ def limiting_length(lengths, values, threshold):
             a, b = values[k - 1], values[k]
             return lengths[k - 1] + (threshold - a) / (b - a) * (lengths[k] - lengths[k - 1])
     return None
+
+
+# Table 2's entry when the run has too few lengths to give a limit.
+NO_SWEEP = "n/a"
 
 
 def write_outputs(results, out):
@@ -186,6 +230,7 @@ def write_outputs(results, out):
     fig.tight_layout()
     fig.savefig(out / "figure9_index.png", dpi=110)
     plt.close(fig)
+    plot_reference_histories(results, out, plt)
 
     # Table 2: limiting lengths over all speeds, with irregularity.
     limits = {}
@@ -197,7 +242,7 @@ def write_outputs(results, out):
         # Interpolating between 0 and 6.3 m alone would mean nothing: the
         # limits need the sweep of --full.
         found = limiting_length(lengths, worst, threshold) if len(lengths) > 2 else None
-        limits[q] = "n/a" if len(lengths) < 3 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
+        limits[q] = NO_SWEEP if len(lengths) < 3 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
     with open(out / "limits.csv", "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["quantity", "threshold", "unit", "model_limit_m", "paper_limit_m"])
@@ -264,6 +309,10 @@ def main():
     print("\nTable 2, limiting mud-pumping length (m): quantity, threshold, model, paper")
     for q, threshold in THRESHOLDS.items():
         print(f"  {q:>22} {threshold:>7g} {limits[q]:>8} {PAPER_LIMITS[q]:>6}")
+    if NO_SWEEP in limits.values():
+        print(f"  {NO_SWEEP}: this run has only the lengths "
+              f"{sorted({r['case'].mud_length for r in results if r['case'].irregularity})} m; a limit needs the "
+              "sweep of lengths 0 to 6.3 m of `study/run.sh --full` (88 cases)")
     print(f"\noutputs in {args.out}")
 
 
