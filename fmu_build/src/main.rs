@@ -78,8 +78,7 @@ fn binaries(
         .iter()
         .map(|&p| {
             let library = platform::build(root, package, features, p)?;
-            let bytes = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-            Ok((p.fmu_path(id), bytes))
+            Ok((p.fmu_path(id), platform::stripped(&library, p)?))
         })
         .collect()
 }

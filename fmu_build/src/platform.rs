@@ -17,6 +17,10 @@ pub enum Platform {
 
 const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
 const WINDOWS_LINKER: &str = "x86_64-w64-mingw32-gcc";
+/// binutils' strip for each platform (Debian: binutils, and
+/// binutils-mingw-w64-x86-64, which the mingw-w64 compiler pulls in).
+const LINUX_STRIP: &str = "strip";
+const WINDOWS_STRIP: &str = "x86_64-w64-mingw32-strip";
 
 impl Platform {
     /// Path of the binary inside the FMU for model identifier `id`.
@@ -26,6 +30,30 @@ impl Platform {
             Platform::Win64 => format!("binaries/win64/{id}.dll"),
         }
     }
+}
+
+/// The library at `library` without debug information and local symbols,
+/// as an FMU ships it (its exported functions stay); the built file keeps
+/// both, under `target/`, for debuggers and profilers.
+pub fn stripped(library: &Path, platform: Platform) -> Result<Vec<u8>, String> {
+    let tool = match platform {
+        Platform::Linux64 => LINUX_STRIP,
+        Platform::Win64 => WINDOWS_STRIP,
+    };
+    let mut out = library.as_os_str().to_owned();
+    out.push(".stripped");
+    let out = PathBuf::from(out);
+    let status = Command::new(tool)
+        .arg("--strip-unneeded")
+        .arg("-o")
+        .arg(&out)
+        .arg(library)
+        .status()
+        .map_err(|e| format!("cannot run {tool} (Debian: binutils): {e}"))?;
+    if !status.success() {
+        return Err(format!("{tool} {} failed: {status}", library.display()));
+    }
+    std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))
 }
 
 /// Why Windows binaries cannot be built here, or `None` when they can.
