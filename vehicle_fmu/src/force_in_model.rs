@@ -38,8 +38,9 @@ const TRACK_TIME: usize = SLOTS * WHEELS;
 enum ForceTiming {
     /// The step's start: a Jacobi master, or `track.time` not connected.
     StepStart,
-    /// The step's end, a step of this length, s.
-    StepEnd(f64),
+    /// The step's end of a step of `h` s, from the forces `from` N at its
+    /// start.
+    StepEnd { h: f64, from: [f64; WHEELS] },
 }
 
 /// The timing `track.time` = `time` s gives the forces of a step from `t`
@@ -48,7 +49,10 @@ enum ForceTiming {
 fn force_timing(time: f64, t: f64, h: f64) -> Result<ForceTiming, String> {
     let tolerance = 1e-6 * h;
     if (time - (t + h)).abs() <= tolerance {
-        Ok(ForceTiming::StepEnd(h))
+        Ok(ForceTiming::StepEnd {
+            h,
+            from: [0.0; WHEELS],
+        })
     } else if (time - t).abs() <= tolerance || time == TRACK_TIME_UNSET {
         Ok(ForceTiming::StepStart)
     } else {
@@ -113,9 +117,7 @@ fn static_state(
 }
 
 impl ForceInVehicle {
-    /// Wheel forces `tau` s into the step, N. Forces of the step's end
-    /// start from the last step's, or before the first step from the
-    /// static state's.
+    /// Wheel forces `tau` s into the step, N.
     fn forces_at(&self, inputs: &Inputs, tau: f64) -> [f64; WHEELS] {
         std::array::from_fn(|w| {
             let slot = SLOTS * w + 2;
@@ -123,14 +125,8 @@ impl ForceInVehicle {
                 ForceTiming::StepStart => {
                     InputHistory::extrapolate(self.history.as_ref(), inputs, slot, tau)
                 }
-                ForceTiming::StepEnd(h) => {
-                    let last = self
-                        .history
-                        .as_ref()
-                        .map_or(self.vehicle.dynamics.motion.forces[w], |history| {
-                            history.values[slot]
-                        });
-                    last + (inputs.values()[slot] - last) * tau / h
+                ForceTiming::StepEnd { h, from } => {
+                    from[w] + (inputs.values()[slot] - from[w]) * tau / h
                 }
             }
         })
@@ -224,9 +220,18 @@ impl Fmu2Model for ForceInVehicle {
     }
 
     fn begin_step(&mut self, t: f64, h: f64, inputs: &Inputs) -> Result<(), ModelFailure> {
-        let timing =
+        let mut timing =
             force_timing(inputs.values()[TRACK_TIME], t, h).map_err(ModelFailure::Invalid)?;
-        if timing != ForceTiming::StepStart {
+        if let ForceTiming::StepEnd { from, .. } = &mut timing {
+            // The forces at the step's start: the last step's inputs, or
+            // before the first step the static state's.
+            *from = std::array::from_fn(|w| {
+                self.history
+                    .as_ref()
+                    .map_or(self.vehicle.dynamics.motion.forces[w], |history| {
+                        history.values[SLOTS * w + 2]
+                    })
+            });
             if let Some(w) = (0..WHEELS).find(|w| inputs.derivatives()[SLOTS * w + 2] != 0.0) {
                 return Err(ModelFailure::Invalid(format!(
                     "wheel[{}].F has an input derivative, but track.time says the forces are the step's end values, which have none",

@@ -208,8 +208,8 @@ fn forces_of_the_step_end_go_along_the_line_from_the_last_ones() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
     let mut i = integrator();
     let mut m = i.equilibrium(&[0.0; WHEELS]).unwrap();
-    // Two substeps per step, so that the line shows between its ends.
-    let h = 2e-4;
+    // Three substeps per step, so that the line shows between its ends.
+    let h = 3e-4;
     let mut last = m.forces;
     for (k, f) in [[68e3, 69e3, 70e3, 71e3], [69e3, 68e3, 72e3, 70e3]]
         .iter()
@@ -219,9 +219,10 @@ fn forces_of_the_step_end_go_along_the_line_from_the_last_ones() {
         s.set_all("F", *f);
         assert_eq!(s.set("track.time", t + h), fmi2OK);
         s.step(t, h);
-        for tau in [0.5 * h, h] {
+        for k in 1..=3 {
+            let tau = k as f64 * h / 3.0;
             let load: [f64; WHEELS] = std::array::from_fn(|w| last[w] + (f[w] - last[w]) * tau / h);
-            m = i.step_with_forces(&m, 0.5 * h, &load).unwrap();
+            m = i.step_with_forces(&m, h / 3.0, &load).unwrap();
         }
         assert_eq!(
             s.get_all("z"),
