@@ -10,7 +10,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Error, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
 
-from conftest import QUICK, SPEED, WHEEL_LOAD, X0, Slave
+from conftest import QUICK, ROOT, SPEED, WHEEL_LOAD, X0, Slave
 
 H = 1e-3
 
@@ -139,3 +139,34 @@ def test_percent_signs_in_messages_reach_the_host_verbatim(slave):
         slave.fmu.setDebugLogging(True, ["log%s%n%d"])
     assert failure.value.status == fmi2Error
     assert any("log%s%n%d" in m for m in slave.errors()), slave.messages
+
+
+@pytest.mark.parametrize("name", ["TrackSubgrade", "TrackSubgradeContact", "VehicleCRH2C", "VehicleCRH2CForceIn"])
+def test_shipped_binaries_carry_no_debug_information(name, tmp_path):
+    """The build strips the libraries it packs (the unstripped ones stay
+    under target/): no DWARF section in either platform's binary, no static
+    symbol table in the Linux one, the exported fmi2 functions still
+    there."""
+    import shutil
+    import subprocess
+    import zipfile
+
+    fmu = ROOT / "target" / "fmu" / f"{name}.fmu"
+    with zipfile.ZipFile(fmu) as archive:
+        binaries = [n for n in archive.namelist() if n.startswith("binaries/") and not n.endswith("/")]
+        archive.extractall(tmp_path, binaries)
+    assert binaries, "no binaries in the FMU"
+    for binary in binaries:
+        objdump = "x86_64-w64-mingw32-objdump" if binary.endswith(".dll") else "objdump"
+        if shutil.which(objdump) is None:
+            pytest.skip(f"{objdump} is not installed (Debian: binutils, binutils-mingw-w64-x86-64)")
+        sections = subprocess.run([objdump, "-h", str(tmp_path / binary)], capture_output=True, text=True,
+                                  check=True).stdout
+        assert ".debug_" not in sections, binary
+        if binary.endswith(".so"):
+            symbols = subprocess.run([objdump, "-t", str(tmp_path / binary)], capture_output=True, text=True,
+                                     check=True).stdout
+            assert "no symbols" in symbols, binary
+        exports = subprocess.run([objdump, "-T" if binary.endswith(".so") else "-p", str(tmp_path / binary)],
+                                 capture_output=True, text=True, check=True).stdout
+        assert "fmi2DoStep" in exports, binary
