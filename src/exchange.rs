@@ -149,6 +149,23 @@ struct Sides {
 }
 
 impl Sides {
+    /// Both sides of `case` in their joint static equilibrium.
+    fn new(case: &Case, dt: f64) -> Result<Self, ModelError> {
+        let (joint, speed, start_x) = start(case, dt)?;
+        let vehicle = VehicleParams::default();
+        let (rail, motion) = joint.into_parts();
+        Ok(Sides {
+            rail,
+            car: VehicleIntegrator::new(vehicle.clone())?,
+            hertz: vehicle.hertz_coefficient(),
+            offsets: vehicle.wheel_offsets(),
+            speed,
+            start_x,
+            forces: motion.forces,
+            motion,
+        })
+    }
+
     fn x(&self, time: f64) -> [f64; WHEELS] {
         self.offsets.map(|d| self.start_x + self.speed * time + d)
     }
@@ -189,21 +206,9 @@ fn held_or_contact(
     dt: f64,
     h: f64,
 ) -> Result<Series, ModelError> {
-    let (joint, speed, start_x) = start(case, dt)?;
-    let vehicle = VehicleParams::default();
-    let (rail, motion) = joint.into_parts();
-    let mut s = Sides {
-        rail,
-        car: VehicleIntegrator::new(vehicle.clone())?,
-        hertz: vehicle.hertz_coefficient(),
-        offsets: vehicle.wheel_offsets(),
-        speed,
-        start_x,
-        forces: motion.forces,
-        motion,
-    };
+    let mut s = Sides::new(case, dt)?;
     let substeps = (h / dt).round() as usize;
-    let steps = (case.travel / speed / h).round() as usize;
+    let steps = (case.travel / s.speed / h).round() as usize;
     let mut previous = s.forces;
     let mut series = Series::default();
     let mut wheels = vec![
@@ -394,21 +399,9 @@ fn compliance_corrected(
     dt: f64,
     h: f64,
 ) -> Result<Series, ModelError> {
-    let (joint, speed, start_x) = start(case, dt)?;
-    let vehicle = VehicleParams::default();
-    let (rail, motion) = joint.into_parts();
-    let mut s = Sides {
-        rail,
-        car: VehicleIntegrator::new(vehicle.clone())?,
-        hertz: vehicle.hertz_coefficient(),
-        offsets: vehicle.wheel_offsets(),
-        speed,
-        start_x,
-        forces: motion.forces,
-        motion,
-    };
+    let mut s = Sides::new(case, dt)?;
     let substeps = (h / dt).round() as usize;
-    let steps = (case.travel / speed / h).round() as usize;
+    let steps = (case.travel / s.speed / h).round() as usize;
     let mut series = Series::default();
     let mut eta_before = read_rail(&mut s, -h, dt, substeps)?.eta;
     let mut latest = read_rail(&mut s, 0.0, dt, substeps)?;
