@@ -11,34 +11,41 @@ pub const F_MIN: f64 = 1.0 / 200.0;
 /// Upper band limit, 1/m (2 m wavelength).
 pub const F_MAX: f64 = 1.0 / 2.0;
 
+/// The spectrum's pieces S = A / f^k: (upper end of the piece, 1/m; A,
+/// mm^2 (1/m)^(k-1); k).
+const PIECES: [(f64, f64, f64); 4] = [
+    (0.0187, 1.0544e-5, 3.3891),
+    (0.0474, 3.5588e-3, 1.9271),
+    (0.1533, 1.9784e-2, 1.3643),
+    (f64::INFINITY, 3.9488e-4, 3.4516),
+];
+
 /// One-sided PSD of the vertical profile at spatial frequency `f` 1/m,
 /// mm^2/(1/m).
 pub fn spectrum(f: f64) -> f64 {
-    let (a, k) = if f < 0.0187 {
-        (1.0544e-5, 3.3891)
-    } else if f < 0.0474 {
-        (3.5588e-3, 1.9271)
-    } else if f < 0.1533 {
-        (1.9784e-2, 1.3643)
-    } else {
-        (3.9488e-4, 3.4516)
-    };
+    let &(_, a, k) = PIECES
+        .iter()
+        .find(|&&(upper, _, _)| f < upper)
+        .unwrap_or(&PIECES[3]);
     a / f.powf(k)
 }
 
-/// int S df over [a, b] clipped to the band, mm^2, by a 32-point midpoint
-/// rule. A harmonic carries the variance of its whole bin: S(f_n) df alone
-/// would overstate the steep low end of the spectrum by about 10 %.
+/// int S df over [a, b] clipped to the band, mm^2, in closed form piece by
+/// piece: a harmonic carries the variance of its whole bin (S(f_n) df
+/// alone would overstate the steep low end by about 10 %, and a midpoint
+/// rule on the bin errs there by 1e-4).
 pub fn integral(a: f64, b: f64) -> f64 {
     let (a, b) = (a.max(F_MIN), b.min(F_MAX));
-    if b <= a {
-        return 0.0;
+    let mut lower = 0.0;
+    let mut total = 0.0;
+    for &(upper, coefficient, k) in &PIECES {
+        let (lo, hi) = (a.max(lower), b.min(upper));
+        if hi > lo {
+            total += coefficient * (hi.powf(1.0 - k) - lo.powf(1.0 - k)) / (1.0 - k);
+        }
+        lower = upper;
     }
-    let h = (b - a) / 32.0;
-    (0..32)
-        .map(|i| spectrum(a + (i as f64 + 0.5) * h))
-        .sum::<f64>()
-        * h
+    total
 }
 
 /// A generated profile, tabulated along the track.
