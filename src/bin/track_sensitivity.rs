@@ -1,4 +1,5 @@
-//! Effect of the subgrade width and of the bottom boundary on the
+//! Effect of the values chosen to match the paper (subgrade width, bottom
+//! boundary, slab and base widths, the reading of the CA stiffness) on the
 //! quasi-static passage of the paper's car (four 68.7 kN wheels, bogie
 //! centres 17.5 m apart, wheelbase 2.5 m) over a slab centre of a 100.8 m
 //! track, intact and over 6.3 m of mud pumping: peak rail, slab and base
@@ -6,7 +7,7 @@
 //!
 //! `cargo run --release --bin track_sensitivity`
 
-use track_subgrade::params::MudPumping;
+use track_subgrade::params::{Interface, MudPumping};
 use track_subgrade::passage::quasi_static_peaks;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
@@ -51,6 +52,24 @@ fn main() {
             "width 1 m, fixed bottom",
             TrackParams {
                 subgrade_width: 1.0,
+                ..default.clone()
+            },
+        ),
+        (
+            "half-track slab and base (1.2 m, 1.5 m wide)",
+            TrackParams {
+                slab_width: 1.2,
+                base_width: 1.5,
+                ..default.clone()
+            },
+        ),
+        (
+            "ca.k = 3e5 N/m3 (Table 1's figure read per m3)",
+            TrackParams {
+                ca: Interface {
+                    stiffness: 3e5,
+                    ..default.ca
+                },
                 ..default.clone()
             },
         ),
