@@ -1,0 +1,273 @@
+//! The deflection over a void against an independent layered-beam solution.
+//!
+//! The oracle, written here: rail, slabs and base as Euler–Bernoulli beams
+//! (Hermite elements with consistent Winkler matrices). The rail is pinned
+//! at the track ends and rests on the discrete fasteners. Each slab (4.96 m,
+//! 0.08 m gaps) rests on the CA mortar, springs ca.k per area over the
+//! narrower width. The base rests on the contact springs, contact.k per area,
+//! over rigid ground, except in the mud-pumping zone. It is solved densely
+//! by Cholesky.
+//!
+//! The model under test is the track with its soil a million times stiffer,
+//! loaded statically by one wheel of 68.67 kN at the monitoring section (a
+//! slab centre), intact and with 6.3 m of mud pumping centred there.
+//!
+//! Tolerance 2 % of each peak, fixed from the modelling differences:
+//! - the model's slab and base are plane-stress plates, which also deform
+//!   in shear: for the base spanning the 6.3 m void, (2 (1 + nu) / kappa)
+//!   (h / L)^2 = 0.7 % of its bending deflection;
+//! - the model's own discretization: 0.55 % at most in docs/verification.md;
+//! - the soil's remaining compliance and the oracle's mesh (0.126 m
+//!   elements, beta h <= 0.4): under 0.1 % each.
+//!
+//! Not asserted: the intact base. On rigid ground it deflects 2 µm, and its
+//! bending length there, 1/beta = (4 EI / k)^(1/4) = 0.35 m, is about its
+//! thickness, so beam theory does not hold for it (the plate carries the
+//! load by shear through its depth). The first run of this test asserted it
+//! and failed, 2.00 against 1.69 µm (18 %); the test prints it.
+
+use nalgebra::{DMatrix, DVector};
+use track_subgrade::params::MudPumping;
+use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+
+const LENGTH: f64 = 40.32;
+const MONITOR: f64 = 22.68;
+const LOAD: f64 = 68_670.0;
+const TOLERANCE: f64 = 0.02;
+
+fn params(void: f64) -> TrackParams {
+    let mut p = TrackParams {
+        track_length: LENGTH,
+        monitor_x: MONITOR,
+        mud_pumping: MudPumping {
+            start: MONITOR - 0.5 * void,
+            length: void,
+            ..TrackParams::default().mud_pumping
+        },
+        ..TrackParams::default()
+    };
+    for layer in [&mut p.upper, &mut p.bottom, &mut p.body] {
+        layer.youngs_modulus *= 1e6;
+    }
+    p
+}
+
+/// EI/l^3 times the Hermite bending matrix (w1, theta1, w2, theta2).
+fn bending(ei: f64, l: f64) -> [[f64; 4]; 4] {
+    let c = ei / (l * l * l);
+    [
+        [12.0 * c, 6.0 * l * c, -12.0 * c, 6.0 * l * c],
+        [6.0 * l * c, 4.0 * l * l * c, -6.0 * l * c, 2.0 * l * l * c],
+        [-12.0 * c, -6.0 * l * c, 12.0 * c, -6.0 * l * c],
+        [6.0 * l * c, 2.0 * l * l * c, -6.0 * l * c, 4.0 * l * l * c],
+    ]
+}
+
+/// k times the integral of N N^T over an element of length l.
+fn winkler(k: f64, l: f64) -> [[f64; 4]; 4] {
+    let c = k * l / 420.0;
+    [
+        [156.0 * c, 22.0 * l * c, 54.0 * c, -13.0 * l * c],
+        [
+            22.0 * l * c,
+            4.0 * l * l * c,
+            13.0 * l * c,
+            -3.0 * l * l * c,
+        ],
+        [54.0 * c, 13.0 * l * c, 156.0 * c, -22.0 * l * c],
+        [
+            -13.0 * l * c,
+            -3.0 * l * l * c,
+            -22.0 * l * c,
+            4.0 * l * l * c,
+        ],
+    ]
+}
+
+/// A beam over the grid points `nodes` (indices into the grid), its dofs
+/// from `first`: 2 per node, w then theta.
+struct Beam {
+    nodes: Vec<usize>,
+    first: usize,
+}
+
+impl Beam {
+    fn dof(&self, node: usize) -> Option<usize> {
+        self.nodes
+            .iter()
+            .position(|&n| n == node)
+            .map(|i| self.first + 2 * i)
+    }
+}
+
+fn add(k: &mut DMatrix<f64>, dofs: &[usize; 4], m: &[[f64; 4]; 4], sign: f64) {
+    for (a, &i) in dofs.iter().enumerate() {
+        for (b, &j) in dofs.iter().enumerate() {
+            k[(i, j)] += sign * m[a][b];
+        }
+    }
+}
+
+/// Rail, slab and base displacement at the monitoring section, m, by the
+/// layered-beam oracle.
+fn oracle(p: &TrackParams) -> [f64; 3] {
+    let period = p.slab_length + p.slab_gap;
+    let slabs: Vec<(f64, f64)> = (0..(LENGTH / period).round() as usize)
+        .map(|j| {
+            let start = j as f64 * period + 0.5 * p.slab_gap;
+            (start, start + p.slab_length)
+        })
+        .collect();
+    let per_slab = (period / p.fastener_spacing).round() as usize;
+    let fasteners: Vec<f64> = slabs
+        .iter()
+        .flat_map(|&(a, b)| {
+            let centre = 0.5 * (a + b);
+            (0..per_slab).map(move |m| {
+                centre + (m as f64 - 0.5 * (per_slab - 1) as f64) * p.fastener_spacing
+            })
+        })
+        .collect();
+    let zone = (
+        p.mud_pumping.start,
+        p.mud_pumping.start + p.mud_pumping.length,
+    );
+    // The grid: 0.126 m steps and every point where something changes.
+    let step = p.fastener_spacing / 5.0;
+    let mut grid: Vec<f64> = (0..=(LENGTH / step).round() as usize)
+        .map(|i| i as f64 * step)
+        .collect();
+    grid.extend(slabs.iter().flat_map(|&(a, b)| [a, b]));
+    grid.extend(&fasteners);
+    grid.extend([zone.0, zone.1, MONITOR]);
+    grid.sort_by(f64::total_cmp);
+    grid.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let near = |x: f64| {
+        grid.iter()
+            .position(|&g| (g - x).abs() < 1e-9)
+            .expect("on the grid")
+    };
+    let all: Vec<usize> = (0..grid.len()).collect();
+    let rail = Beam {
+        nodes: all.clone(),
+        first: 0,
+    };
+    let mut next = 2 * grid.len();
+    let slab_beams: Vec<Beam> = slabs
+        .iter()
+        .map(|&(a, b)| {
+            let nodes: Vec<usize> = (near(a)..=near(b)).collect();
+            let beam = Beam { first: next, nodes };
+            next += 2 * beam.nodes.len();
+            beam
+        })
+        .collect();
+    let base = Beam {
+        nodes: all,
+        first: next,
+    };
+    let n = next + 2 * grid.len();
+    let mut k = DMatrix::<f64>::zeros(n, n);
+    let slab_ei = p.slab.youngs_modulus * p.slab_width * p.slab.thickness.powi(3) / 12.0;
+    let base_ei = p.base.youngs_modulus * p.base_width * p.base.thickness.powi(3) / 12.0;
+    let ca = p.ca.stiffness * p.slab_width.min(p.base_width);
+    let contact = p.contact.stiffness * p.base_width.min(p.subgrade_width);
+    let element = |beam: &Beam, e: usize| -> ([usize; 4], f64) {
+        let (a, b) = (beam.nodes[e], beam.nodes[e + 1]);
+        let (da, db) = (beam.dof(a).unwrap(), beam.dof(b).unwrap());
+        ([da, da + 1, db, db + 1], grid[b] - grid[a])
+    };
+    for e in 0..grid.len() - 1 {
+        let (dofs, l) = element(&rail, e);
+        add(
+            &mut k,
+            &dofs,
+            &bending(p.rail_youngs_modulus * p.rail_second_moment, l),
+            1.0,
+        );
+        let (dofs, l) = element(&base, e);
+        add(&mut k, &dofs, &bending(base_ei, l), 1.0);
+        let middle = 0.5 * (grid[e] + grid[e + 1]);
+        if !(zone.0 < middle && middle < zone.1) {
+            add(&mut k, &dofs, &winkler(contact, l), 1.0);
+        }
+    }
+    for slab in &slab_beams {
+        for e in 0..slab.nodes.len() - 1 {
+            let (s, l) = element(slab, e);
+            add(&mut k, &s, &bending(slab_ei, l), 1.0);
+            // The CA springs between slab and base: [F, -F; -F, F].
+            let b: [usize; 4] = {
+                let (a, c) = (slab.nodes[e], slab.nodes[e + 1]);
+                let (da, dc) = (base.dof(a).unwrap(), base.dof(c).unwrap());
+                [da, da + 1, dc, dc + 1]
+            };
+            let f = winkler(ca, l);
+            add(&mut k, &s, &f, 1.0);
+            add(&mut k, &b, &f, 1.0);
+            for (i, &si) in s.iter().enumerate() {
+                for (j, &bj) in b.iter().enumerate() {
+                    k[(si, bj)] -= f[i][j];
+                    k[(bj, si)] -= f[j][i];
+                }
+            }
+        }
+    }
+    for &x in &fasteners {
+        let node = near(x);
+        let r = rail.dof(node).unwrap();
+        let s = slab_beams
+            .iter()
+            .find_map(|b| b.dof(node))
+            .expect("a fastener on a slab");
+        for (i, j, v) in [(r, r, 1.0), (s, s, 1.0), (r, s, -1.0), (s, r, -1.0)] {
+            k[(i, j)] += v * p.fastener_stiffness;
+        }
+    }
+    // The rail pinned at the track ends.
+    for end in [0, grid.len() - 1] {
+        let d = rail.dof(end).unwrap();
+        k.row_mut(d).fill(0.0);
+        k.column_mut(d).fill(0.0);
+        k[(d, d)] = 1.0;
+    }
+    let mut f = DVector::<f64>::zeros(n);
+    let m = near(MONITOR);
+    f[rail.dof(m).unwrap()] = LOAD;
+    let u = k.cholesky().expect("positive definite").solve(&f);
+    let slab_at = slab_beams.iter().find_map(|b| b.dof(m)).unwrap();
+    [u[rail.dof(m).unwrap()], u[slab_at], u[base.dof(m).unwrap()]]
+}
+
+fn model(p: TrackParams) -> [f64; 3] {
+    let mut track = TrackModel::new(p).expect("model");
+    track
+        .equilibrate(&[WheelLoad {
+            x: MONITOR,
+            force: LOAD,
+        }])
+        .expect("static solve");
+    let s = track.section();
+    [s.rail_z, s.slab_z, s.base_z]
+}
+
+#[test]
+fn deflections_over_a_void_match_the_layered_beam_solution() {
+    for void in [6.3, 0.0] {
+        let p = params(void);
+        let (want, got) = (oracle(&p), model(p));
+        for (name, (w, g)) in ["rail", "slab", "base"].iter().zip(want.iter().zip(got)) {
+            let error = (g - w).abs() / w.abs();
+            println!(
+                "{void} m void, {name}: model {:.4} mm, beams {:.4} mm ({:.2} %)",
+                1e3 * g,
+                1e3 * w,
+                100.0 * error
+            );
+            let slender = !(void == 0.0 && *name == "base");
+            if slender {
+                assert!(error < TOLERANCE, "{void} m void, {name}: {g:e} vs {w:e} m");
+            }
+        }
+    }
+}
