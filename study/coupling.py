@@ -337,11 +337,18 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
         values = track.fmu.getReal(track_out)[:len(vehicle_in)]
         vehicle.fmu.setReal(vehicle_in, [0.0] * len(values) if zero else values)
 
+    def exchange(zero=False):
+        """Both ways at once: each FMU gets the other's outputs from before
+        the exchange, as a Jacobi master (and libcosim's passes) do."""
+        from_vehicle = vehicle.fmu.getReal(vehicle_out)[:4 * WHEELS]
+        from_track = track.fmu.getReal(track_out)[:len(vehicle_in)]
+        track.fmu.setReal(track_in, [0.0] * len(from_vehicle) if zero else from_vehicle)
+        vehicle.fmu.setReal(vehicle_in, [0.0] * len(from_track) if zero else from_track)
+
     if place_wheels:
         track.set(X, vehicle.get(X))
     for _ in range(passes):
-        to_track()
-        to_vehicle()
+        exchange()
     vehicle.fmu.exitInitializationMode()
     track.fmu.exitInitializationMode()
     try:
@@ -362,8 +369,7 @@ def run_contact(track_fmu, vehicle_fmu, case, h=None, passes=6, place_wheels=Tru
             t = (n - 1) * h
             zero = zero_first_step and n == 1
             if order == "jacobi":
-                to_track(zero)
-                to_vehicle(zero)
+                exchange(zero)
                 track.fmu.doStep(t, h)
                 vehicle.fmu.doStep(t, h)
             else:
