@@ -67,7 +67,6 @@ impl Coupled {
         Ok(coupled)
     }
 
-    /// The track model.
     /// The track and the vehicle's motion in their joint static
     /// equilibrium (or wherever the steps left them), for a run by another
     /// scheme from the same start.
@@ -75,6 +74,7 @@ impl Coupled {
         (self.track, self.motion)
     }
 
+    /// The track model.
     pub fn track(&self) -> &TrackModel {
         &self.track
     }
