@@ -176,6 +176,16 @@ pub fn hertz_force(dz: f64, g: f64) -> f64 {
     }
 }
 
+/// Tangent stiffness dF/d(dz), N/m, of the Hertz contact at the compression
+/// `dz` m (0 out of contact).
+pub fn hertz_stiffness(dz: f64, g: f64) -> f64 {
+    if dz > 0.0 {
+        1.5 * dz.sqrt() / g.powf(1.5)
+    } else {
+        0.0
+    }
+}
+
 /// Compression, m, that carries `force` N.
 pub fn hertz_compression(force: f64, g: f64) -> f64 {
     g * force.max(0.0).powf(2.0 / 3.0)
@@ -199,11 +209,7 @@ pub fn static_state(p: &VehicleParams, rail_top: &[f64; WHEELS]) -> Result<Vecto
         for w in 0..WHEELS {
             let dz = q[6 + w] - rail_top[w];
             residual[6 + w] += hertz_force(dz, hz);
-            let slope = if dz > 0.0 {
-                1.5 * dz.sqrt() / hz.powf(1.5)
-            } else {
-                0.0
-            };
+            let slope = hertz_stiffness(dz, hz);
             tangent[(6 + w, 6 + w)] += if dz > 0.0 {
                 slope.max(1e-3 * fallback)
             } else {

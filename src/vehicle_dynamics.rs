@@ -145,7 +145,6 @@ impl VehicleIntegrator {
         held: &[f64; WHEELS],
     ) -> Result<[f64; WHEELS], ModelError> {
         let scale = self.params.weight() / WHEELS as f64;
-        let hertz = self.hertz;
         let mut end = |forces: &[f64; WHEELS]| -> Result<[f64; WHEELS], ModelError> {
             let mut motion = *m;
             for _ in 0..substeps {
@@ -164,44 +163,16 @@ impl VehicleIntegrator {
                 sensitivity[w][j] = (probed[w] - free[w]) / scale;
             }
         }
-        let mut f = held.map(|x| x.max(0.0));
-        for _ in 0..MAX_NEWTON {
-            let mut residual = nalgebra::SVector::<f64, WHEELS>::zeros();
-            let mut jacobian = nalgebra::SMatrix::<f64, WHEELS, WHEELS>::identity();
-            for w in 0..WHEELS {
-                let wheel = free[w] + (0..WHEELS).map(|j| sensitivity[w][j] * f[j]).sum::<f64>();
-                let rail = rail_top[w]
-                    + (0..WHEELS)
-                        .map(|j| compliance[w][j] * (f[j] - held[j]))
-                        .sum::<f64>();
-                let dz = wheel - rail;
-                residual[w] = f[w] - vehicle::hertz_force(dz, hertz);
-                let slope = if dz > 0.0 {
-                    1.5 * dz.sqrt() / hertz.powf(1.5)
-                } else {
-                    0.0
-                };
-                for j in 0..WHEELS {
-                    jacobian[(w, j)] -= slope * (sensitivity[w][j] - compliance[w][j]);
-                }
-            }
-            if residual.amax() < FORCE_TOLERANCE * scale {
-                return Ok(f);
-            }
-            let delta = jacobian
-                .lu()
-                .solve(&residual)
-                .ok_or_else(|| ModelError::Solver("vehicle contact Jacobian is singular".into()))?;
-            for w in 0..WHEELS {
-                f[w] -= delta[w];
-            }
-            if f.iter().any(|x| !x.is_finite()) {
-                break;
-            }
-        }
-        Err(ModelError::Solver(format!(
-            "the wheel-rail forces did not converge in {MAX_NEWTON} Newton iterations"
-        )))
+        close_contact(
+            self.hertz,
+            scale,
+            &free,
+            &sensitivity,
+            rail_top,
+            compliance,
+            held,
+            held.map(|x| x.max(0.0)),
+        )
     }
 
     /// One step of `h` s from `m` to a rail whose top at the end of the
@@ -216,52 +187,26 @@ impl VehicleIntegrator {
         let q_pred = m.q + m.v * h + m.a * ((0.5 - BETA) * h * h);
         let v_pred = m.v + m.a * ((1.0 - GAMMA) * h);
         // Acceleration without contact forces, and the wheel displacements
-        // it gives; each N of wheel force j lowers wheel w by s[w][j] m.
+        // it gives.
         let free = self.effective_inverse
             * (self.gravity - self.damping * v_pred - self.stiffness * q_pred);
         let bh2 = BETA * h * h;
-        let s: [[f64; WHEELS]; WHEELS] = std::array::from_fn(|w| {
-            std::array::from_fn(|j| bh2 * self.effective_inverse[(6 + w, 6 + j)])
+        // Each N of wheel force j moves wheel w by sensitivity[w][j] m.
+        let sensitivity: [[f64; WHEELS]; WHEELS] = std::array::from_fn(|w| {
+            std::array::from_fn(|j| -bh2 * self.effective_inverse[(6 + w, 6 + j)])
         });
         let z_free: [f64; WHEELS] = std::array::from_fn(|w| q_pred[6 + w] + bh2 * free[6 + w]);
         let scale = self.params.weight() / WHEELS as f64;
-        let mut f = m.forces.map(|x| x.max(0.0));
-        let mut converged = false;
-        for _ in 0..MAX_NEWTON {
-            let z: [f64; WHEELS] = std::array::from_fn(|w| {
-                z_free[w] - (0..WHEELS).map(|j| s[w][j] * f[j]).sum::<f64>()
-            });
-            let mut residual = nalgebra::SVector::<f64, WHEELS>::zeros();
-            let mut jacobian = nalgebra::SMatrix::<f64, WHEELS, WHEELS>::identity();
-            for w in 0..WHEELS {
-                let dz = z[w] - rail_top[w];
-                residual[w] = f[w] - vehicle::hertz_force(dz, self.hertz);
-                let slope = if dz > 0.0 {
-                    1.5 * dz.sqrt() / self.hertz.powf(1.5)
-                } else {
-                    0.0
-                };
-                for j in 0..WHEELS {
-                    jacobian[(w, j)] += slope * s[w][j];
-                }
-            }
-            if residual.amax() < FORCE_TOLERANCE * scale {
-                converged = true;
-                break;
-            }
-            let delta = jacobian
-                .lu()
-                .solve(&residual)
-                .ok_or_else(|| ModelError::Solver("vehicle contact Jacobian is singular".into()))?;
-            for w in 0..WHEELS {
-                f[w] -= delta[w];
-            }
-        }
-        if !converged || f.iter().any(|x| !x.is_finite()) {
-            return Err(ModelError::Solver(format!(
-                "the wheel-rail forces did not converge in {MAX_NEWTON} Newton iterations"
-            )));
-        }
+        let f = close_contact(
+            self.hertz,
+            scale,
+            &z_free,
+            &sensitivity,
+            rail_top,
+            &[[0.0; WHEELS]; WHEELS],
+            &[0.0; WHEELS],
+            m.forces.map(|x| x.max(0.0)),
+        )?;
         let mut contact = Vector::zeros();
         for w in 0..WHEELS {
             contact[6 + w] = f[w];
@@ -274,6 +219,58 @@ impl VehicleIntegrator {
             forces: f,
         })
     }
+}
+
+/// The wheel–rail forces, N, that close the Hertz contact (coefficient
+/// `hertz`) at a step's end, by Newton's method from `start`: wheel w ends
+/// at `free[w]` + sum_j `sensitivity[w][j]` F_j m, the rail top under it
+/// at `rail_top[w]` + sum_j `compliance[w][j]` (F_j - `held[j]`) m.
+/// Converged when every residual is below the tolerance times `scale` N.
+#[allow(clippy::too_many_arguments)]
+fn close_contact(
+    hertz: f64,
+    scale: f64,
+    free: &[f64; WHEELS],
+    sensitivity: &[[f64; WHEELS]; WHEELS],
+    rail_top: &[f64; WHEELS],
+    compliance: &[[f64; WHEELS]; WHEELS],
+    held: &[f64; WHEELS],
+    start: [f64; WHEELS],
+) -> Result<[f64; WHEELS], ModelError> {
+    let mut f = start;
+    for _ in 0..MAX_NEWTON {
+        let mut residual = nalgebra::SVector::<f64, WHEELS>::zeros();
+        let mut jacobian = nalgebra::SMatrix::<f64, WHEELS, WHEELS>::identity();
+        for w in 0..WHEELS {
+            let wheel = free[w] + (0..WHEELS).map(|j| sensitivity[w][j] * f[j]).sum::<f64>();
+            let rail = rail_top[w]
+                + (0..WHEELS)
+                    .map(|j| compliance[w][j] * (f[j] - held[j]))
+                    .sum::<f64>();
+            let dz = wheel - rail;
+            residual[w] = f[w] - vehicle::hertz_force(dz, hertz);
+            let slope = vehicle::hertz_stiffness(dz, hertz);
+            for j in 0..WHEELS {
+                jacobian[(w, j)] -= slope * (sensitivity[w][j] - compliance[w][j]);
+            }
+        }
+        if residual.amax() < FORCE_TOLERANCE * scale {
+            return Ok(f);
+        }
+        let delta = jacobian
+            .lu()
+            .solve(&residual)
+            .ok_or_else(|| ModelError::Solver("vehicle contact Jacobian is singular".into()))?;
+        for w in 0..WHEELS {
+            f[w] -= delta[w];
+        }
+        if f.iter().any(|x| !x.is_finite()) {
+            break;
+        }
+    }
+    Err(ModelError::Solver(format!(
+        "the wheel-rail forces did not converge in {MAX_NEWTON} Newton iterations"
+    )))
 }
 
 #[cfg(test)]

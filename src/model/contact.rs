@@ -16,7 +16,7 @@ use super::WheelLoad;
 use crate::error::{Divergence, Input, InputValid, ModelError};
 use crate::factor::Factor;
 use crate::newmark::{Kinematics, BETA, GAMMA};
-use crate::vehicle::hertz_force;
+use crate::vehicle::{hertz_force, hertz_stiffness};
 
 /// A wheel standing on the rail.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -269,8 +269,8 @@ impl TrackModel {
                     - (0..n)
                         .map(|j| compliance[i * n + j] * forces[j])
                         .sum::<f64>();
-                let slope = if on_track[i] && dz > 0.0 {
-                    1.5 * dz.sqrt() / hertz.powf(1.5)
+                let slope = if on_track[i] {
+                    hertz_stiffness(dz, hertz)
                 } else {
                     0.0
                 };
