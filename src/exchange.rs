@@ -170,6 +170,17 @@ impl Sides {
         self.offsets.map(|d| self.start_x + self.speed * time + d)
     }
 
+    /// One track substep of `dt` s ending at `time` s, the wheels carrying
+    /// `forces` N.
+    fn step_rail(&mut self, time: f64, dt: f64, forces: &[f64; WHEELS]) -> Result<(), ModelError> {
+        let x = self.x(time);
+        let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
+            x: x[w],
+            force: forces[w],
+        });
+        self.rail.step(dt, &loads)
+    }
+
     fn rail_top(&self, time: f64) -> [f64; WHEELS] {
         let x = self.x(time);
         std::array::from_fn(|w| self.rail.rail_displacement(x[w]) + self.rail.irregularity(x[w]))
@@ -225,14 +236,10 @@ fn held_or_contact(
         let (wheel_state, given, rail_given) = (s.motion, s.forces, s.rail_top(t0));
         for m in 1..=substeps {
             let tau = m as f64 * dt;
-            let x = s.x(t0 + tau);
             if !contact {
-                let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
-                    x: x[w],
-                    force: given[w],
-                });
-                s.rail.step(dt, &loads)?;
+                s.step_rail(t0 + tau, dt, &given)?;
             } else {
+                let x = s.x(t0 + tau);
                 for (w, wheel) in wheels.iter_mut().enumerate() {
                     let (z, v, a) = (
                         wheel_state.q[6 + w],
@@ -415,12 +422,7 @@ fn compliance_corrected(
         let t0 = k as f64 * h;
         let at_start = latest;
         for m in 1..=substeps {
-            let x = s.x(t0 + m as f64 * dt);
-            let loads: [WheelLoad; WHEELS] = std::array::from_fn(|w| WheelLoad {
-                x: x[w],
-                force: held[w],
-            });
-            s.rail.step(dt, &loads)?;
+            s.step_rail(t0 + m as f64 * dt, dt, &held)?;
         }
         let at_end = read_rail(&mut s, t0 + h, dt, substeps)?;
         for _ in 0..substeps {

@@ -256,7 +256,10 @@ fn main() -> ExitCode {
     match run() {
         Ok(fmus) => {
             for fmu in fmus {
-                println!("wrote {}", fmu.display());
+                match fs::metadata(&fmu) {
+                    Ok(m) => println!("wrote {} ({:.2} MB)", fmu.display(), m.len() as f64 / 1e6),
+                    Err(_) => println!("wrote {}", fmu.display()),
+                }
             }
             ExitCode::SUCCESS
         }
