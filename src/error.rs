@@ -136,6 +136,19 @@ pub enum InputValid {
         /// Track length, m.
         length: f64,
     },
+    /// Within the moving window's reach: the loaded wheels, with the
+    /// window's margins around them and any mud-pumping zone near them,
+    /// fit in the window placed for the rearmost one.
+    WithinWindow {
+        /// Start of that window on the line, m.
+        start: f64,
+        /// End of that window on the line, m.
+        end: f64,
+        /// Track kept behind the rearmost loaded wheel, m.
+        rear_margin: f64,
+        /// Track kept ahead of the foremost loaded wheel, m.
+        front_margin: f64,
+    },
 }
 
 /// What a solution did that a physical one cannot.
@@ -263,6 +276,18 @@ impl ModelError {
                             names.parameter(Param::Track(TrackParam::TrackLength))
                         )
                     }
+                    InputValid::WithinWindow {
+                        start,
+                        end,
+                        rear_margin,
+                        front_margin,
+                    } => format!(
+                        "(at most {} m): the window [{start}, {end}] m keeps {rear_margin} m \
+                         behind the rearmost and {front_margin} m ahead of the foremost loaded \
+                         wheel and holds any mud-pumping zone near them whole; the wheels need \
+                         a longer window",
+                        end - front_margin
+                    ),
                 };
                 format!(
                     "input {} = {value:e} is outside its valid range {range}",

@@ -16,6 +16,7 @@ pub mod exchange;
 pub mod factor;
 pub mod grading;
 pub mod irregularity;
+pub mod line;
 pub mod mesh;
 pub mod model;
 pub mod newmark;

@@ -1,0 +1,305 @@
+//! A line of any length, computed on a window of track that follows the
+//! wheels.
+//!
+//! The line is described by track parameters whose `track.length` is the
+//! line's length, with the mud-pumping zone and the monitoring section in
+//! line coordinates. The model holds only a window of it: a track model
+//! over a whole number of slab periods starting at a whole number of slab
+//! periods, so that its slabs, fasteners and node columns fall where the
+//! line's do, with the absorbing end boundaries of any track model at its
+//! ends. Before each step the wheels' positions at the step's end are
+//! checked against the window's margins; when the foremost loaded wheel
+//! comes within the front margin of its end, the window moves forward by
+//! whole slab periods, to where the rearmost loaded wheel is the rear
+//! margin (rounded down to a slab period) from its start, and the state is
+//! carried across ([`transfer`]). The cost of a step is that of the
+//! window, whatever the line's length; windows over equal stretches of
+//! features share their model, so a move over intact track costs only the
+//! copy of the state.
+
+mod transfer;
+mod window;
+
+pub use window::{Span, WindowSettings};
+
+use crate::error::{Input, InputValid, ModelError};
+use crate::irregularity::Profile;
+use crate::model::{SectionResponse, TrackModel, TrackState, WheelLoad};
+use crate::newmark::Kinematics;
+use crate::params::TrackParams;
+
+/// The dynamic state of a line: its window and the window's state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineState {
+    /// Slab period the window starts at.
+    pub window_start: usize,
+    /// The state of the window's model.
+    pub track: TrackState,
+}
+
+/// A line computed on a window that follows the wheels.
+pub struct LineTrack {
+    line: TrackParams,
+    settings: WindowSettings,
+    /// Slab period the window starts at.
+    start: usize,
+    span: Span,
+    model: TrackModel,
+    profile: Option<Profile>,
+    /// Window models built since the line was.
+    builds: usize,
+    /// Moves of the window since the line was built.
+    moves: usize,
+    /// Loaded wheels in window coordinates, kept to avoid allocating.
+    local: Vec<WheelLoad>,
+}
+
+impl LineTrack {
+    /// Validates the line's parameters and builds the window at the line's
+    /// start. The unilateral contact is not available on a window.
+    pub fn new(line: TrackParams, settings: WindowSettings) -> Result<Self, ModelError> {
+        line.validate()?;
+        if line.contact_unilateral {
+            return Err(ModelError::Solver(
+                "the unilateral base-subgrade contact is not available on a moving window".into(),
+            ));
+        }
+        let span = window::span_at(&line, &settings, 0);
+        let model = TrackModel::new(window::window_params(&line, &span))?;
+        let profile = line
+            .irregularity_enabled
+            .then(|| Profile::generate(line.track_length, line.irregularity_seed as u64));
+        Ok(LineTrack {
+            line,
+            settings,
+            start: 0,
+            span,
+            model,
+            profile,
+            builds: 1,
+            moves: 0,
+            local: Vec::new(),
+        })
+    }
+
+    /// The line's parameters.
+    pub fn line(&self) -> &TrackParams {
+        &self.line
+    }
+
+    /// The window on the line now.
+    pub fn span(&self) -> Span {
+        self.span
+    }
+
+    /// The model of the window now.
+    pub fn model(&self) -> &TrackModel {
+        &self.model
+    }
+
+    /// Window models built since the line was (the first included).
+    pub fn builds(&self) -> usize {
+        self.builds
+    }
+
+    /// Moves of the window since the line was built.
+    pub fn moves(&self) -> usize {
+        self.moves
+    }
+
+    /// Simulation time, s.
+    pub fn time(&self) -> f64 {
+        self.model.time()
+    }
+
+    /// Checks `wheels` against the line and moves the window so that the
+    /// loaded ones keep their margins and every mud-pumping zone near them
+    /// is modelled.
+    fn follow(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        let length = self.line.track_length;
+        let mut loaded = (f64::INFINITY, f64::NEG_INFINITY);
+        for (i, w) in wheels.iter().enumerate() {
+            if !w.force.is_finite() {
+                return Err(ModelError::input(
+                    Input::WheelForce(i),
+                    w.force,
+                    InputValid::Finite,
+                ));
+            }
+            let on_line = w.x >= 0.0 && w.x <= length;
+            if !w.x.is_finite() || (!on_line && w.force != 0.0) {
+                return Err(ModelError::input(
+                    Input::WheelPosition(i),
+                    w.x,
+                    InputValid::OnTrackWhileLoaded { length },
+                ));
+            }
+            if w.force != 0.0 {
+                loaded = (loaded.0.min(w.x), loaded.1.max(w.x));
+            }
+        }
+        let (lo, hi) = loaded;
+        if lo > hi {
+            return Ok(());
+        }
+        let s = &self.settings;
+        let reach = (lo - s.rear_margin, hi + s.front_margin);
+        let fits = |span: &Span| {
+            window::keeps_margins(&self.line, s, span, lo, hi)
+                && (!window::zone_overlaps(&self.line, reach.0, reach.1)
+                    || window::models_zone(&self.line, span))
+        };
+        if fits(&self.span) {
+            return Ok(());
+        }
+        let start = window::start_for(&self.line, s, lo);
+        let span = window::span_at(&self.line, s, start);
+        if !fits(&span) {
+            let i = wheels
+                .iter()
+                .position(|w| w.force != 0.0 && w.x == hi)
+                .unwrap_or(0);
+            return Err(ModelError::input(
+                Input::WheelPosition(i),
+                hi,
+                InputValid::WithinWindow {
+                    start: span.start,
+                    end: span.end(),
+                    rear_margin: s.rear_margin,
+                    front_margin: s.front_margin,
+                },
+            ));
+        }
+        self.move_to(start, span)
+    }
+
+    /// Moves the window to start at slab period `start`, carrying the
+    /// state; on error the window and its state are as they were.
+    fn move_to(&mut self, start: usize, span: Span) -> Result<(), ModelError> {
+        let params = window::window_params(&self.line, &span);
+        let old = self.model.state();
+        let from = Kinematics {
+            u: old.displacement,
+            v: old.velocity,
+            a: old.acceleration,
+        };
+        let shift = span.start - self.span.start;
+        let built = if params == *self.model.params() {
+            None
+        } else {
+            let mut model = TrackModel::new(params)?;
+            model.prepare_step(self.model.params().dt)?;
+            Some(model)
+        };
+        let target = built.as_ref().unwrap_or(&self.model);
+        let carried = transfer::carry(self.model.mesh(), &from, target.mesh(), shift);
+        let state = TrackState {
+            time: old.time,
+            displacement: carried.u,
+            velocity: carried.v,
+            acceleration: carried.a,
+        };
+        match built {
+            Some(mut model) => {
+                model.restore(&state)?;
+                self.model = model;
+                self.builds += 1;
+            }
+            None => self.model.restore(&state)?,
+        }
+        self.start = start;
+        self.span = span;
+        self.moves += 1;
+        Ok(())
+    }
+
+    /// Moves the window for `wheels` (line positions), then runs `act` on
+    /// the window's model with the loaded ones in window coordinates.
+    fn with_wheels(
+        &mut self,
+        wheels: &[WheelLoad],
+        act: impl FnOnce(&mut TrackModel, &[WheelLoad]) -> Result<(), ModelError>,
+    ) -> Result<(), ModelError> {
+        self.follow(wheels)?;
+        let start = self.span.start;
+        self.local.clear();
+        self.local
+            .extend(wheels.iter().filter(|w| w.force != 0.0).map(|w| WheelLoad {
+                x: w.x - start,
+                force: w.force,
+            }));
+        act(&mut self.model, &self.local)
+    }
+
+    /// Static equilibrium under `wheels` (line positions), with the window
+    /// placed for them.
+    pub fn equilibrate(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        self.with_wheels(wheels, |model, local| model.equilibrate(local))
+    }
+
+    /// Advances one step of `dt` s under `wheels` (line positions, loads
+    /// at the step's end), moving the window first if they need it.
+    pub fn step(&mut self, dt: f64, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        self.with_wheels(wheels, |model, local| model.step(dt, local))
+    }
+
+    /// Rail displacement at line position `x` m, m (0 outside the window).
+    pub fn rail_displacement(&self, x: f64) -> f64 {
+        if !self.span.holds(x) {
+            return 0.0;
+        }
+        self.model.rail_displacement(x - self.span.start)
+    }
+
+    /// Vertical irregularity at line position `x` m, m (0 when disabled).
+    pub fn irregularity(&self, x: f64) -> f64 {
+        self.profile.as_ref().map_or(0.0, |p| p.at(x))
+    }
+
+    /// Responses at the line's monitoring section; all 0 while the window
+    /// does not hold it.
+    pub fn section(&self) -> SectionResponse {
+        if !self.span.holds(self.line.monitor_x) {
+            return SectionResponse::default();
+        }
+        self.model.section()
+    }
+
+    /// Restores a state taken from a line with the same parameters and
+    /// window settings, rebuilding the window it was taken on.
+    pub fn restore(&mut self, state: &LineState) -> Result<(), ModelError> {
+        if state.window_start > window::last_start(&self.line) {
+            return Err(ModelError::InvalidState(format!(
+                "window start {} is beyond the line's last one, {}",
+                state.window_start,
+                window::last_start(&self.line)
+            )));
+        }
+        if state.window_start == self.start {
+            self.model.restore(&state.track)?;
+            return Ok(());
+        }
+        let span = window::span_at(&self.line, &self.settings, state.window_start);
+        let params = window::window_params(&self.line, &span);
+        if params == *self.model.params() {
+            self.model.restore(&state.track)?;
+        } else {
+            let mut model = TrackModel::new(params)?;
+            model.prepare_step(self.model.params().dt)?;
+            model.restore(&state.track)?;
+            self.model = model;
+            self.builds += 1;
+        }
+        self.start = state.window_start;
+        self.span = span;
+        Ok(())
+    }
+
+    /// A copy of the dynamic state.
+    pub fn state(&self) -> LineState {
+        LineState {
+            window_start: self.start,
+            track: self.model.state(),
+        }
+    }
+}

@@ -1,0 +1,145 @@
+//! Where the window lies on the line, and the track parameters of a window.
+
+use crate::params::{MudPumping, TrackParams};
+
+/// How the computation follows the wheels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WindowSettings {
+    /// Length of the window, m (rounded down to whole slab periods).
+    pub length: f64,
+    /// Track kept behind the rearmost loaded wheel, m.
+    pub rear_margin: f64,
+    /// Track kept ahead of the foremost loaded wheel, m.
+    pub front_margin: f64,
+}
+
+/// A window: its start on the line (a whole number of slab periods) and
+/// its length, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Span {
+    /// Start on the line, m.
+    pub start: f64,
+    /// Length, m.
+    pub length: f64,
+}
+
+impl Span {
+    /// End on the line, m.
+    pub fn end(&self) -> f64 {
+        self.start + self.length
+    }
+
+    /// Whether line position `x` m lies in the window.
+    pub fn holds(&self, x: f64) -> bool {
+        x >= self.start && x <= self.end()
+    }
+}
+
+/// The window of `settings` on `line` that starts at slab period `k`.
+pub fn span_at(line: &TrackParams, settings: &WindowSettings, k: usize) -> Span {
+    let period = line.slab_period();
+    let periods = (settings.length / period + 1e-9).floor().max(2.0);
+    let start = k as f64 * period;
+    Span {
+        start,
+        length: (periods * period).min(line.track_length - start),
+    }
+}
+
+/// The last slab period a window may start at: the one that leaves at
+/// least two slab periods of line (the shortest track the model builds).
+pub fn last_start(line: &TrackParams) -> usize {
+    let periods = line.track_length / line.slab_period();
+    ((periods - 2.0).floor().max(0.0)) as usize
+}
+
+/// The slab period the window starts at for loaded wheels from `lo` m:
+/// the rearmost one at least the rear margin from the start, and a
+/// mud-pumping zone within the rear margin at least a slab period from it
+/// (so that the window models it whole).
+pub fn start_for(line: &TrackParams, settings: &WindowSettings, lo: f64) -> usize {
+    let period = line.slab_period();
+    let mut rear = lo - settings.rear_margin;
+    if zone_overlaps(line, rear, lo) {
+        rear = rear.min(line.mud_pumping.start - period);
+    }
+    let k = (rear / period).floor();
+    (k.max(0.0) as usize).min(last_start(line))
+}
+
+/// Whether the window keeps the margins around loaded wheels in [`lo`,
+/// `hi`] m (a margin cut by the line's end is kept by the line's end).
+pub fn keeps_margins(
+    line: &TrackParams,
+    settings: &WindowSettings,
+    span: &Span,
+    lo: f64,
+    hi: f64,
+) -> bool {
+    let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin;
+    let at_line_end = span.end() >= line.track_length - 1e-9;
+    let front_ok = at_line_end || span.end() - hi >= settings.front_margin;
+    rear_ok && front_ok
+}
+
+/// Whether the mud-pumping zone lies in the window with a slab period of
+/// intact track to spare at each window end (at a line end, the line's
+/// own end rules apply).
+fn zone_inside(line: &TrackParams, span: &Span) -> bool {
+    let zone = &line.mud_pumping;
+    let period = line.slab_period();
+    let rear = if span.start == 0.0 { 0.0 } else { period };
+    let front = if span.end() >= line.track_length - 1e-9 {
+        0.0
+    } else {
+        period
+    };
+    zone.start >= span.start + rear && zone.end() <= span.end() - front
+}
+
+/// Whether the zone overlaps [`lo`, `hi`] m of the line.
+pub fn zone_overlaps(line: &TrackParams, lo: f64, hi: f64) -> bool {
+    let zone = &line.mud_pumping;
+    zone.is_defect() && zone.end() >= lo && zone.start <= hi
+}
+
+/// Whether the window models the zone: it does when the zone lies inside
+/// with room to spare. A zone cut by a window end is left out, as intact
+/// track: the window is placed so that this happens only far from the
+/// wheels (see [`zone_overlaps`]).
+pub fn models_zone(line: &TrackParams, span: &Span) -> bool {
+    line.mud_pumping.is_defect() && zone_inside(line, span)
+}
+
+/// The track parameters of the window `span` of `line`: the line's, in
+/// window coordinates, with the zone when the window models it, and the
+/// line's monitoring section when the window holds it. A window without
+/// the section reads its (unused) monitor at the centre of its last slab,
+/// ahead of the wheels: so windows over the same stretch of features have
+/// equal parameters and share one model.
+pub fn window_params(line: &TrackParams, span: &Span) -> TrackParams {
+    let mut p = line.clone();
+    p.track_length = span.length;
+    p.irregularity_enabled = false;
+    p.mud_pumping = if models_zone(line, span) {
+        MudPumping {
+            start: line.mud_pumping.start - span.start,
+            ..line.mud_pumping
+        }
+    } else {
+        MudPumping {
+            start: 0.0,
+            length: 0.0,
+            residual: 1.0,
+            ..line.mud_pumping
+        }
+    };
+    p.monitor_x = if span.holds(line.monitor_x) {
+        line.monitor_x - span.start
+    } else {
+        let period = line.slab_period();
+        let slabs = (span.length / period + 1e-9).floor();
+        (slabs - 0.5) * period
+    };
+    p
+}

@@ -1,0 +1,171 @@
+//! The moving window against the same line computed as one fixed track.
+//!
+//! The displacement tolerance, 1 % of the peak, is the accuracy asked of
+//! the window; the window's own error is measured by the
+//! `window_margins` program (0.05 % at these settings). Accelerations are
+//! not asserted: moving the window still disturbs them (docs/model.md).
+
+use track_subgrade::error::InputValid;
+use track_subgrade::line::{LineTrack, WindowSettings};
+use track_subgrade::params::MudPumping;
+use track_subgrade::passage::static_wheels;
+use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::{ModelError, TrackModel, TrackParams, WheelLoad};
+
+const MONITOR: f64 = 103.32;
+const SPEED: f64 = 250.0 / 3.6;
+
+fn line(length: f64) -> TrackParams {
+    TrackParams {
+        track_length: length,
+        monitor_x: MONITOR,
+        mud_pumping: MudPumping {
+            start: MONITOR - 3.15,
+            length: 6.3,
+            ..TrackParams::default().mud_pumping
+        },
+        ..TrackParams::default()
+    }
+}
+
+fn settings() -> WindowSettings {
+    WindowSettings {
+        length: 100.8,
+        rear_margin: 30.0,
+        front_margin: 30.0,
+    }
+}
+
+fn wheels_at(centre: f64) -> [WheelLoad; 4] {
+    static_wheels(&VehicleParams::default(), centre)
+}
+
+#[test]
+fn a_window_as_long_as_the_line_is_the_fixed_track() {
+    let p = line(201.6);
+    let whole = WindowSettings {
+        length: 201.6,
+        ..settings()
+    };
+    let mut fixed = TrackModel::new(p.clone()).unwrap();
+    let mut moving = LineTrack::new(p.clone(), whole).unwrap();
+    fixed.equilibrate(&wheels_at(60.0)).unwrap();
+    moving.equilibrate(&wheels_at(60.0)).unwrap();
+    for k in 1..=200 {
+        let w = wheels_at(60.0 + SPEED * p.dt * k as f64);
+        fixed.step(p.dt, &w).unwrap();
+        moving.step(p.dt, &w).unwrap();
+    }
+    assert_eq!(moving.moves(), 0);
+    assert_eq!(moving.section(), fixed.section());
+    assert_eq!(
+        moving.rail_displacement(70.0),
+        fixed.rail_displacement(70.0)
+    );
+}
+
+#[test]
+fn displacement_peaks_on_a_moving_window_match_the_fixed_track() {
+    let p = line(201.6);
+    let (first, last) = (50.0, 140.0);
+    let mut fixed = TrackModel::new(p.clone()).unwrap();
+    let mut moving = LineTrack::new(p.clone(), settings()).unwrap();
+    fixed.equilibrate(&wheels_at(first)).unwrap();
+    moving.equilibrate(&wheels_at(first)).unwrap();
+    let steps = ((last - first) / SPEED / p.dt).round() as usize;
+    let (mut peak_fixed, mut peak_moving) = ([0.0f64; 3], [0.0f64; 3]);
+    for k in 1..=steps {
+        let w = wheels_at(first + SPEED * p.dt * k as f64);
+        fixed.step(p.dt, &w).unwrap();
+        moving.step(p.dt, &w).unwrap();
+        for (peak, s) in [
+            (&mut peak_fixed, fixed.section()),
+            (&mut peak_moving, moving.section()),
+        ] {
+            for (p, v) in peak.iter_mut().zip([s.rail_z, s.slab_z, s.base_z]) {
+                *p = p.max(v.abs());
+            }
+        }
+    }
+    assert!(moving.moves() >= 3, "{} moves", moving.moves());
+    for (name, (m, f)) in ["rail", "slab", "base"]
+        .iter()
+        .zip(peak_moving.iter().zip(&peak_fixed))
+    {
+        let error = (m / f - 1.0).abs();
+        println!(
+            "{name}: fixed {f:.6e} m, moving {m:.6e} m, error {:.4} %",
+            100.0 * error
+        );
+        assert!(error < 0.01, "{name}");
+    }
+}
+
+#[test]
+fn the_window_holds_as_many_dofs_on_a_long_line_as_on_a_short_one() {
+    let dofs = |length: f64| {
+        let mut moving = LineTrack::new(line(length), settings()).unwrap();
+        moving.equilibrate(&wheels_at(150.0)).unwrap();
+        (moving.model().dof_count(), moving.span())
+    };
+    let (short, span_short) = dofs(403.2);
+    let (long, span_long) = dofs(4032.0);
+    assert_eq!(short, long);
+    assert_eq!(span_short, span_long);
+    let fixed = TrackModel::new(line(403.2)).unwrap().dof_count();
+    assert!(
+        short * 3 < fixed,
+        "window {short} dofs, fixed track {fixed}"
+    );
+}
+
+#[test]
+fn a_state_taken_before_a_move_restores_across_it() {
+    let p = line(201.6);
+    let mut moving = LineTrack::new(p.clone(), settings()).unwrap();
+    moving.equilibrate(&wheels_at(55.0)).unwrap();
+    let run = |moving: &mut LineTrack, from: usize, to: usize| {
+        for k in from..to {
+            moving
+                .step(p.dt, &wheels_at(55.0 + SPEED * p.dt * k as f64))
+                .unwrap();
+        }
+    };
+    run(&mut moving, 1, 100);
+    let saved = moving.state();
+    let moves = moving.moves();
+    run(&mut moving, 100, 3000);
+    assert!(moving.moves() > moves, "the run must cross a move");
+    let first = (moving.section(), moving.rail_displacement(100.0));
+    moving.restore(&saved).unwrap();
+    run(&mut moving, 100, 3000);
+    assert_eq!((moving.section(), moving.rail_displacement(100.0)), first);
+}
+
+#[test]
+fn wheels_beyond_the_line_or_the_windows_reach_are_errors_that_change_nothing() {
+    let p = line(201.6);
+    let mut moving = LineTrack::new(p.clone(), settings()).unwrap();
+    moving.equilibrate(&wheels_at(60.0)).unwrap();
+    moving.step(p.dt, &wheels_at(60.01)).unwrap();
+    let before = moving.state();
+    let mut off_line = wheels_at(60.02);
+    off_line[0].x = 201.7;
+    match moving.step(p.dt, &off_line) {
+        Err(ModelError::InvalidInput { value, valid, .. }) => {
+            assert_eq!(value, 201.7);
+            assert_eq!(valid, InputValid::OnTrackWhileLoaded { length: 201.6 });
+        }
+        other => panic!("{other:?}"),
+    }
+    let mut spread = wheels_at(60.02);
+    spread[0].x = spread[3].x + 60.0;
+    match moving.step(p.dt, &spread) {
+        Err(ModelError::InvalidInput {
+            valid: InputValid::WithinWindow { .. },
+            ..
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(moving.state(), before);
+}
