@@ -8,6 +8,7 @@
 
 use crate::error::{Divergence, ModelError};
 use crate::model::{SectionResponse, TrackModel, WheelLoad};
+use crate::track::Track;
 use crate::vehicle::{VehicleParams, WHEELS};
 use crate::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
 
@@ -30,9 +31,9 @@ pub struct CoupledSample {
     pub iterations: usize,
 }
 
-/// The coupled vehicle-track system.
-pub struct Coupled {
-    track: TrackModel,
+/// The coupled vehicle-track system, on a fixed track or a line.
+pub struct Coupled<T: Track = TrackModel> {
+    track: T,
     vehicle: VehicleIntegrator,
     motion: VehicleMotion,
     dt: f64,
@@ -42,17 +43,17 @@ pub struct Coupled {
     pub tolerance: f64,
 }
 
-impl Coupled {
+impl<T: Track> Coupled<T> {
     /// Places the car centre at `start_x` m, running at `speed` m/s, in
     /// static equilibrium on the track.
     pub fn new(
-        track: TrackModel,
+        track: T,
         vehicle: VehicleParams,
         speed: f64,
         start_x: f64,
     ) -> Result<Self, ModelError> {
         let vehicle = VehicleIntegrator::new(vehicle)?;
-        let dt = track.params().dt;
+        let dt = track.dt();
         let motion = vehicle.equilibrium(&[0.0; WHEELS])?;
         let mut coupled = Coupled {
             track,
@@ -70,12 +71,12 @@ impl Coupled {
     /// The track and the vehicle's motion in their joint static
     /// equilibrium (or wherever the steps left them), for a run by another
     /// scheme from the same start.
-    pub fn into_parts(self) -> (TrackModel, VehicleMotion) {
+    pub fn into_parts(self) -> (T, VehicleMotion) {
         (self.track, self.motion)
     }
 
     /// The track model.
-    pub fn track(&self) -> &TrackModel {
+    pub fn track(&self) -> &T {
         &self.track
     }
 
@@ -125,8 +126,9 @@ impl Coupled {
     pub fn step(&mut self) -> Result<CoupledSample, ModelError> {
         let time = self.track.time() + self.dt;
         let x = self.wheel_x(time);
-        let saved = self.track.state();
         let mut f = self.motion.forces;
+        self.track.place(&Self::loads(&x, &f))?;
+        let saved = self.track.state();
         let mut previous_residual: Option<[f64; WHEELS]> = None;
         let mut relaxation = 0.5;
         let scale = self.vehicle.params().weight() / WHEELS as f64;

@@ -27,6 +27,7 @@ pub mod passage;
 pub mod range;
 pub mod sparse;
 pub mod splitmix;
+pub mod track;
 pub mod vehicle;
 pub mod vehicle_dynamics;
 pub mod vehicle_settings;

@@ -82,6 +82,9 @@ pub struct Mesh {
     pub dof_count: usize,
 }
 
+/// Positions closer than this are the same column, m.
+const SAME: f64 = 1e-9;
+
 /// Halvings of the element length towards a mud-pumping zone edge.
 const EDGE_GRADING_LEVELS: u32 = 3;
 
@@ -194,6 +197,61 @@ fn add_monitor_column(mandatory: &mut Vec<f64>, monitor: f64, min_gap: f64) {
     }
 }
 
+/// Node columns of the track `p` with slabs `layout`, m: the mandatory
+/// breakpoints, the zone's graded ones and the refinements.
+fn node_columns(p: &TrackParams, layout: &[SlabLayout]) -> Vec<f64> {
+    let mut mandatory = vec![0.0, p.track_length];
+    for s in layout {
+        mandatory.extend([s.start, s.end]);
+        mandatory.extend(&s.fasteners);
+    }
+    // The edges of the mud-pumping zone are columns, with columns graded
+    // towards them: the base bears on the subgrade there with a pressure
+    // peak that uniform elements of the default length under-resolve by
+    // several per cent in the deflection over the void.
+    // A zone with full residual support changes nothing and refines nothing.
+    let zone = &p.mud_pumping;
+    let defect = zone.is_defect();
+    let mut optional = Vec::new();
+    if defect {
+        for edge in [zone.start, zone.end()] {
+            optional.push(edge);
+            for k in 1..=EDGE_GRADING_LEVELS {
+                let d =
+                    p.element_length * ((1 << k) - 1) as f64 / (1 << EDGE_GRADING_LEVELS) as f64;
+                optional.extend(
+                    [edge - d, edge + d]
+                        .iter()
+                        .filter(|&&x| x > 0.0 && x < p.track_length),
+                );
+            }
+        }
+    }
+    // Over the zone the slab and base span the void as plates in strong
+    // bending, and get elements of a quarter of the length. A band
+    // around the monitoring section gets the finest grading step in
+    // every mesh, zone or not, and no zone columns: a zone there would
+    // otherwise refine the monitor's mesh, and a short one would read
+    // stiffer than intact track.
+    let margin = p.element_length;
+    let (zone_lo, zone_hi) = (zone.start - margin, zone.end() + margin);
+    let band = MONITOR_BAND_ELEMENTS * p.element_length;
+    let max_len = |xm: f64| {
+        let in_zone = defect && xm > zone_lo && xm < zone_hi;
+        if (xm - p.monitor_x).abs() < band {
+            p.element_length / (1 << EDGE_GRADING_LEVELS) as f64
+        } else if in_zone {
+            0.25 * p.element_length
+        } else {
+            p.element_length
+        }
+    };
+    optional.retain(|&x| (x - p.monitor_x).abs() >= band);
+    let min_gap = MIN_GAP_FRACTION * p.element_length;
+    add_monitor_column(&mut mandatory, p.monitor_x, min_gap);
+    columns(mandatory, optional, min_gap, max_len)
+}
+
 struct Numbering {
     next: usize,
 }
@@ -211,57 +269,52 @@ impl Mesh {
     /// Generates the mesh; parameters must already be validated.
     pub fn generate(p: &TrackParams) -> Result<Mesh, ModelError> {
         let layout = slab_layout(p)?;
-        let mut mandatory = vec![0.0, p.track_length];
-        for s in &layout {
-            mandatory.extend([s.start, s.end]);
-            mandatory.extend(&s.fasteners);
+        let x = node_columns(p, &layout);
+        Self::assemble_blocks(p, &layout, x)
+    }
+
+    /// The node columns [`Mesh::generate`] places for `p`, m; parameters
+    /// must already be validated.
+    pub fn columns(p: &TrackParams) -> Result<Vec<f64>, ModelError> {
+        Ok(node_columns(p, &slab_layout(p)?))
+    }
+
+    /// The mesh of `p` on the node columns `x` (m, increasing, from 0 to
+    /// `track.length`, with a column at every slab end and fastener of
+    /// `p`): a window of a line takes the line's columns, so that it
+    /// meshes its stretch as the line does.
+    pub fn on_columns(p: &TrackParams, x: Vec<f64>) -> Result<Mesh, ModelError> {
+        let layout = slab_layout(p)?;
+        let bad = |detail: String| Err(ModelError::Solver(format!("mesh columns: {detail}")));
+        let finite = x.iter().all(|v| v.is_finite());
+        if x.len() < 2 || !finite || x.windows(2).any(|w| w[1] <= w[0]) {
+            return bad("not finite and increasing".into());
         }
-        // The edges of the mud-pumping zone are columns, with columns graded
-        // towards them: the base bears on the subgrade there with a pressure
-        // peak that uniform elements of the default length under-resolve by
-        // several per cent in the deflection over the void.
-        // A zone with full residual support changes nothing and refines nothing.
-        let zone = &p.mud_pumping;
-        let defect = zone.is_defect();
-        let mut optional = Vec::new();
-        if defect {
-            for edge in [zone.start, zone.end()] {
-                optional.push(edge);
-                for k in 1..=EDGE_GRADING_LEVELS {
-                    let d = p.element_length * ((1 << k) - 1) as f64
-                        / (1 << EDGE_GRADING_LEVELS) as f64;
-                    optional.extend(
-                        [edge - d, edge + d]
-                            .iter()
-                            .filter(|&&x| x > 0.0 && x < p.track_length),
-                    );
+        let ends = [x[0], x[x.len() - 1]];
+        if ends[0].abs() > SAME || (ends[1] - p.track_length).abs() > SAME {
+            return bad(format!(
+                "from {} to {} m, not 0 to {} m",
+                ends[0], ends[1], p.track_length
+            ));
+        }
+        for s in &layout {
+            for &xv in [s.start, s.end].iter().chain(&s.fasteners) {
+                let i = x.partition_point(|&c| c < xv - SAME);
+                if i == x.len() || (x[i] - xv).abs() > SAME {
+                    return bad(format!("no column at {xv} m, a slab end or fastener"));
                 }
             }
         }
-        // Over the zone the slab and base span the void as plates in strong
-        // bending, and get elements of a quarter of the length. A band
-        // around the monitoring section gets the finest grading step in
-        // every mesh, zone or not, and no zone columns: a zone there would
-        // otherwise refine the monitor's mesh, and a short one would read
-        // stiffer than intact track.
-        let margin = p.element_length;
-        let (zone_lo, zone_hi) = (zone.start - margin, zone.end() + margin);
-        let band = MONITOR_BAND_ELEMENTS * p.element_length;
-        let max_len = |xm: f64| {
-            let in_zone = defect && xm > zone_lo && xm < zone_hi;
-            if (xm - p.monitor_x).abs() < band {
-                p.element_length / (1 << EDGE_GRADING_LEVELS) as f64
-            } else if in_zone {
-                0.25 * p.element_length
-            } else {
-                p.element_length
-            }
-        };
-        optional.retain(|&x| (x - p.monitor_x).abs() >= band);
-        let min_gap = MIN_GAP_FRACTION * p.element_length;
-        add_monitor_column(&mut mandatory, p.monitor_x, min_gap);
-        let x = columns(mandatory, optional, min_gap, max_len);
-        let column_of = |xv: f64| -> usize { x.partition_point(|&c| c < xv - 1e-9) };
+        Self::assemble_blocks(p, &layout, x)
+    }
+
+    /// Blocks, numbering and fasteners on the node columns `x`.
+    fn assemble_blocks(
+        p: &TrackParams,
+        layout: &[SlabLayout],
+        x: Vec<f64>,
+    ) -> Result<Mesh, ModelError> {
+        let column_of = |xv: f64| -> usize { x.partition_point(|&c| c < xv - SAME) };
         let divisions = p.rail_divisions as usize;
         let rail_count = (x.len() - 1) * divisions + 1;
         let rail_x: Vec<f64> = (0..rail_count)
@@ -325,7 +378,8 @@ impl Mesh {
                 i * divisions..rail_count
             };
             for r in rail_nodes {
-                let pinned = r == 0 || r == rail_count - 1;
+                let [start, end] = p.rail_ends_pinned;
+                let pinned = (start && r == 0) || (end && r == rail_count - 1);
                 rail_dofs[r] = [numbering.take(!pinned), numbering.take(true)];
             }
             while slab_cursor < slabs.len()
@@ -462,6 +516,25 @@ mod tests {
             seen[*d] = true;
         }
         assert!(seen.iter().all(|&s| s));
+    }
+
+    #[test]
+    fn a_mesh_on_its_own_columns_is_the_generated_one_and_bad_columns_are_refused() {
+        let (p, generated) = mesh(|_| {});
+        let x = Mesh::columns(&p).unwrap();
+        assert_eq!(x, generated.x);
+        let again = Mesh::on_columns(&p, x.clone()).unwrap();
+        assert_eq!(again.dof_count, generated.dof_count);
+        assert_eq!(again.rail_x, generated.rail_x);
+        let fastener = generated.x[generated.fasteners[3].column];
+        let without: Vec<f64> = x.iter().copied().filter(|&c| c != fastener).collect();
+        assert!(Mesh::on_columns(&p, without).is_err());
+        let mut short = x.clone();
+        short.pop();
+        assert!(Mesh::on_columns(&p, short).is_err());
+        let mut unordered = x;
+        unordered.swap(1, 2);
+        assert!(Mesh::on_columns(&p, unordered).is_err());
     }
 
     #[test]

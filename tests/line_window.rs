@@ -1,9 +1,11 @@
 //! The moving window against the same line computed as one fixed track.
 //!
-//! The displacement tolerance, 1 % of the peak, is the accuracy asked of
-//! the window; the window's own error is measured by the
-//! `window_margins` program (0.05 % at these settings). Accelerations are
-//! not asserted: moving the window still disturbs them (docs/model.md).
+//! The tolerances are the accuracy asked of the window: 1 % of the peak
+//! displacements, 3 % of the peak slab and base accelerations. The peak
+//! subgrade acceleration is printed, not asserted: the fixed track itself
+//! changes it by 3.1 % when lengthened beyond its far end (the
+//! `window_margins` program prints both), so it cannot judge a window to
+//! 3 %.
 
 use track_subgrade::error::InputValid;
 use track_subgrade::line::{LineTrack, WindowSettings};
@@ -65,7 +67,7 @@ fn a_window_as_long_as_the_line_is_the_fixed_track() {
 }
 
 #[test]
-fn displacement_peaks_on_a_moving_window_match_the_fixed_track() {
+fn peaks_of_a_passage_on_a_moving_window_match_the_fixed_track() {
     let p = line(201.6);
     let (first, last) = (50.0, 140.0);
     let mut fixed = TrackModel::new(p.clone()).unwrap();
@@ -73,31 +75,52 @@ fn displacement_peaks_on_a_moving_window_match_the_fixed_track() {
     fixed.equilibrate(&wheels_at(first)).unwrap();
     moving.equilibrate(&wheels_at(first)).unwrap();
     let steps = ((last - first) / SPEED / p.dt).round() as usize;
-    let (mut peak_fixed, mut peak_moving) = ([0.0f64; 3], [0.0f64; 3]);
+    let (mut peak_fixed, mut peak_moving) = ([0.0f64; 6], [0.0f64; 6]);
     for k in 1..=steps {
-        let w = wheels_at(first + SPEED * p.dt * k as f64);
+        let centre = first + SPEED * p.dt * k as f64;
+        let w = wheels_at(centre);
         fixed.step(p.dt, &w).unwrap();
         moving.step(p.dt, &w).unwrap();
+        // The passage: the car within its length and 5 m of the section.
+        if (centre - MONITOR).abs() > 30.0 {
+            continue;
+        }
         for (peak, s) in [
             (&mut peak_fixed, fixed.section()),
             (&mut peak_moving, moving.section()),
         ] {
-            for (p, v) in peak.iter_mut().zip([s.rail_z, s.slab_z, s.base_z]) {
+            let values = [
+                s.rail_z,
+                s.slab_z,
+                s.base_z,
+                s.slab_a,
+                s.base_a,
+                s.subgrade_a,
+            ];
+            for (p, v) in peak.iter_mut().zip(values) {
                 *p = p.max(v.abs());
             }
         }
     }
     assert!(moving.moves() >= 3, "{} moves", moving.moves());
-    for (name, (m, f)) in ["rail", "slab", "base"]
-        .iter()
-        .zip(peak_moving.iter().zip(&peak_fixed))
-    {
+    let names = [
+        "rail z",
+        "slab z",
+        "base z",
+        "slab a",
+        "base a",
+        "subgrade a",
+    ];
+    let tolerance = [0.01, 0.01, 0.01, 0.03, 0.03, f64::INFINITY];
+    for k in 0..6 {
+        let (m, f) = (peak_moving[k], peak_fixed[k]);
         let error = (m / f - 1.0).abs();
         println!(
-            "{name}: fixed {f:.6e} m, moving {m:.6e} m, error {:.4} %",
+            "{}: fixed {f:.6e}, moving {m:.6e}, error {:.4} %",
+            names[k],
             100.0 * error
         );
-        assert!(error < 0.01, "{name}");
+        assert!(error < tolerance[k], "{}", names[k]);
     }
 }
 
@@ -117,6 +140,37 @@ fn the_window_holds_as_many_dofs_on_a_long_line_as_on_a_short_one() {
         short * 3 < fixed,
         "window {short} dofs, fixed track {fixed}"
     );
+}
+
+#[test]
+fn a_window_has_the_node_columns_of_the_line_on_its_stretch() {
+    let p = line(201.6);
+    let columns = track_subgrade::mesh::Mesh::columns(&p).unwrap();
+    let mut moving = LineTrack::new(p.clone(), settings()).unwrap();
+    moving.equilibrate(&wheels_at(55.0)).unwrap();
+    for k in 1..=4000 {
+        moving
+            .step(p.dt, &wheels_at(55.0 + SPEED * p.dt * k as f64))
+            .unwrap();
+        let span = moving.span();
+        let own: Vec<f64> = moving
+            .model()
+            .mesh()
+            .x
+            .iter()
+            .map(|x| x + span.start)
+            .collect();
+        let line: Vec<f64> = columns
+            .iter()
+            .copied()
+            .filter(|&x| x > span.start + 1e-9 && x < span.end() - 1e-9)
+            .collect();
+        assert_eq!(own.len(), line.len() + 2, "window {span:?}");
+        for (a, b) in own[1..own.len() - 1].iter().zip(&line) {
+            assert!((a - b).abs() < 1e-9, "window {span:?}: {a} against {b}");
+        }
+    }
+    assert!(moving.moves() >= 2);
 }
 
 #[test]

@@ -1,28 +1,36 @@
-//! How long the moving window's margins must be: the car's four static
-//! wheel loads cross 6.3 m of mud pumping at 250 km/h on a 201.6 m line,
-//! computed once on the whole line as one fixed track and then on windows
-//! with several margins. Prints, per window, the largest relative error of
-//! the peak displacements (rail, slab, base) and of the peak accelerations
-//! (slab, base, subgrade) at the monitoring section against the fixed
-//! track, the window models built, and the median time per step. The peaks
-//! are those of the passage: while the car centre is within
-//! [`PASSAGE`] of the section, so that the waves of the sudden start (which
-//! a window absorbs and the fixed track keeps reflecting) stay out.
+//! How long the moving window's margins must be. The car's four static
+//! wheel loads cross 6.3 m of mud pumping at 250 km/h on a 302.4 m line,
+//! computed on the whole line as one fixed track and then on windows
+//! with several margins. Prints, per run, the largest relative error of
+//! the peak displacements (rail, slab, base) and the errors of the peak
+//! accelerations (slab, base, subgrade) at the monitoring section
+//! against the fixed track, the window models built and moves made, and
+//! the median time per step. The first row is the fixed track itself,
+//! lengthened by 100.8 m beyond the line's far end: how much the
+//! reference depends on its own ends. Then the paper's reference case:
+//! the car coupled with the track over irregular rail, on the fixed track
+//! and on the window of 100.8 m with 30 m margins.
 //!
-//! Run with `cargo run --release --bin window_margins`.
+//! The peaks are those of the passage, while the car centre is within
+//! [`PASSAGE`] of the section; the car starts 164 m before it, so that
+//! the waves of the sudden start have passed.
+//!
+//! Run with `cargo run --release --bin window_margins` (about 10 minutes).
 
 use std::time::Instant;
+use track_subgrade::coupled::Coupled;
 use track_subgrade::line::{LineTrack, WindowSettings};
 use track_subgrade::params::MudPumping;
 use track_subgrade::passage::static_wheels;
+use track_subgrade::track::Track;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{ModelError, SectionResponse, TrackModel, TrackParams, WheelLoad};
 
-const LINE: f64 = 201.6;
+const LINE: f64 = 302.4;
 const SPEED: f64 = 250.0 / 3.6;
 const FIRST_CENTRE: f64 = 40.0;
-const LAST_CENTRE: f64 = 160.0;
-const MONITOR: f64 = 103.32;
+const LAST_CENTRE: f64 = 260.0;
+const MONITOR: f64 = 204.12;
 /// Half-length of the passage over which peaks are taken, m: the car's
 /// length (25 m) plus 5 m.
 const PASSAGE: f64 = 30.0;
@@ -76,30 +84,157 @@ fn passage(
     Ok((peaks, times[times.len() / 2]))
 }
 
-fn main() -> Result<(), ModelError> {
-    let p = line();
+/// The largest relative error of `peaks` against `reference` over
+/// displacements, then of each acceleration, %.
+fn errors(peaks: &[f64; 6], reference: &[f64; 6]) -> [f64; 4] {
+    let error = |k: usize| 100.0 * (peaks[k] / reference[k] - 1.0).abs();
+    [
+        (0..3).map(error).fold(0.0, f64::max),
+        error(3),
+        error(4),
+        error(5),
+    ]
+}
+
+fn fixed_track_passage(p: TrackParams) -> Result<([f64; 6], f64), ModelError> {
     let dt = p.dt;
-    let start = static_wheels(&VehicleParams::default(), FIRST_CENTRE);
-    let mut fixed = TrackModel::new(p.clone())?;
-    fixed.equilibrate(&start)?;
-    let (reference, fixed_step) = passage(
+    let mut fixed = TrackModel::new(p)?;
+    fixed.equilibrate(&static_wheels(&VehicleParams::default(), FIRST_CENTRE))?;
+    passage(
         |w| {
             fixed.step(dt, w)?;
             Ok(fixed.section())
         },
         dt,
-    )?;
-    println!("fixed track {LINE} m: {:.3} ms per step", fixed_step * 1e3);
+    )
+}
+
+/// The paper's reference case on the line: the car, coupled with the
+/// track, over the irregular rail. Peaks over the passage of the wheel
+/// force, the car body acceleration, the section's displacements (rail,
+/// slab, base) and accelerations (slab, base, subgrade).
+fn coupled_passage<T: Track>(track: T) -> Result<([f64; 8], f64), ModelError> {
+    let mut coupled = Coupled::new(track, VehicleParams::default(), SPEED, FIRST_CENTRE)?;
+    let dt = coupled.track().dt();
+    let steps = ((LAST_CENTRE - FIRST_CENTRE) / SPEED / dt).round() as usize;
+    let mut peaks = [0.0f64; 8];
+    let mut times = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        let t = Instant::now();
+        let c = coupled.step()?;
+        times.push(t.elapsed().as_secs_f64());
+        let centre = FIRST_CENTRE + SPEED * c.time;
+        if (centre - MONITOR).abs() > PASSAGE {
+            continue;
+        }
+        let s = c.section;
+        let force = c.force.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+        let values = [
+            force,
+            c.body_acceleration,
+            s.rail_z,
+            s.slab_z,
+            s.base_z,
+            s.slab_a,
+            s.base_a,
+            s.subgrade_a,
+        ];
+        for (p, v) in peaks.iter_mut().zip(values) {
+            *p = p.max(v.abs());
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    Ok((peaks, times[times.len() / 2]))
+}
+
+fn coupled_comparison(p: &TrackParams, settings: WindowSettings) -> Result<(), ModelError> {
+    let p = TrackParams {
+        irregularity_enabled: true,
+        ..p.clone()
+    };
+    let (fixed, fixed_step) = coupled_passage(TrackModel::new(p.clone())?)?;
+    let (moving, moving_step) = coupled_passage(LineTrack::new(p, settings)?)?;
     println!(
-        "{:>8} {:>7} {:>7} {:>10} {:>10} {:>7} {:>6} {:>8}",
-        "window", "rear", "front", "disp err", "acc err", "builds", "moves", "ms/step"
+        "\nthe car coupled with the track, irregularity seed 1: fixed track {LINE} m \
+         ({:.3} ms per step) against the window {} m, margins {} m and {} m ({:.3} ms per step)",
+        fixed_step * 1e3,
+        settings.length,
+        settings.rear_margin,
+        settings.front_margin,
+        moving_step * 1e3
+    );
+    let names = [
+        "wheel force, N",
+        "car body acceleration, m/s2",
+        "rail displacement, m",
+        "slab displacement, m",
+        "base displacement, m",
+        "slab acceleration, m/s2",
+        "base acceleration, m/s2",
+        "subgrade acceleration, m/s2",
+    ];
+    for (k, name) in names.iter().enumerate() {
+        println!(
+            "{name:>30} {:>12.5e} {:>12.5e} {:>8.3}%",
+            fixed[k],
+            moving[k],
+            100.0 * (moving[k] / fixed[k] - 1.0)
+        );
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), ModelError> {
+    let p = line();
+    let dt = p.dt;
+    let start = static_wheels(&VehicleParams::default(), FIRST_CENTRE);
+    let (reference, fixed_step) = fixed_track_passage(p.clone())?;
+    println!(
+        "fixed track {LINE} m: {:.3} ms per step; peaks: slab {:.3}, base {:.3}, subgrade {:.3} m/s2",
+        fixed_step * 1e3,
+        reference[3],
+        reference[4],
+        reference[5]
+    );
+    println!(
+        "{:>24} {:>9} {:>9} {:>9} {:>9} {:>7} {:>6} {:>8}",
+        "window, rear, front (m)",
+        "disp err",
+        "slab a",
+        "base a",
+        "subgr a",
+        "builds",
+        "moves",
+        "ms/step"
+    );
+    let row = |label: String, e: [f64; 4], builds: String, moves: String, step: f64| {
+        println!(
+            "{label:>24} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% {builds:>7} {moves:>6} {:>8.3}",
+            e[0],
+            e[1],
+            e[2],
+            e[3],
+            step * 1e3
+        );
+    };
+    // The reference's own error: the same line with one more window's
+    // length of track beyond its far end.
+    let longer = TrackParams {
+        track_length: LINE + 100.8,
+        ..p.clone()
+    };
+    let (peaks, step) = fixed_track_passage(longer)?;
+    row(
+        format!("fixed {} m", LINE + 100.8),
+        errors(&peaks, &reference),
+        "-".into(),
+        "-".into(),
+        step,
     );
     for (length, rear, front) in [
-        (50.4, 5.0, 5.0),
-        (60.48, 10.0, 10.0),
-        (70.56, 15.0, 15.0),
         (80.64, 20.0, 20.0),
         (100.8, 30.0, 30.0),
+        (120.96, 40.0, 40.0),
     ] {
         let settings = WindowSettings {
             length,
@@ -115,19 +250,20 @@ fn main() -> Result<(), ModelError> {
             },
             dt,
         )?;
-        let error = |range: std::ops::Range<usize>| {
-            range
-                .map(|k| (peaks[k] / reference[k] - 1.0).abs())
-                .fold(0.0, f64::max)
-        };
-        println!(
-            "{length:>8.2} {rear:>7.1} {front:>7.1} {:>9.3}% {:>9.3}% {:>7} {:>6} {:>8.3}",
-            100.0 * error(0..3),
-            100.0 * error(3..6),
-            moving.builds(),
-            moving.moves(),
-            step * 1e3
+        row(
+            format!("{length:.2} {rear:.1} {front:.1}"),
+            errors(&peaks, &reference),
+            moving.builds().to_string(),
+            moving.moves().to_string(),
+            step,
         );
     }
-    Ok(())
+    coupled_comparison(
+        &p,
+        WindowSettings {
+            length: 100.8,
+            rear_margin: 30.0,
+            front_margin: 30.0,
+        },
+    )
 }

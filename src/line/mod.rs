@@ -24,6 +24,7 @@ pub use window::{Span, WindowSettings};
 
 use crate::error::{Input, InputValid, ModelError};
 use crate::irregularity::Profile;
+use crate::mesh::Mesh;
 use crate::model::{SectionResponse, TrackModel, TrackState, WheelLoad};
 use crate::newmark::Kinematics;
 use crate::params::TrackParams;
@@ -40,6 +41,8 @@ pub struct LineState {
 /// A line computed on a window that follows the wheels.
 pub struct LineTrack {
     line: TrackParams,
+    /// The node columns of the line's fixed track, m.
+    columns: Vec<f64>,
     settings: WindowSettings,
     /// Slab period the window starts at.
     start: usize,
@@ -64,13 +67,18 @@ impl LineTrack {
                 "the unilateral base-subgrade contact is not available on a moving window".into(),
             ));
         }
+        let columns = Mesh::columns(&line)?;
         let span = window::span_at(&line, &settings, 0);
-        let model = TrackModel::new(window::window_params(&line, &span))?;
+        let model = TrackModel::on_columns(
+            window::window_params(&line, &span),
+            window::columns(&columns, &span),
+        )?;
         let profile = line
             .irregularity_enabled
             .then(|| Profile::generate(line.track_length, line.irregularity_seed as u64));
         Ok(LineTrack {
             line,
+            columns,
             settings,
             start: 0,
             span,
@@ -110,6 +118,11 @@ impl LineTrack {
     /// Simulation time, s.
     pub fn time(&self) -> f64 {
         self.model.time()
+    }
+
+    /// Moves the window, if needed, for loads at `wheels` (line positions).
+    pub fn place(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        self.follow(wheels)
     }
 
     /// Checks `wheels` against the line and moves the window so that the
@@ -173,6 +186,22 @@ impl LineTrack {
         self.move_to(start, span)
     }
 
+    /// The model of the window `span` with parameters `params`, ready for
+    /// the step size in use; `None` when the model now is that model.
+    fn window_model(
+        &self,
+        params: TrackParams,
+        span: &Span,
+    ) -> Result<Option<TrackModel>, ModelError> {
+        let columns = window::columns(&self.columns, span);
+        if params == *self.model.params() && window::same_columns(&columns, &self.model.mesh().x) {
+            return Ok(None);
+        }
+        let mut model = TrackModel::on_columns(params, columns)?;
+        model.prepare_step(self.model.step_size())?;
+        Ok(Some(model))
+    }
+
     /// Moves the window to start at slab period `start`, carrying the
     /// state; on error the window and its state are as they were.
     fn move_to(&mut self, start: usize, span: Span) -> Result<(), ModelError> {
@@ -184,13 +213,7 @@ impl LineTrack {
             a: old.acceleration,
         };
         let shift = span.start - self.span.start;
-        let built = if params == *self.model.params() {
-            None
-        } else {
-            let mut model = TrackModel::new(params)?;
-            model.prepare_step(self.model.params().dt)?;
-            Some(model)
-        };
+        let built = self.window_model(params, &span)?;
         let target = built.as_ref().unwrap_or(&self.model);
         let carried = transfer::carry(self.model.mesh(), &from, target.mesh(), shift);
         let state = TrackState {
@@ -281,14 +304,13 @@ impl LineTrack {
         }
         let span = window::span_at(&self.line, &self.settings, state.window_start);
         let params = window::window_params(&self.line, &span);
-        if params == *self.model.params() {
-            self.model.restore(&state.track)?;
-        } else {
-            let mut model = TrackModel::new(params)?;
-            model.prepare_step(self.model.params().dt)?;
-            model.restore(&state.track)?;
-            self.model = model;
-            self.builds += 1;
+        match self.window_model(params, &span)? {
+            None => self.model.restore(&state.track)?,
+            Some(mut model) => {
+                model.restore(&state.track)?;
+                self.model = model;
+                self.builds += 1;
+            }
         }
         self.start = state.window_start;
         self.span = span;

@@ -67,6 +67,33 @@ pub fn start_for(line: &TrackParams, settings: &WindowSettings, lo: f64) -> usiz
     (k.max(0.0) as usize).min(last_start(line))
 }
 
+/// The node columns of the window `span`, m in window coordinates: the
+/// line's `columns` inside it, and its ends. So a window meshes its
+/// stretch exactly as the line's fixed track does: the mesh generator's
+/// refinement decisions, made once in line coordinates, do not depend on
+/// the last bits of a window's shifted coordinates.
+pub fn columns(line_columns: &[f64], span: &Span) -> Vec<f64> {
+    const SAME: f64 = 1e-9;
+    let inside = line_columns
+        .iter()
+        .filter(|&&x| x > span.start + SAME && x < span.end() - SAME)
+        .map(|x| x - span.start);
+    std::iter::once(0.0)
+        .chain(inside)
+        .chain(std::iter::once(span.length))
+        .collect()
+}
+
+/// Whether two lists of node columns are the same, m.
+pub fn same_columns(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9)
+}
+
+/// Whether the window ends where the line does.
+fn at_line_end(line: &TrackParams, span: &Span) -> bool {
+    span.end() >= line.track_length - 1e-9
+}
+
 /// Whether the window keeps the margins around loaded wheels in [`lo`,
 /// `hi`] m (a margin cut by the line's end is kept by the line's end).
 pub fn keeps_margins(
@@ -77,8 +104,7 @@ pub fn keeps_margins(
     hi: f64,
 ) -> bool {
     let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin;
-    let at_line_end = span.end() >= line.track_length - 1e-9;
-    let front_ok = at_line_end || span.end() - hi >= settings.front_margin;
+    let front_ok = at_line_end(line, span) || span.end() - hi >= settings.front_margin;
     rear_ok && front_ok
 }
 
@@ -89,11 +115,7 @@ fn zone_inside(line: &TrackParams, span: &Span) -> bool {
     let zone = &line.mud_pumping;
     let period = line.slab_period();
     let rear = if span.start == 0.0 { 0.0 } else { period };
-    let front = if span.end() >= line.track_length - 1e-9 {
-        0.0
-    } else {
-        period
-    };
+    let front = if at_line_end(line, span) { 0.0 } else { period };
     zone.start >= span.start + rear && zone.end() <= span.end() - front
 }
 
@@ -121,6 +143,8 @@ pub fn window_params(line: &TrackParams, span: &Span) -> TrackParams {
     let mut p = line.clone();
     p.track_length = span.length;
     p.irregularity_enabled = false;
+    // The rail goes on past a window's ends; the line's own ends pin it.
+    p.rail_ends_pinned = [span.start == 0.0, at_line_end(line, span)];
     p.mud_pumping = if models_zone(line, span) {
         MudPumping {
             start: line.mud_pumping.start - span.start,

@@ -138,8 +138,23 @@ pub struct TrackModel {
 impl TrackModel {
     /// Validates the parameters, meshes, assembles and factorizes.
     pub fn new(params: TrackParams) -> Result<Self, ModelError> {
+        Self::build(params, None)
+    }
+
+    /// [`TrackModel::new`] on the node columns `columns` (m, from 0 to
+    /// `track.length`, holding every slab end and fastener) instead of
+    /// those the mesh generator would place: a window of a line takes the
+    /// line's.
+    pub fn on_columns(params: TrackParams, columns: Vec<f64>) -> Result<Self, ModelError> {
+        Self::build(params, Some(columns))
+    }
+
+    fn build(params: TrackParams, columns: Option<Vec<f64>>) -> Result<Self, ModelError> {
         params.validate()?;
-        let mesh = Mesh::generate(&params)?;
+        let mesh = match columns {
+            Some(x) => Mesh::on_columns(&params, x)?,
+            None => Mesh::generate(&params)?,
+        };
         let system = assemble(&mesh, &params)?;
         let symbolic = Symbolic::analyse(&system.pattern)?;
         let integrator = Newmark::new(&system, &symbolic, params.dt)?;
@@ -226,6 +241,11 @@ impl TrackModel {
     /// Stored values of the Cholesky factor of the effective matrix.
     pub fn factor_nnz(&self) -> usize {
         self.symbolic.factor_nnz()
+    }
+
+    /// The step size of the effective matrix in use, s.
+    pub fn step_size(&self) -> f64 {
+        self.integrator.dt()
     }
 
     /// Simulation time, s.

@@ -107,6 +107,10 @@ pub struct TrackParams {
     pub boundary_depth: f64,
     /// Bottom boundary: false = fixed bedrock, true = spring-dashpot.
     pub bottom_absorbing: bool,
+    /// Whether the rail is pinned at the track's start and end (the
+    /// track's own ends) or free there (where a window cut it from a line
+    /// and the rail goes on). Not a parameter of the FMUs.
+    pub rail_ends_pinned: [bool; 2],
     /// Largest element length of the continua along the track, m.
     pub element_length: f64,
     /// Rail elements per continuum element, -.
@@ -193,6 +197,7 @@ impl Default for TrackParams {
             damping_f2: 200.0,
             boundary_depth: 10.0,
             bottom_absorbing: false,
+            rail_ends_pinned: [true; 2],
             element_length: 0.63,
             rail_divisions: 2,
             plate_rows: 1,
