@@ -122,6 +122,8 @@ pub enum Valid {
     },
     /// A position on a slab, not in a gap between slabs.
     OnASlab,
+    /// False: the moving window has only the bilateral contact.
+    BilateralOnAWindow,
 }
 
 /// Where an input's valid values lie.
@@ -197,6 +199,8 @@ pub enum ModelError {
     },
     /// A saved state does not fit the model (length, non-finite value).
     InvalidState(String),
+    /// The moving window's settings cannot place a window on the line.
+    InvalidWindow(String),
     /// The solution stopped being finite or grew past physical bounds.
     Diverged {
         /// Simulation time at which the fault was detected, s.
@@ -295,6 +299,7 @@ impl ModelError {
                 )
             }
             Self::InvalidState(detail) => format!("the state does not fit the model: {detail}"),
+            Self::InvalidWindow(detail) => format!("moving window: {detail}"),
             Self::Diverged { time, cause } => format!(
                 "the solution diverged at t = {time} s: {}",
                 describe_divergence(cause, names)
@@ -430,6 +435,9 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
             track(TrackParam::SlabLength)
         ),
         Valid::OnASlab => "a position on a slab, not in a gap between slabs".to_owned(),
+        Valid::BilateralOnAWindow => {
+            "false (0): a line on a moving window has the bilateral contact only".to_owned()
+        }
     }
 }
 

@@ -223,3 +223,43 @@ fn wheels_beyond_the_line_or_the_windows_reach_are_errors_that_change_nothing() 
     }
     assert_eq!(moving.state(), before);
 }
+
+#[test]
+fn the_unilateral_contact_and_unusable_window_settings_are_refused() {
+    let p = TrackParams {
+        contact_unilateral: true,
+        ..line(201.6)
+    };
+    match LineTrack::new(p, settings()) {
+        Err(ModelError::InvalidParameter { param, valid, .. }) => {
+            assert_eq!(
+                param,
+                track_subgrade::error::Param::Track(
+                    track_subgrade::params::TrackParam::ContactUnilateral
+                )
+            );
+            assert_eq!(valid, track_subgrade::error::Valid::BilateralOnAWindow);
+        }
+        Err(other) => panic!("{other:?}"),
+        Ok(_) => panic!("accepted"),
+    }
+    for bad in [
+        WindowSettings {
+            length: 5.0,
+            ..settings()
+        },
+        WindowSettings {
+            rear_margin: -1.0,
+            ..settings()
+        },
+        WindowSettings {
+            front_margin: f64::NAN,
+            ..settings()
+        },
+    ] {
+        assert!(matches!(
+            LineTrack::new(line(201.6), bad),
+            Err(ModelError::InvalidWindow(_))
+        ));
+    }
+}

@@ -1,5 +1,4 @@
-//! A line of any length, computed on a window of track that follows the
-//! wheels.
+//! A line computed on a window of track that follows the wheels.
 //!
 //! The line is described by track parameters whose `track.length` is the
 //! line's length, with the mud-pumping zone and the monitoring section in
@@ -22,12 +21,12 @@ mod window;
 
 pub use window::{Span, WindowSettings};
 
-use crate::error::{Input, InputValid, ModelError};
+use crate::error::{Input, InputValid, ModelError, Valid};
 use crate::irregularity::Profile;
 use crate::mesh::Mesh;
 use crate::model::{SectionResponse, TrackModel, TrackState, WheelLoad};
 use crate::newmark::Kinematics;
-use crate::params::TrackParams;
+use crate::params::{TrackParam, TrackParams};
 
 /// The dynamic state of a line: its window and the window's state.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,10 +62,13 @@ impl LineTrack {
     pub fn new(line: TrackParams, settings: WindowSettings) -> Result<Self, ModelError> {
         line.validate()?;
         if line.contact_unilateral {
-            return Err(ModelError::Solver(
-                "the unilateral base-subgrade contact is not available on a moving window".into(),
+            return Err(ModelError::track(
+                TrackParam::ContactUnilateral,
+                1.0,
+                Valid::BilateralOnAWindow,
             ));
         }
+        window::check(&line, &settings)?;
         let columns = Mesh::columns(&line)?;
         let span = window::span_at(&line, &settings, 0);
         let model = TrackModel::on_columns(
@@ -120,15 +122,11 @@ impl LineTrack {
         self.model.time()
     }
 
-    /// Moves the window, if needed, for loads at `wheels` (line positions).
+    /// Checks `wheels` (line positions) against the line and moves the
+    /// window, if needed, so that the loaded ones keep their margins and
+    /// every mud-pumping zone near them is modelled; on error nothing
+    /// changes.
     pub fn place(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
-        self.follow(wheels)
-    }
-
-    /// Checks `wheels` against the line and moves the window so that the
-    /// loaded ones keep their margins and every mud-pumping zone near them
-    /// is modelled.
-    fn follow(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
         let length = self.line.track_length;
         let mut loaded = (f64::INFINITY, f64::NEG_INFINITY);
         for (i, w) in wheels.iter().enumerate() {
@@ -243,7 +241,7 @@ impl LineTrack {
         wheels: &[WheelLoad],
         act: impl FnOnce(&mut TrackModel, &[WheelLoad]) -> Result<(), ModelError>,
     ) -> Result<(), ModelError> {
-        self.follow(wheels)?;
+        self.place(wheels)?;
         let start = self.span.start;
         self.local.clear();
         self.local

@@ -1,5 +1,6 @@
 //! Where the window lies on the line, and the track parameters of a window.
 
+use crate::error::ModelError;
 use crate::params::{MudPumping, TrackParams};
 
 /// How the computation follows the wheels.
@@ -35,10 +36,35 @@ impl Span {
     }
 }
 
+/// Checks that `settings` are finite, the margins not negative and the
+/// window at least two slab periods long (the shortest track the model
+/// builds).
+pub fn check(line: &TrackParams, settings: &WindowSettings) -> Result<(), ModelError> {
+    let shortest = 2.0 * line.slab_period();
+    let fail = |detail: String| Err(ModelError::InvalidWindow(detail));
+    if !(settings.length.is_finite() && settings.length >= shortest - 1e-9) {
+        return fail(format!(
+            "length {} m is outside its valid range [{shortest}, inf) m (two slab periods)",
+            settings.length
+        ));
+    }
+    for (name, margin) in [
+        ("rear margin", settings.rear_margin),
+        ("front margin", settings.front_margin),
+    ] {
+        if !(margin.is_finite() && margin >= 0.0) {
+            return fail(format!(
+                "{name} {margin} m is outside its valid range [0, inf) m"
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The window of `settings` on `line` that starts at slab period `k`.
 pub fn span_at(line: &TrackParams, settings: &WindowSettings, k: usize) -> Span {
     let period = line.slab_period();
-    let periods = (settings.length / period + 1e-9).floor().max(2.0);
+    let periods = (settings.length / period + 1e-9).floor();
     let start = k as f64 * period;
     Span {
         start,
