@@ -124,6 +124,9 @@ pub enum Valid {
     OnASlab,
     /// False: the moving window has only the bilateral contact.
     BilateralOnAWindow,
+    /// A line length the irregularity profile is generated for, [10, max]
+    /// m: the profile is tabulated along the whole line.
+    ProfileLength(f64),
 }
 
 /// Where an input's valid values lie.
@@ -435,6 +438,10 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
             track(TrackParam::SlabLength)
         ),
         Valid::OnASlab => "a position on a slab, not in a gap between slabs".to_owned(),
+        Valid::ProfileLength(max) => format!(
+            "[10, {max}] m while {} is true: the irregularity is tabulated along the whole line",
+            track(TrackParam::IrregularityEnabled)
+        ),
         Valid::BilateralOnAWindow => {
             "false (0): a line on a moving window has the bilateral contact only".to_owned()
         }

@@ -125,14 +125,14 @@ fn peaks_of_a_passage_on_a_moving_window_match_the_fixed_track() {
 }
 
 #[test]
-fn the_window_holds_as_many_dofs_on_a_long_line_as_on_a_short_one() {
+fn the_window_holds_as_many_dofs_on_a_100_km_line_as_on_a_short_one() {
     let dofs = |length: f64| {
         let mut moving = LineTrack::new(line(length), settings()).unwrap();
         moving.equilibrate(&wheels_at(150.0)).unwrap();
         (moving.model().dof_count(), moving.span())
     };
     let (short, span_short) = dofs(403.2);
-    let (long, span_long) = dofs(4032.0);
+    let (long, span_long) = dofs(100_000.0);
     assert_eq!(short, long);
     assert_eq!(span_short, span_long);
     let fixed = TrackModel::new(line(403.2)).unwrap().dof_count();
@@ -225,7 +225,7 @@ fn wheels_beyond_the_line_or_the_windows_reach_are_errors_that_change_nothing() 
 }
 
 #[test]
-fn the_unilateral_contact_and_unusable_window_settings_are_refused() {
+fn unusable_lines_and_window_settings_are_refused() {
     let p = TrackParams {
         contact_unilateral: true,
         ..line(201.6)
@@ -239,6 +239,23 @@ fn the_unilateral_contact_and_unusable_window_settings_are_refused() {
                 )
             );
             assert_eq!(valid, track_subgrade::error::Valid::BilateralOnAWindow);
+        }
+        Err(other) => panic!("{other:?}"),
+        Ok(_) => panic!("accepted"),
+    }
+    let too_long = LineTrack::new(line(2.0e6), settings());
+    assert!(
+        matches!(&too_long, Err(ModelError::InvalidParameter { value, .. }) if *value == 2.0e6),
+        "{:?}",
+        too_long.err()
+    );
+    let rough = TrackParams {
+        irregularity_enabled: true,
+        ..line(10_080.0)
+    };
+    match LineTrack::new(rough, settings()) {
+        Err(ModelError::InvalidParameter { valid, .. }) => {
+            assert_eq!(valid, track_subgrade::error::Valid::ProfileLength(5000.0));
         }
         Err(other) => panic!("{other:?}"),
         Ok(_) => panic!("accepted"),

@@ -26,7 +26,7 @@ use crate::irregularity::Profile;
 use crate::mesh::Mesh;
 use crate::model::{SectionResponse, TrackModel, TrackState, WheelLoad};
 use crate::newmark::Kinematics;
-use crate::params::{TrackParam, TrackParams};
+use crate::params::{TrackParam, TrackParams, MAX_TRACK_LENGTH};
 
 /// The dynamic state of a line: its window and the window's state.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,9 +58,18 @@ pub struct LineTrack {
 
 impl LineTrack {
     /// Validates the line's parameters and builds the window at the line's
-    /// start. The unilateral contact is not available on a window.
+    /// start. The line may be up to [`crate::params::MAX_LINE_LENGTH`]
+    /// long, or [`MAX_TRACK_LENGTH`] with the irregularity on; the
+    /// unilateral contact is not available on a window.
     pub fn new(line: TrackParams, settings: WindowSettings) -> Result<Self, ModelError> {
-        line.validate()?;
+        line.validate_as_line()?;
+        if line.irregularity_enabled && line.track_length > MAX_TRACK_LENGTH {
+            return Err(ModelError::track(
+                TrackParam::TrackLength,
+                line.track_length,
+                Valid::ProfileLength(MAX_TRACK_LENGTH),
+            ));
+        }
         if line.contact_unilateral {
             return Err(ModelError::track(
                 TrackParam::ContactUnilateral,

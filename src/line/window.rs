@@ -100,9 +100,10 @@ pub fn start_for(line: &TrackParams, settings: &WindowSettings, lo: f64) -> usiz
 /// the last bits of a window's shifted coordinates.
 pub fn columns(line_columns: &[f64], span: &Span) -> Vec<f64> {
     const SAME: f64 = 1e-9;
-    let inside = line_columns
+    let first = line_columns.partition_point(|&x| x <= span.start + SAME);
+    let last = line_columns.partition_point(|&x| x < span.end() - SAME);
+    let inside = line_columns[first..last.max(first)]
         .iter()
-        .filter(|&&x| x > span.start + SAME && x < span.end() - SAME)
         .map(|x| x - span.start);
     std::iter::once(0.0)
         .chain(inside)

@@ -13,6 +13,12 @@ mod table;
 /// abort.
 pub const MAX_DOFS: f64 = 2.0e6;
 
+/// Longest fixed track, m (the upper end of `track.length`'s range).
+pub const MAX_TRACK_LENGTH: f64 = 5000.0;
+
+/// Longest line computed on a moving window, m.
+pub const MAX_LINE_LENGTH: f64 = 1.0e6;
+
 pub use mud_pumping::MudPumping;
 pub use table::*;
 
@@ -269,7 +275,44 @@ impl TrackParams {
     /// Checks every parameter; the first violation is returned.
     pub fn validate(&self) -> Result<(), ModelError> {
         TRACK_PARAMETERS.check_ranges(self)?;
+        self.validate_relations()?;
+        self.validate_size()
+    }
+
+    /// [`TrackParams::validate`] for a line computed on a moving window:
+    /// `track.length` is the line's, in [10, [`MAX_LINE_LENGTH`]] m, and
+    /// the mesh's size is the window's, checked when the window is built.
+    pub fn validate_as_line(&self) -> Result<(), ModelError> {
+        let line = Range::closed(10.0, MAX_LINE_LENGTH);
+        if !line.contains(self.track_length) {
+            return Err(ModelError::track(
+                TrackParam::TrackLength,
+                self.track_length,
+                Valid::Range(line, "m"),
+            ));
+        }
+        let within_track_range = TrackParams {
+            track_length: self.track_length.min(MAX_TRACK_LENGTH),
+            ..self.clone()
+        };
+        TRACK_PARAMETERS.check_ranges(&within_track_range)?;
         self.validate_relations()
+    }
+
+    /// The mesh fits the solver's limit.
+    fn validate_size(&self) -> Result<(), ModelError> {
+        let dofs = self.estimated_dofs();
+        if dofs > MAX_DOFS {
+            return Err(ModelError::track(
+                TrackParam::ElementLength,
+                self.element_length,
+                Valid::MeshTooLarge {
+                    max: MAX_DOFS,
+                    dofs,
+                },
+            ));
+        }
+        Ok(())
     }
 
     /// Checks that need more than one parameter.
@@ -316,17 +359,6 @@ impl TrackParams {
                 SoilTopHeight,
                 self.soil_top_height,
                 below(UpperThickness, self.upper.thickness, true),
-            );
-        }
-        let dofs = self.estimated_dofs();
-        if dofs > MAX_DOFS {
-            return fail(
-                ElementLength,
-                self.element_length,
-                Valid::MeshTooLarge {
-                    max: MAX_DOFS,
-                    dofs,
-                },
             );
         }
         if self.damping_f2 <= self.damping_f1 {

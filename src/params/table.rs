@@ -3,7 +3,7 @@
 //! names and descriptions belong to the FMU (`track_fmu`), which maps each
 //! [`TrackParam`] to them.
 
-use super::TrackParams;
+use super::{TrackParams, MAX_TRACK_LENGTH};
 pub use crate::param_keys::TrackParam;
 use crate::parameter::{BooleanParameter, IntegerParameter, ParameterTable, RealParameter};
 pub use crate::range::Range;
@@ -45,7 +45,7 @@ macro_rules! boolean {
 /// All Real parameters, in the order of the modelDescription.
 #[rustfmt::skip]
 pub const REAL_PARAMETERS: &[RealParameter<TrackParams, TrackParam>] = &[
-    real!(TrackLength, "m", Range::closed(10.0, 5000.0), track_length),
+    real!(TrackLength, "m", Range::closed(10.0, MAX_TRACK_LENGTH), track_length),
     real!(RailE, "Pa", Range::POSITIVE, rail_youngs_modulus),
     real!(RailI, "m4", Range::POSITIVE, rail_second_moment),
     real!(RailMass, "kg/m", Range::POSITIVE, rail_mass),

@@ -1,0 +1,115 @@
+//! Cost of a line on a moving window against the line's length: for lines
+//! of 1, 10 and 100 km with 6.3 m of mud pumping at their middle, the
+//! car's four wheel loads run at 250 km/h from 200 m before the zone to
+//! 200 m past it on a window of 100.8 m with 30 m margins, dt = 1e-4 s.
+//! Prints per line the set-up time, the median time per step over the
+//! run, the real-time factor, the window's DOFs, the models built and
+//! moves made, and the peak resident memory. Each line runs in a process
+//! of its own, so that the memory is its own.
+//!
+//! Run with `cargo run --release --bin line_bench`.
+
+use std::process::Command;
+use std::time::Instant;
+use track_subgrade::line::{LineTrack, WindowSettings};
+use track_subgrade::params::MudPumping;
+use track_subgrade::passage::static_wheels;
+use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::{ModelError, TrackParams};
+
+const LENGTHS: [f64; 3] = [1_000.0, 10_000.0, 100_000.0];
+const SPEED: f64 = 250.0 / 3.6;
+const RUN: f64 = 200.0;
+
+/// Peak resident set size of this process, bytes (Linux), if known.
+fn peak_memory() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+fn one_line(length: f64) -> Result<(), ModelError> {
+    let period = TrackParams::default().slab_period();
+    let centre = period * (length / (2.0 * period)).floor() + 0.5 * period;
+    let line = TrackParams {
+        track_length: length,
+        monitor_x: centre,
+        mud_pumping: MudPumping {
+            start: centre - 3.15,
+            length: 6.3,
+            ..TrackParams::default().mud_pumping
+        },
+        ..TrackParams::default()
+    };
+    let dt = line.dt;
+    let settings = WindowSettings {
+        length: 100.8,
+        rear_margin: 30.0,
+        front_margin: 30.0,
+    };
+    let vehicle = VehicleParams::default();
+    let first = centre - RUN;
+    let set_up = Instant::now();
+    let mut track = LineTrack::new(line, settings)?;
+    track.equilibrate(&static_wheels(&vehicle, first))?;
+    let set_up = set_up.elapsed().as_secs_f64();
+    let steps = (2.0 * RUN / SPEED / dt).round() as usize;
+    let mut times = Vec::with_capacity(steps);
+    for k in 1..=steps {
+        let wheels = static_wheels(&vehicle, first + SPEED * dt * k as f64);
+        let t = Instant::now();
+        track.step(dt, &wheels)?;
+        times.push(t.elapsed().as_secs_f64());
+    }
+    let mean = times.iter().sum::<f64>() / times.len() as f64;
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    println!(
+        "{:>9.0} {:>9.3} {:>10.3} {:>10.3} {:>9.3} {:>7} {:>7} {:>6} {:>9}",
+        length,
+        set_up,
+        median * 1e3,
+        mean * 1e3,
+        dt / median,
+        track.model().dof_count(),
+        track.builds(),
+        track.moves(),
+        peak_memory().map_or("n/a".into(), |b| format!("{:.0} MB", b as f64 / 1e6))
+    );
+    Ok(())
+}
+
+fn main() {
+    if let Some(arg) = std::env::args().nth(1) {
+        let length: f64 = arg.parse().unwrap_or_else(|_| {
+            eprintln!("line length {arg:?} is not a number");
+            std::process::exit(2)
+        });
+        if let Err(e) = one_line(length) {
+            eprintln!("{e}");
+            std::process::exit(1);
+        }
+        return;
+    }
+    println!(
+        "{:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>7} {:>6} {:>9}",
+        "line m",
+        "set-up s",
+        "median ms",
+        "mean ms",
+        "RT factor",
+        "DOFs",
+        "builds",
+        "moves",
+        "memory"
+    );
+    let me = std::env::current_exe().expect("the benchmark's own path");
+    for length in LENGTHS {
+        let status = Command::new(&me).arg(length.to_string()).status();
+        if !matches!(status, Ok(s) if s.success()) {
+            eprintln!("the {length} m line failed: {status:?}");
+            std::process::exit(1);
+        }
+    }
+}
