@@ -75,7 +75,7 @@ impl<T: Track> Coupled<T> {
         (self.track, self.motion)
     }
 
-    /// The track model.
+    /// The track.
     pub fn track(&self) -> &T {
         &self.track
     }

@@ -5,7 +5,9 @@
 //! Prints per line the set-up time, the median time per step over the
 //! run, the real-time factor, the window's DOFs, the models built and
 //! moves made, and the peak resident memory. Each line runs in a process
-//! of its own, so that the memory is its own.
+//! of its own, so that the memory is its own, in [`ROUNDS`] interleaved
+//! rounds; the last table gives per line the median over the rounds of
+//! the median time per step, and its ratio to the 1 km line's.
 //!
 //! Run with `cargo run --release --bin line_bench`.
 
@@ -20,6 +22,7 @@ use track_subgrade::{ModelError, TrackParams};
 const LENGTHS: [f64; 3] = [1_000.0, 10_000.0, 100_000.0];
 const SPEED: f64 = 250.0 / 3.6;
 const RUN: f64 = 200.0;
+const ROUNDS: usize = 5;
 
 /// Peak resident set size of this process, bytes (Linux), if known.
 fn peak_memory() -> Option<u64> {
@@ -105,11 +108,34 @@ fn main() {
         "memory"
     );
     let me = std::env::current_exe().expect("the benchmark's own path");
-    for length in LENGTHS {
-        let status = Command::new(&me).arg(length.to_string()).status();
-        if !matches!(status, Ok(s) if s.success()) {
-            eprintln!("the {length} m line failed: {status:?}");
-            std::process::exit(1);
+    let mut medians = vec![Vec::new(); LENGTHS.len()];
+    for _ in 0..ROUNDS {
+        for (i, length) in LENGTHS.iter().enumerate() {
+            let output = Command::new(&me).arg(length.to_string()).output();
+            let row = match output {
+                Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
+                other => {
+                    eprintln!("the {length} m line failed: {other:?}");
+                    std::process::exit(1);
+                }
+            };
+            print!("{row}");
+            let median: f64 = row
+                .split_whitespace()
+                .nth(2)
+                .and_then(|v| v.parse().ok())
+                .expect("a median in the row");
+            medians[i].push(median);
         }
+    }
+    println!("\n{:>9} {:>16} {:>14}", "line m", "median ms/step", "ratio to 1 km");
+    let middle = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let first = middle(&mut medians[0].clone());
+    for (length, m) in LENGTHS.iter().zip(medians.iter_mut()) {
+        let m = middle(m);
+        println!("{length:>9.0} {m:>16.3} {:>14.3}", m / first);
     }
 }
