@@ -128,7 +128,10 @@ fn main() {
             medians[i].push(median);
         }
     }
-    println!("\n{:>9} {:>16} {:>14}", "line m", "median ms/step", "ratio to 1 km");
+    println!(
+        "\n{:>9} {:>16} {:>14}",
+        "line m", "median ms/step", "ratio to 1 km"
+    );
     let middle = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
