@@ -24,7 +24,7 @@ pub use window::{Span, WindowSettings};
 use crate::error::{Input, InputValid, ModelError, Valid};
 use crate::irregularity::Profile;
 use crate::mesh::Mesh;
-use crate::model::{SectionResponse, TrackModel, TrackState, WheelLoad};
+use crate::model::{check_wheels, SectionResponse, TrackModel, TrackState, WheelLoad};
 use crate::newmark::Kinematics;
 use crate::params::{TrackParam, TrackParams, MAX_TRACK_LENGTH};
 
@@ -136,29 +136,13 @@ impl LineTrack {
     /// every mud-pumping zone near them is modelled; on error nothing
     /// changes.
     pub fn place(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
-        let length = self.line.track_length;
-        let mut loaded = (f64::INFINITY, f64::NEG_INFINITY);
-        for (i, w) in wheels.iter().enumerate() {
-            if !w.force.is_finite() {
-                return Err(ModelError::input(
-                    Input::WheelForce(i),
-                    w.force,
-                    InputValid::Finite,
-                ));
-            }
-            let on_line = w.x >= 0.0 && w.x <= length;
-            if !w.x.is_finite() || (!on_line && w.force != 0.0) {
-                return Err(ModelError::input(
-                    Input::WheelPosition(i),
-                    w.x,
-                    InputValid::OnTrackWhileLoaded { length },
-                ));
-            }
-            if w.force != 0.0 {
-                loaded = (loaded.0.min(w.x), loaded.1.max(w.x));
-            }
-        }
-        let (lo, hi) = loaded;
+        check_wheels(wheels, self.line.track_length)?;
+        let (lo, hi) = wheels
+            .iter()
+            .filter(|w| w.force != 0.0)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+                (lo.min(w.x), hi.max(w.x))
+            });
         if lo > hi {
             return Ok(());
         }

@@ -256,24 +256,7 @@ impl TrackModel {
     /// Builds the load vector of `wheels`; a wheel off the track must carry
     /// no force.
     fn load(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
-        let length = self.params.track_length;
-        for (i, w) in wheels.iter().enumerate() {
-            if !w.force.is_finite() {
-                return Err(ModelError::input(
-                    Input::WheelForce(i),
-                    w.force,
-                    InputValid::Finite,
-                ));
-            }
-            let on_track = w.x >= 0.0 && w.x <= length;
-            if !w.x.is_finite() || (!on_track && w.force != 0.0) {
-                return Err(ModelError::input(
-                    Input::WheelPosition(i),
-                    w.x,
-                    InputValid::OnTrackWhileLoaded { length },
-                ));
-            }
-        }
+        check_wheels(wheels, self.params.track_length)?;
         self.force.fill(0.0);
         for w in wheels.iter().filter(|w| w.force != 0.0) {
             let (dofs, n) = self.rail_interpolation(w.x);
@@ -534,6 +517,29 @@ impl TrackModel {
         self.state.a.copy_from_slice(&state.acceleration);
         Ok(())
     }
+}
+
+/// Checks that every wheel force is finite and every wheel position is
+/// finite and, where the wheel carries a force, on [0, `length`] m.
+pub fn check_wheels(wheels: &[WheelLoad], length: f64) -> Result<(), ModelError> {
+    for (i, w) in wheels.iter().enumerate() {
+        if !w.force.is_finite() {
+            return Err(ModelError::input(
+                Input::WheelForce(i),
+                w.force,
+                InputValid::Finite,
+            ));
+        }
+        let on_track = w.x >= 0.0 && w.x <= length;
+        if !w.x.is_finite() || (!on_track && w.force != 0.0) {
+            return Err(ModelError::input(
+                Input::WheelPosition(i),
+                w.x,
+                InputValid::OnTrackWhileLoaded { length },
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The unilateral contact of a new model, settled under the self-weight of
