@@ -45,14 +45,14 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::types::fmi2Component) -> () {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2FreeInstance::<$model>(c) }
+            unsafe { $crate::calls::free_instance::<$model>(c) }
         }
 
         #[doc = "Switches log categories. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetDebugLogging(c: $crate::types::fmi2Component, logging_on: $crate::types::fmi2Boolean, n_categories: usize, categories: *const $crate::types::fmi2String) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SetDebugLogging::<$model>(c, logging_on, n_categories, categories) }
+            unsafe { $crate::calls::set_debug_logging::<$model>($crate::state_machine::SET_DEBUG_LOGGING, c, logging_on, n_categories, categories) }
         }
 
         #[doc = "Sets the start time. See `fmi2::calls` for the contract."]
@@ -73,35 +73,35 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2ExitInitializationMode(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2ExitInitializationMode::<$model>(c) }
+            unsafe { $crate::calls::exit_initialization_mode::<$model>($crate::state_machine::EXIT_INITIALIZATION_MODE, c) }
         }
 
         #[doc = "Ends the simulation; values stay readable. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2Terminate(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2Terminate::<$model>(c) }
+            unsafe { $crate::calls::terminate::<$model>($crate::state_machine::TERMINATE, c) }
         }
 
         #[doc = "Returns to the freshly instantiated state with default parameters. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2Reset(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2Reset::<$model>(c) }
+            unsafe { $crate::calls::reset::<$model>($crate::state_machine::RESET, c) }
         }
 
         #[doc = "Reads Real variables. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *mut $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2GetReal::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::get_real::<$model>($crate::state_machine::GET_REAL, c, vr, nvr, value) }
         }
 
         #[doc = "Reads Integer variables. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *mut $crate::types::fmi2Integer) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2GetInteger::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::get_integer::<$model>($crate::state_machine::GET_INTEGER, c, vr, nvr, value) }
         }
 
         #[doc = "Reads Boolean variables. See `fmi2::calls` for the contract."]
@@ -115,21 +115,21 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetString(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *mut $crate::types::fmi2String) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2GetString::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::get_string::<$model>($crate::state_machine::GET_STRING, c, vr, nvr, value) }
         }
 
         #[doc = "Sets Real variables, all or nothing. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *const $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SetReal::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::set_real::<$model>($crate::state_machine::SET_REAL, c, vr, nvr, value) }
         }
 
         #[doc = "Sets Integer variables, all or nothing. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *const $crate::types::fmi2Integer) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SetInteger::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::set_integer::<$model>($crate::state_machine::SET_INTEGER, c, vr, nvr, value) }
         }
 
         #[doc = "Sets Boolean variables, all or nothing. See `fmi2::calls` for the contract."]
@@ -143,56 +143,56 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetString(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *const $crate::types::fmi2String) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SetString::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::calls::set_string::<$model>($crate::state_machine::SET_STRING, c, vr, nvr, value) }
         }
 
         #[doc = "Saves the complete instance state. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetFMUstate(c: $crate::types::fmi2Component, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2GetFMUstate::<$model>(c, state) }
+            unsafe { $crate::calls::get_fmu_state::<$model>($crate::state_machine::GET_FMU_STATE, c, state) }
         }
 
         #[doc = "Restores a saved state (all or nothing). See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetFMUstate(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SetFMUstate::<$model>(c, state) }
+            unsafe { $crate::calls::set_fmu_state::<$model>($crate::state_machine::SET_FMU_STATE, c, state) }
         }
 
         #[doc = "Frees a saved state. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2FreeFMUstate(c: $crate::types::fmi2Component, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2FreeFMUstate::<$model>(c, state) }
+            unsafe { $crate::calls::free_fmu_state::<$model>($crate::state_machine::FREE_FMU_STATE, c, state) }
         }
 
         #[doc = "Size in bytes of the serialized form of a state. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate, size: *mut usize) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SerializedFMUstateSize::<$model>(c, state, size) }
+            unsafe { $crate::calls::serialized_fmu_state_size::<$model>($crate::state_machine::SERIALIZED_FMU_STATE_SIZE, c, state, size) }
         }
 
         #[doc = "Writes the serialized form of a state. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SerializeFMUstate(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate, bytes: *mut $crate::types::fmi2Byte, size: usize) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2SerializeFMUstate::<$model>(c, state, bytes, size) }
+            unsafe { $crate::calls::serialize_fmu_state::<$model>($crate::state_machine::SERIALIZE_FMU_STATE, c, state, bytes, size) }
         }
 
         #[doc = "Parses a serialized state; damaged or foreign bytes are rejected. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: $crate::types::fmi2Component, bytes: *const $crate::types::fmi2Byte, size: usize, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2DeSerializeFMUstate::<$model>(c, bytes, size, state) }
+            unsafe { $crate::calls::deserialize_fmu_state::<$model>($crate::state_machine::DESERIALIZE_FMU_STATE, c, bytes, size, state) }
         }
 
         #[doc = "Declined: no directional derivatives. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: $crate::types::fmi2Component, unknowns: *const $crate::types::fmi2ValueReference, n_unknown: usize, knowns: *const $crate::types::fmi2ValueReference, n_known: usize, dv_known: *const $crate::types::fmi2Real, dv_unknown: *mut $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::fmi2GetDirectionalDerivative::<$model>(c, unknowns, n_unknown, knowns, n_known, dv_known, dv_unknown) }
+            unsafe { $crate::calls::get_directional_derivative::<$model>($crate::state_machine::GET_DIRECTIONAL_DERIVATIVE, c, unknowns, n_unknown, knowns, n_known, dv_known, dv_unknown) }
         }
 
         #[doc = "Sets first time derivatives of inputs for the next step. See `fmi2::calls` for the contract."]

@@ -16,6 +16,7 @@ use super::inputs::Inputs;
 use super::logger::Logger;
 use super::model::Fmu2Model;
 use super::state_machine::State;
+use super::types::fmi2Status;
 use super::variables::{Causality, Kind, Variable, VariableTable};
 
 /// One FMU instance of model `M`.
@@ -221,6 +222,25 @@ impl<M: Fmu2Model> Instance<M> {
             return Ok(());
         }
         self.fmu.initial_outputs(self.inputs.values())
+    }
+
+    /// Before `caller` reads `vrs`: in initialization mode, when one of
+    /// them is an output, brings the outputs up to date with what has been
+    /// set so far. Where they cannot be computed yet they keep their last
+    /// values, with a warning: the status to return.
+    pub fn refresh_before_reading(&mut self, vrs: &[u32], caller: &str) -> fmi2Status {
+        if !vrs.iter().any(|&r| self.is_output(r)) {
+            return fmi2Status::fmi2OK;
+        }
+        match self.refresh_initial_outputs() {
+            Ok(()) => fmi2Status::fmi2OK,
+            Err(e) => {
+                self.logger.warning(&format!(
+                    "{caller}: the outputs cannot be computed yet in initialization mode and keep their last values: {e}"
+                ));
+                fmi2Status::fmi2Warning
+            }
+        }
     }
 
     /// Reads a Real variable.

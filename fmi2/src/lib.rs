@@ -19,7 +19,7 @@ pub mod bytes;
 pub mod calls;
 pub mod error;
 pub mod exports;
-mod ffi;
+pub mod ffi;
 pub mod hash;
 pub mod input_history;
 pub mod inputs;

@@ -10,10 +10,33 @@
 //! contract; `logStatusWarning` is on by default; `logAll` (informational
 //! messages) follows the `loggingOn` flag. fmi2SetDebugLogging switches the
 //! latter two.
+//!
+//! FMI 3.0's logger takes the message as a plain string, with no format
+//! and no instance name: a [`Sink`] says which of the two the host gave.
 
-use std::ffi::CString;
+use std::ffi::{c_char, c_int, c_void, CString};
 
 use super::types::{fmi2CallbackFunctions, fmi2Status};
+
+/// FMI 3.0's `fmi3LogMessageCallback`: instance environment, status (an
+/// `fmi3Status`, whose values are those of [`fmi2Status`] up to fmi2Fatal),
+/// category, message.
+pub type Fmi3LogMessage = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+
+/// Where messages go: the host's callbacks of the FMI version it loaded.
+#[derive(Clone, Copy)]
+pub enum Sink {
+    /// FMI 2.0: the callback struct of fmi2Instantiate.
+    Fmi2(fmi2CallbackFunctions),
+    /// FMI 3.0: the logMessage callback of fmi3InstantiateCoSimulation
+    /// (NULL: nothing is logged) and the instance environment passed back.
+    Fmi3 {
+        /// The host's callback.
+        log: Option<Fmi3LogMessage>,
+        /// Passed back unchanged.
+        environment: *mut c_void,
+    },
+}
 
 /// A log category.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,7 +84,7 @@ impl Category {
 
 /// The host's callbacks and which categories are enabled.
 pub struct Logger {
-    callbacks: fmi2CallbackFunctions,
+    sink: Sink,
     instance_name: CString,
     enabled: [bool; 3],
 }
@@ -74,8 +97,14 @@ fn c_string(text: &str) -> CString {
 impl Logger {
     /// A logger for `instance_name`; `logging_on` enables `logAll`.
     pub fn new(callbacks: fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
+        Self::to_sink(Sink::Fmi2(callbacks), instance_name, logging_on)
+    }
+
+    /// A logger that sends to `sink`, for `instance_name`; `logging_on`
+    /// enables `logAll`.
+    pub fn to_sink(sink: Sink, instance_name: &str, logging_on: bool) -> Self {
         Self {
-            callbacks,
+            sink,
             instance_name: c_string(instance_name),
             enabled: [true, true, logging_on],
         }
@@ -127,24 +156,46 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
         let category = c_string(category.name());
         let message = c_string(message);
-        // SAFETY: the host gave us this logger in fmi2Instantiate and must keep
-        // it valid until fmi2FreeInstance. All string arguments are valid
-        // NUL-terminated strings that outlive the call, and the format "%s"
-        // consumes exactly the one string argument passed after it.
-        unsafe {
-            logger(
-                self.callbacks.componentEnvironment,
-                self.instance_name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        match self.sink {
+            Sink::Fmi2(callbacks) => {
+                let Some(logger) = callbacks.logger else {
+                    return;
+                };
+                // SAFETY: the host gave us this logger in fmi2Instantiate and
+                // must keep it valid until fmi2FreeInstance. All string
+                // arguments are valid NUL-terminated strings that outlive the
+                // call, and the format "%s" consumes exactly the one string
+                // argument passed after it.
+                unsafe {
+                    logger(
+                        callbacks.componentEnvironment,
+                        self.instance_name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
+            }
+            Sink::Fmi3 { log, environment } => {
+                let Some(log) = log else {
+                    return;
+                };
+                // SAFETY: the host gave us this callback in
+                // fmi3InstantiateCoSimulation and must keep it valid until
+                // fmi3FreeInstance; both strings are NUL-terminated and
+                // outlive the call, and the status is a valid fmi3Status.
+                unsafe {
+                    log(
+                        environment,
+                        status as c_int,
+                        category.as_ptr(),
+                        message.as_ptr(),
+                    )
+                };
+            }
         }
     }
 

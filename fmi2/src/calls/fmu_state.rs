@@ -9,7 +9,7 @@ use crate::ffi::{out, slice, slice_mut, with_instance};
 use crate::instance::Instance;
 use crate::model::Fmu2Model;
 use crate::serialize::SavedState;
-use crate::state_machine as sm;
+use crate::state_machine::Call;
 use crate::types::*;
 
 use fmi2Status::fmi2OK;
@@ -38,7 +38,8 @@ unsafe fn store<M: Fmu2Model>(slot: &mut fmi2FMUstate, value: SavedState<M>) {
 }
 
 /// Saves the complete instance state.
-pub unsafe fn fmi2GetFMUstate<M: Fmu2Model>(
+pub unsafe fn get_fmu_state<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
@@ -48,11 +49,12 @@ pub unsafe fn fmi2GetFMUstate<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::GET_FMU_STATE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Restores a saved state (all or nothing); from the error state too.
-pub unsafe fn fmi2SetFMUstate<M: Fmu2Model>(
+pub unsafe fn set_fmu_state<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
 ) -> fmi2Status {
@@ -62,11 +64,12 @@ pub unsafe fn fmi2SetFMUstate<M: Fmu2Model>(
         inst.load(s).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SET_FMU_STATE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Frees a saved state and sets `*FMUstate` to NULL; NULL is ignored.
-pub unsafe fn fmi2FreeFMUstate<M: Fmu2Model>(
+pub unsafe fn free_fmu_state<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
@@ -82,11 +85,12 @@ pub unsafe fn fmi2FreeFMUstate<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::FREE_FMU_STATE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Size in bytes of the serialized form of a state.
-pub unsafe fn fmi2SerializedFMUstateSize<M: Fmu2Model>(
+pub unsafe fn serialized_fmu_state_size<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
@@ -98,11 +102,12 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SERIALIZED_FMU_STATE_SIZE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Writes the serialized form of a state into the host's buffer.
-pub unsafe fn fmi2SerializeFMUstate<M: Fmu2Model>(
+pub unsafe fn serialize_fmu_state<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
@@ -130,12 +135,13 @@ pub unsafe fn fmi2SerializeFMUstate<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SERIALIZE_FMU_STATE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Parses a serialized state into `*FMUstate` (allocated when NULL). Damaged
 /// or foreign bytes are rejected with a message.
-pub unsafe fn fmi2DeSerializeFMUstate<M: Fmu2Model>(
+pub unsafe fn deserialize_fmu_state<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
@@ -157,5 +163,5 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::DESERIALIZE_FMU_STATE, body) }
+    unsafe { with_instance(c, call, body) }
 }

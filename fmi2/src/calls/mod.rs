@@ -5,6 +5,12 @@
 //! and delegates to [`Instance`]; nothing here computes anything.
 //! `fmi2_functions!` turns them into `extern "C"` functions for one model.
 //!
+//! The functions whose C signature FMI 3.0 keeps (variable access but
+//! Boolean, FMU states, directional derivatives, the life cycle after
+//! instantiation) have plain names and take the [`Call`] they serve, which
+//! names them in messages and gives the states they are legal in: the
+//! `fmi3` crate serves its functions with the same bodies.
+//!
 //! # Safety
 //! Every function has the contract of the FMI 2.0 standard: `c` is NULL or an
 //! instance from `fmi2Instantiate` not yet freed and not used concurrently;
@@ -24,10 +30,10 @@ use crate::ffi::{c_str, guard, slice, slice_mut, with_instance};
 use crate::instance::{resource_path, Instance};
 use crate::logger::Logger;
 use crate::model::Fmu2Model;
-use crate::state_machine::{self as sm, State};
+use crate::state_machine::{self as sm, Call, State};
 use crate::types::*;
 
-use fmi2Status::{fmi2OK, fmi2Warning};
+use fmi2Status::fmi2OK;
 
 mod cosim;
 mod fmu_state;
@@ -105,7 +111,7 @@ pub unsafe fn fmi2Instantiate<M: Fmu2Model>(
 
 /// Frees the instance and everything it owns (not the FMU states, which
 /// belong to the host until fmi2FreeFMUstate).
-pub unsafe fn fmi2FreeInstance<M: Fmu2Model>(c: fmi2Component) {
+pub unsafe fn free_instance<M: Fmu2Model>(c: fmi2Component) {
     guard((), || {
         if !c.is_null() {
             // SAFETY: `c` came from `Box::into_raw` in fmi2Instantiate and the
@@ -116,7 +122,8 @@ pub unsafe fn fmi2FreeInstance<M: Fmu2Model>(c: fmi2Component) {
 }
 
 /// Switches log categories.
-pub unsafe fn fmi2SetDebugLogging<M: Fmu2Model>(
+pub unsafe fn set_debug_logging<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
@@ -140,7 +147,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Fmu2Model>(
         }
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SET_DEBUG_LOGGING, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Sets the start time; tolerance and stop time are not used.
@@ -171,36 +178,37 @@ pub unsafe fn fmi2EnterInitializationMode<M: Fmu2Model>(c: fmi2Component) -> fmi
 
 /// Validates the parameters, builds the model and solves the static
 /// equilibrium under the wheel inputs.
-pub unsafe fn fmi2ExitInitializationMode<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn exit_initialization_mode<M: Fmu2Model>(call: Call, c: fmi2Component) -> fmi2Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
         inst.exit_initialization().map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::EXIT_INITIALIZATION_MODE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Ends the simulation; values stay readable.
-pub unsafe fn fmi2Terminate<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn terminate<M: Fmu2Model>(call: Call, c: fmi2Component) -> fmi2Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
         inst.state = State::Terminated;
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::TERMINATE, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Returns to the freshly instantiated state with default parameters.
-pub unsafe fn fmi2Reset<M: Fmu2Model>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn reset<M: Fmu2Model>(call: Call, c: fmi2Component) -> fmi2Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
         inst.reset();
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::RESET, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Reads Real variables.
-pub unsafe fn fmi2GetReal<M: Fmu2Model>(
+pub unsafe fn get_real<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -209,26 +217,19 @@ pub unsafe fn fmi2GetReal<M: Fmu2Model>(
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        let mut status = fmi2OK;
-        if vr.iter().any(|&r| inst.is_output(r)) {
-            if let Err(e) = inst.refresh_initial_outputs() {
-                inst.logger.warning(&format!(
-                    "fmi2GetReal: the outputs cannot be computed yet in initialization mode and keep their last values: {e}"
-                ));
-                status = fmi2Warning;
-            }
-        }
+        let status = inst.refresh_before_reading(vr, call.name);
         for (v, &r) in value.iter_mut().zip(vr) {
             *v = inst.get_real(r)?;
         }
         Ok(status)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::GET_REAL, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Reads Integer variables.
-pub unsafe fn fmi2GetInteger<M: Fmu2Model>(
+pub unsafe fn get_integer<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -243,7 +244,7 @@ pub unsafe fn fmi2GetInteger<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::GET_INTEGER, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Reads Boolean variables.
@@ -271,7 +272,8 @@ pub unsafe fn fmi2GetBoolean<M: Fmu2Model>(
 
 /// Reads String variables. The strings stay valid until the next call
 /// to this instance.
-pub unsafe fn fmi2GetString<M: Fmu2Model>(
+pub unsafe fn get_string<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -294,12 +296,13 @@ pub unsafe fn fmi2GetString<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::GET_STRING, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Sets Real parameters (before the end of initialization) and inputs;
 /// non-finite values are rejected. All or nothing.
-pub unsafe fn fmi2SetReal<M: Fmu2Model>(
+pub unsafe fn set_real<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -311,11 +314,12 @@ pub unsafe fn fmi2SetReal<M: Fmu2Model>(
         inst.set_reals(vr, value).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SET_REAL, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Sets Integer parameters. All or nothing.
-pub unsafe fn fmi2SetInteger<M: Fmu2Model>(
+pub unsafe fn set_integer<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -327,7 +331,7 @@ pub unsafe fn fmi2SetInteger<M: Fmu2Model>(
         inst.set_integers(vr, value).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SET_INTEGER, body) }
+    unsafe { with_instance(c, call, body) }
 }
 
 /// Sets Boolean parameters. All or nothing.
@@ -349,7 +353,8 @@ pub unsafe fn fmi2SetBoolean<M: Fmu2Model>(
 
 /// Sets String parameters, all or nothing: each value must be a non-NULL
 /// UTF-8 C string.
-pub unsafe fn fmi2SetString<M: Fmu2Model>(
+pub unsafe fn set_string<M: Fmu2Model>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -374,5 +379,5 @@ pub unsafe fn fmi2SetString<M: Fmu2Model>(
         inst.set_strings(vr, &texts).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, sm::SET_STRING, body) }
+    unsafe { with_instance(c, call, body) }
 }

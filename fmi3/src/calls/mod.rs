@@ -1,0 +1,418 @@
+//! The FMI 3.0 functions, generic over the model: instance life cycle and
+//! variable access here, FMU states in `fmu_state`, stepping and
+//! derivatives in `cosim`, what these FMUs decline in `declined`. Where
+//! FMI 3.0 kept FMI 2.0's C signature the body is the `fmi2` crate's,
+//! served under this version's [`Call`]; the rest convert their arguments
+//! (one-byte Booleans, the count of values beside the count of
+//! references) and delegate to the same [`Instance`].
+//!
+//! # Safety
+//! Every function has the contract of the FMI 3.0 standard: `instance` is
+//! NULL or an instance from `fmi3InstantiateCoSimulation` not yet freed and
+//! not used concurrently; arrays hold at least the announced number of
+//! elements; strings are NUL-terminated; FMU states come from this FMU and
+//! are not yet freed. Within that contract no input, however wrong, causes
+//! undefined behaviour or a panic in the host.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use std::path::PathBuf;
+use std::ptr;
+
+use libc::c_int;
+
+use fmi2::calls as shared;
+use fmi2::error::CallError;
+use fmi2::ffi::{c_str, guard, slice, slice_mut, with_instance};
+use fmi2::instance::Instance;
+use fmi2::logger::{Fmi3LogMessage, Logger, Sink};
+use fmi2::model::Fmu2Model;
+use fmi2::state_machine::{Call, State};
+use fmi2::types::{fmi2Status, fmi2String};
+
+use crate::state_machine as sm;
+use crate::types::*;
+use crate::TIME_VR;
+
+mod cosim;
+mod declined;
+mod fmu_state;
+
+pub use cosim::*;
+pub use declined::*;
+pub use fmu_state::*;
+
+/// Returns "3.0".
+pub unsafe fn fmi3GetVersion() -> *const fmi3Char {
+    VERSION.as_ptr().cast()
+}
+
+/// Fails `call` with `message`, logged through the instance; the
+/// instance is unchanged.
+///
+/// # Safety
+/// `instance` is NULL or a live instance of this FMU.
+unsafe fn refuse<M: Fmu2Model>(call: Call, instance: fmi3Instance, message: String) -> fmi3Status {
+    let body = |_: &mut Instance<M>| -> Result<fmi2Status, CallError> { Err(message.into()) };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, call, body) }.into()
+}
+
+/// Every variable of these FMUs is a scalar: FMI 3.0's count of values
+/// must equal the count of value references.
+fn scalars(n_refs: usize, n_values: usize) -> Result<(), String> {
+    if n_refs == n_values {
+        Ok(())
+    } else {
+        Err(format!(
+            "nValues = {n_values} differs from nValueReferences = {n_refs}: every variable of this FMU is a scalar"
+        ))
+    }
+}
+
+/// Creates a Co-Simulation instance; NULL (with a logged reason) on any
+/// mismatch. Event mode and intermediate update are not provided, early
+/// return never happens, so `earlyReturnAllowed` changes nothing.
+pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu2Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: Option<Fmi3LogMessage>,
+    _intermediateUpdate: Option<fmi3IntermediateUpdateCallback>,
+) -> fmi3Instance {
+    guard(ptr::null_mut(), || {
+        // SAFETY: NULL or NUL-terminated strings by the FMI contract.
+        let (name, token, resources) = unsafe {
+            (
+                c_str(instanceName),
+                c_str(instantiationToken),
+                c_str(resourcePath),
+            )
+        };
+        let sink = Sink::Fmi3 {
+            log: logMessage,
+            environment: instanceEnvironment,
+        };
+        let logger = Logger::to_sink(sink, name.as_deref().unwrap_or(""), loggingOn != 0);
+        let fail = |message: String| {
+            logger.error(&format!("fmi3InstantiateCoSimulation: {message}"));
+            ptr::null_mut()
+        };
+        if name.as_deref().is_none_or(str::is_empty) {
+            return fail("instanceName is NULL or empty".to_owned());
+        }
+        let expected = M::table().guid();
+        if token.as_deref() != Some(expected.as_str()) {
+            return fail(format!(
+                "instantiationToken = {} does not match this binary's {expected}: modelDescription.xml and binary differ",
+                token.as_deref().unwrap_or("NULL")
+            ));
+        }
+        if eventModeUsed != 0 {
+            return fail(
+                "eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)"
+                    .to_owned(),
+            );
+        }
+        if nRequiredIntermediateVariables > 0 {
+            return fail(format!(
+                "nRequiredIntermediateVariables = {nRequiredIntermediateVariables}, but this FMU provides no intermediate update (providesIntermediateUpdate = false)"
+            ));
+        }
+        // FMI 3.0 passes the resources as a path (ending in a separator),
+        // not as FMI 2.0's URI.
+        let resource_dir = resources.filter(|r| !r.is_empty()).map(PathBuf::from);
+        Box::into_raw(Box::new(Instance::<M>::new(logger, resource_dir))).cast()
+    })
+}
+
+/// Frees the instance and everything it owns (not the FMU states, which
+/// belong to the host until fmi3FreeFMUState).
+pub unsafe fn fmi3FreeInstance<M: Fmu2Model>(instance: fmi3Instance) {
+    // SAFETY: NULL or a live instance, freed once by the FMI contract.
+    unsafe { shared::free_instance::<M>(instance) }
+}
+
+/// Switches log categories.
+pub unsafe fn fmi3SetDebugLogging<M: Fmu2Model>(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    let on = c_int::from(loggingOn != 0);
+    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
+    unsafe {
+        shared::set_debug_logging::<M>(sm::SET_DEBUG_LOGGING, instance, on, nCategories, categories)
+    }
+    .into()
+}
+
+/// Sets the start time and enters initialization mode; tolerance and stop
+/// time are not used.
+pub unsafe fn fmi3EnterInitializationMode<M: Fmu2Model>(
+    instance: fmi3Instance,
+    _toleranceDefined: fmi3Boolean,
+    _tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    _stopTimeDefined: fmi3Boolean,
+    _stopTime: fmi3Float64,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        inst.setup_experiment(startTime)?;
+        inst.state = State::InitializationMode;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::ENTER_INITIALIZATION_MODE, body) }.into()
+}
+
+/// Validates the parameters, builds the model and solves its initial
+/// equilibrium; the instance goes to Step Mode.
+pub unsafe fn fmi3ExitInitializationMode<M: Fmu2Model>(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: the FMI contract of the shared body.
+    unsafe { shared::exit_initialization_mode::<M>(sm::EXIT_INITIALIZATION_MODE, instance) }.into()
+}
+
+/// Ends the simulation; values stay readable.
+pub unsafe fn fmi3Terminate<M: Fmu2Model>(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: the FMI contract of the shared body.
+    unsafe { shared::terminate::<M>(sm::TERMINATE, instance) }.into()
+}
+
+/// Returns to the freshly instantiated state with default parameters.
+pub unsafe fn fmi3Reset<M: Fmu2Model>(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: the FMI contract of the shared body.
+    unsafe { shared::reset::<M>(sm::RESET, instance) }.into()
+}
+
+/// Reads Float64 variables, the independent variable `time` among them.
+pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        scalars(nValueReferences, nValues)?;
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice_mut(values, nValues, "values[]")?,
+            )
+        };
+        let status = inst.refresh_before_reading(vr, sm::GET_FLOAT64.name);
+        for (v, &r) in value.iter_mut().zip(vr) {
+            *v = if r == TIME_VR {
+                inst.time
+            } else {
+                inst.get_real(r)?
+            };
+        }
+        Ok(status)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::GET_FLOAT64, body) }.into()
+}
+
+/// Sets Float64 parameters (before the end of initialization) and inputs;
+/// non-finite values are rejected. All or nothing.
+pub unsafe fn fmi3SetFloat64<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    if let Err(e) = scalars(nValueReferences, nValues) {
+        // SAFETY: `instance` is NULL or a live instance of this FMU.
+        return unsafe { refuse::<M>(sm::SET_FLOAT64, instance, e) };
+    }
+    // SAFETY: `valueReferences` holds nValueReferences elements.
+    if let Ok(vr) = unsafe { slice(valueReferences, nValueReferences, "valueReferences[]") } {
+        if vr.contains(&TIME_VR) {
+            let message = "time is the independent variable: it cannot be set".to_owned();
+            // SAFETY: as above.
+            return unsafe { refuse::<M>(sm::SET_FLOAT64, instance, message) };
+        }
+    }
+    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
+    unsafe {
+        shared::set_real::<M>(
+            sm::SET_FLOAT64,
+            instance,
+            valueReferences,
+            nValueReferences,
+            values,
+        )
+    }
+    .into()
+}
+
+/// Reads Int32 variables.
+pub unsafe fn fmi3GetInt32<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    if let Err(e) = scalars(nValueReferences, nValues) {
+        // SAFETY: `instance` is NULL or a live instance of this FMU.
+        return unsafe { refuse::<M>(sm::GET_INT32, instance, e) };
+    }
+    // SAFETY: the contract is the FMI 2.0 function's; fmi3Int32 is fmi2Integer.
+    unsafe {
+        shared::get_integer::<M>(
+            sm::GET_INT32,
+            instance,
+            valueReferences,
+            nValueReferences,
+            values,
+        )
+    }
+    .into()
+}
+
+/// Sets Int32 parameters. All or nothing.
+pub unsafe fn fmi3SetInt32<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    if let Err(e) = scalars(nValueReferences, nValues) {
+        // SAFETY: `instance` is NULL or a live instance of this FMU.
+        return unsafe { refuse::<M>(sm::SET_INT32, instance, e) };
+    }
+    // SAFETY: the contract is the FMI 2.0 function's; fmi3Int32 is fmi2Integer.
+    unsafe {
+        shared::set_integer::<M>(
+            sm::SET_INT32,
+            instance,
+            valueReferences,
+            nValueReferences,
+            values,
+        )
+    }
+    .into()
+}
+
+/// Reads Boolean variables as one-byte `bool`s.
+pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        scalars(nValueReferences, nValues)?;
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice_mut(values, nValues, "values[]")?,
+            )
+        };
+        let mut read = Vec::with_capacity(vr.len());
+        for &r in vr {
+            read.push(if inst.get_boolean(r)? {
+                fmi3True
+            } else {
+                fmi3False
+            });
+        }
+        value.copy_from_slice(&read);
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::GET_BOOLEAN, body) }.into()
+}
+
+/// Sets Boolean parameters; any byte but 0 is true. All or nothing.
+pub unsafe fn fmi3SetBoolean<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        scalars(nValueReferences, nValues)?;
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice(values, nValues, "values[]")?,
+            )
+        };
+        inst.set_booleans(vr, value.iter().map(|&b| b != 0))?;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::SET_BOOLEAN, body) }.into()
+}
+
+/// Reads String variables. The strings stay valid until the next call to
+/// this instance.
+pub unsafe fn fmi3GetString<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    if let Err(e) = scalars(nValueReferences, nValues) {
+        // SAFETY: `instance` is NULL or a live instance of this FMU.
+        return unsafe { refuse::<M>(sm::GET_STRING, instance, e) };
+    }
+    let values: *mut fmi2String = values;
+    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
+    unsafe {
+        shared::get_string::<M>(
+            sm::GET_STRING,
+            instance,
+            valueReferences,
+            nValueReferences,
+            values,
+        )
+    }
+    .into()
+}
+
+/// Sets String parameters, all or nothing: each value must be a non-NULL
+/// UTF-8 C string.
+pub unsafe fn fmi3SetString<M: Fmu2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    if let Err(e) = scalars(nValueReferences, nValues) {
+        // SAFETY: `instance` is NULL or a live instance of this FMU.
+        return unsafe { refuse::<M>(sm::SET_STRING, instance, e) };
+    }
+    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
+    unsafe {
+        shared::set_string::<M>(
+            sm::SET_STRING,
+            instance,
+            valueReferences,
+            nValueReferences,
+            values,
+        )
+    }
+    .into()
+}
