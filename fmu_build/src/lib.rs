@@ -9,6 +9,7 @@
 
 pub mod documentation;
 pub mod model_description;
+pub mod model_description_fmi3;
 pub mod model_png;
 pub mod picture;
 pub mod ssp;

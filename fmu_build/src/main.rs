@@ -13,6 +13,11 @@
 //! systems `target/fmu/VehicleTrack.ssp` and `VehicleTrackContact.ssp`
 //! (SSP 1.0), and the FMUs' compatibility information under
 //! `target/fmu/compatibility` (see `compatibility`).
+//!
+//! Each FMU has an FMI 3.0 sibling of the same name under
+//! `target/fmu/fmi3/`, with the same binaries (they export both versions'
+//! functions) and its modelDescription.xml under
+//! `modelDescription/fmi3/<model>/`.
 
 use std::fs;
 use std::io::Write;
@@ -83,22 +88,72 @@ fn parse_options() -> Result<Options, String> {
     Ok(options)
 }
 
-/// The binaries of `package` for every platform, as (path in the FMU, bytes).
+/// The binaries of `package` for every platform, stripped.
 fn binaries(
     root: &Path,
     package: &str,
-    id: &str,
     features: Option<&str>,
     options: &Options,
-) -> Result<Vec<(String, Vec<u8>)>, String> {
+) -> Result<Vec<(Platform, Vec<u8>)>, String> {
     options
         .platforms
         .iter()
         .map(|&p| {
             let library = platform::build(root, package, features, p, options.linux)?;
-            Ok((p.fmu_path(id), platform::stripped(&library, p)?))
+            Ok((p, platform::stripped(&library, p)?))
         })
         .collect()
+}
+
+/// What an FMU holds besides its binaries and modelDescription.xml, the
+/// same in both FMI versions.
+struct Extras {
+    html: String,
+    png: Vec<u8>,
+}
+
+/// Packs the FMI 2.0 FMU `target/fmu/<file>` and its FMI 3.0 sibling
+/// `target/fmu/fmi3/<file>` around one set of binaries (each exports both
+/// versions' functions) under each version's platform folders; writes
+/// the two modelDescription.xml under `committed` (FMI 2.0) and
+/// `modelDescription/fmi3/<id>` (FMI 3.0) when given. Returns the two
+/// FMUs' paths.
+fn pack_both(
+    root: &Path,
+    id: &str,
+    file: &str,
+    binaries: &[(Platform, Vec<u8>)],
+    xml: [std::io::Result<String>; 2],
+    extras: Extras,
+    committed: Option<&str>,
+) -> Result<[PathBuf; 2], String> {
+    let [xml2, xml3] = xml.map(|x| x.map_err(|e| format!("{id}: modelDescription.xml: {e}")));
+    let (xml2, xml3) = (xml2?, xml3?);
+    if let Some(dir) = committed {
+        write_committed(root, dir, &xml2)?;
+        write_committed(root, &format!("modelDescription/fmi3/{id}"), &xml3)?;
+    }
+    let out = output_dir(root)?;
+    let fmi3_dir = out.join("fmi3");
+    fs::create_dir_all(&fmi3_dir).map_err(|e| format!("{}: {e}", fmi3_dir.display()))?;
+    let mut packed = Vec::new();
+    for (version, xml, dir) in [(2, xml2, out), (3, xml3, fmi3_dir)] {
+        let mut files: Vec<(String, Vec<u8>)> = binaries
+            .iter()
+            .map(|(p, bytes)| (p.fmu_path(id, version), bytes.clone()))
+            .collect();
+        files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
+        files.push((
+            "documentation/index.html".to_owned(),
+            extras.html.clone().into_bytes(),
+        ));
+        files.push(("model.png".to_owned(), extras.png.clone()));
+        let fmu = dir.join(file);
+        pack(&fmu, &files)?;
+        packed.push(fmu);
+    }
+    let [two, three]: [PathBuf; 2] = packed.try_into().map_err(|_| "two FMUs".to_owned())?;
+    Ok([two, three])
 }
 
 /// Zips `files` (path inside, bytes) into `archive`: an FMU or the SSP.
@@ -127,88 +182,91 @@ fn write_committed(root: &Path, dir: &str, xml: &str) -> Result<(), String> {
     fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())
 }
 
-fn track(root: &Path, options: &Options) -> Result<PathBuf, String> {
+fn track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
+    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
     let wheels = options.wheels;
     // `wheels-4` is the default feature; other counts replace it.
     let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
-    let mut files = binaries(
-        root,
-        "track_fmu_cdylib",
-        "TrackSubgrade",
-        features.as_deref(),
-        options,
-    )?;
-    let xml = fmu_build::model_description::generate(wheels).map_err(|e| e.to_string())?;
-    if wheels == DEFAULT_WHEELS {
-        write_committed(root, "modelDescription", &xml)?;
-    }
-    let html = fmu_build::documentation::generate(wheels);
-    let name = if wheels == DEFAULT_WHEELS {
-        "TrackSubgrade.fmu".to_owned()
-    } else {
-        format!("TrackSubgrade-{wheels}wheels.fmu")
+    let bins = binaries(root, "track_fmu_cdylib", features.as_deref(), options)?;
+    let extras = Extras {
+        html: fmu_build::documentation::generate(wheels),
+        png: fmu_build::model_png::track(false),
     };
-    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
-    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
-    files.push(("model.png".to_owned(), fmu_build::model_png::track(false)));
-    let fmu = output_dir(root)?.join(name);
-    pack(&fmu, &files)?;
-    Ok(fmu)
+    let (file, committed) = if wheels == DEFAULT_WHEELS {
+        ("TrackSubgrade.fmu".to_owned(), Some("modelDescription"))
+    } else {
+        (format!("TrackSubgrade-{wheels}wheels.fmu"), None)
+    };
+    let xml = [md2::generate(wheels), md3::generate(wheels)];
+    pack_both(root, "TrackSubgrade", &file, &bins, xml, extras, committed)
 }
 
 /// TrackSubgradeContact.fmu: the track with the wheel–rail contact inside.
-fn contact_track(root: &Path, options: &Options) -> Result<PathBuf, String> {
-    let mut files = binaries(
+fn contact_track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
+    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
+    let bins = binaries(root, "track_contact_cdylib", None, options)?;
+    let extras = Extras {
+        html: fmu_build::documentation::generate_contact(),
+        png: fmu_build::model_png::track(true),
+    };
+    let xml = [md2::generate_contact(), md3::generate_contact()];
+    let id = "TrackSubgradeContact";
+    let committed = Some("modelDescription/TrackSubgradeContact");
+    pack_both(
         root,
-        "track_contact_cdylib",
-        "TrackSubgradeContact",
-        None,
-        options,
-    )?;
-    let xml = fmu_build::model_description::generate_contact().map_err(|e| e.to_string())?;
-    write_committed(root, "modelDescription/TrackSubgradeContact", &xml)?;
-    let html = fmu_build::documentation::generate_contact();
-    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
-    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
-    files.push(("model.png".to_owned(), fmu_build::model_png::track(true)));
-    let fmu = output_dir(root)?.join("TrackSubgradeContact.fmu");
-    pack(&fmu, &files)?;
-    Ok(fmu)
+        id,
+        "TrackSubgradeContact.fmu",
+        &bins,
+        xml,
+        extras,
+        committed,
+    )
 }
 
-fn vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
-    let mut files = binaries(root, "vehicle_fmu_cdylib", "VehicleCRH2C", None, options)?;
-    let xml = fmu_build::model_description::generate_vehicle().map_err(|e| e.to_string())?;
-    write_committed(root, "modelDescription/VehicleCRH2C", &xml)?;
-    let html = fmu_build::vehicle_documentation::generate();
-    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
-    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
-    files.push(("model.png".to_owned(), fmu_build::model_png::vehicle(false)));
-    let fmu = output_dir(root)?.join("VehicleCRH2C.fmu");
-    pack(&fmu, &files)?;
-    Ok(fmu)
+fn vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
+    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
+    let bins = binaries(root, "vehicle_fmu_cdylib", None, options)?;
+    let extras = Extras {
+        html: fmu_build::vehicle_documentation::generate(),
+        png: fmu_build::model_png::vehicle(false),
+    };
+    let xml = [md2::generate_vehicle(), md3::generate_vehicle()];
+    let committed = Some("modelDescription/VehicleCRH2C");
+    pack_both(
+        root,
+        "VehicleCRH2C",
+        "VehicleCRH2C.fmu",
+        &bins,
+        xml,
+        extras,
+        committed,
+    )
 }
 
 /// VehicleCRH2CForceIn.fmu: the half car driven by wheel forces, the
 /// companion of TrackSubgradeContact.fmu.
-fn force_in_vehicle(root: &Path, options: &Options) -> Result<PathBuf, String> {
-    let mut files = binaries(
+fn force_in_vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
+    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
+    let bins = binaries(root, "vehicle_force_in_cdylib", None, options)?;
+    let extras = Extras {
+        html: fmu_build::vehicle_documentation::generate_force_in(),
+        png: fmu_build::model_png::vehicle(true),
+    };
+    let xml = [
+        md2::generate_force_in_vehicle(),
+        md3::generate_force_in_vehicle(),
+    ];
+    let id = "VehicleCRH2CForceIn";
+    let committed = Some("modelDescription/VehicleCRH2CForceIn");
+    pack_both(
         root,
-        "vehicle_force_in_cdylib",
-        "VehicleCRH2CForceIn",
-        None,
-        options,
-    )?;
-    let xml =
-        fmu_build::model_description::generate_force_in_vehicle().map_err(|e| e.to_string())?;
-    write_committed(root, "modelDescription/VehicleCRH2CForceIn", &xml)?;
-    let html = fmu_build::vehicle_documentation::generate_force_in();
-    files.push(("modelDescription.xml".to_owned(), xml.into_bytes()));
-    files.push(("documentation/index.html".to_owned(), html.into_bytes()));
-    files.push(("model.png".to_owned(), fmu_build::model_png::vehicle(true)));
-    let fmu = output_dir(root)?.join("VehicleCRH2CForceIn.fmu");
-    pack(&fmu, &files)?;
-    Ok(fmu)
+        id,
+        "VehicleCRH2CForceIn.fmu",
+        &bins,
+        xml,
+        extras,
+        committed,
+    )
 }
 
 /// An SSP archive: SystemStructure.ssd at the root, the FMUs (model
@@ -241,16 +299,16 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
 fn run() -> Result<Vec<PathBuf>, String> {
     let options = parse_options()?;
     let root = workspace_root();
-    let track = track(&root, &options)?;
+    let [track, track3] = track(&root, &options)?;
     // The vehicles and systems have four wheels: a track of another wheel
     // count is built alone, next to them.
     if options.wheels != DEFAULT_WHEELS {
-        return Ok(vec![track]);
+        return Ok(vec![track, track3]);
     }
-    let vehicle = vehicle(&root, &options)?;
+    let [vehicle, vehicle3] = vehicle(&root, &options)?;
     use fmu_build::ssp;
-    let contact = contact_track(&root, &options)?;
-    let force_in = force_in_vehicle(&root, &options)?;
+    let [contact, contact3] = contact_track(&root, &options)?;
+    let [force_in, force_in3] = force_in_vehicle(&root, &options)?;
     let pair = system(
         &root,
         ssp::VEHICLE_TRACK,
@@ -281,6 +339,10 @@ fn run() -> Result<Vec<PathBuf>, String> {
         contact,
         vehicle,
         force_in,
+        track3,
+        contact3,
+        vehicle3,
+        force_in3,
         pair,
         contact_pair,
         compatibility,

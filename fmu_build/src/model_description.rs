@@ -14,7 +14,7 @@ pub const DEFAULT_STEP: f64 = 1e-3;
 /// Stop time of the DefaultExperiment, s.
 pub const DEFAULT_STOP: f64 = 1.0;
 
-fn causality(c: Causality) -> &'static str {
+pub(crate) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -22,14 +22,14 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Continuous => "continuous",
     }
 }
 
-fn start_text(s: Start) -> String {
+pub(crate) fn start_text(s: Start) -> String {
     match s {
         // Display of f64 is the shortest text that reads back exactly.
         Start::Real(x) => format!("{x}"),
@@ -39,35 +39,43 @@ fn start_text(s: Start) -> String {
     }
 }
 
+/// The track FMU's description for `wheels` wheels.
+pub fn track_description(wheels: usize) -> String {
+    format!(
+        "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
+    )
+}
+
+/// TrackSubgradeContact.fmu's description.
+pub const CONTACT_DESCRIPTION: &str = "Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out";
+/// VehicleCRH2C.fmu's description.
+pub const VEHICLE_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out";
+/// VehicleCRH2CForceIn.fmu's description.
+pub const FORCE_IN_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out";
+
 /// The track FMU's modelDescription.xml for `wheels` wheels.
 pub fn generate(wheels: usize) -> io::Result<String> {
-    let description = format!(
-        "Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, {wheels} wheels): wheel forces in, rail displacements out"
-    );
-    generate_for(&track_fmu::variables::table(wheels), &description)
+    generate_for(
+        &track_fmu::variables::table(wheels),
+        &track_description(wheels),
+    )
 }
 
 /// The modelDescription.xml of TrackSubgradeContact.fmu (four wheels).
 pub fn generate_contact() -> io::Result<String> {
-    generate_for(
-        &track_fmu::contact_table(4),
-        "Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out",
-    )
+    generate_for(&track_fmu::contact_table(4), CONTACT_DESCRIPTION)
 }
 
 /// The vehicle FMU's modelDescription.xml.
 pub fn generate_vehicle() -> io::Result<String> {
-    generate_for(
-        &vehicle_fmu::variables::table(),
-        "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out",
-    )
+    generate_for(&vehicle_fmu::variables::table(), VEHICLE_DESCRIPTION)
 }
 
 /// The force-in vehicle FMU's modelDescription.xml.
 pub fn generate_force_in_vehicle() -> io::Result<String> {
     generate_for(
         &vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn),
-        "CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out",
+        FORCE_IN_DESCRIPTION,
     )
 }
 

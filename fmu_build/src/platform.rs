@@ -36,12 +36,16 @@ pub const LINUX_GLIBC: &str = "2.17";
 const WINDOWS_LINKER: &str = "x86_64-w64-mingw32-gcc";
 
 impl Platform {
-    /// Path of the binary inside the FMU for model identifier `id`.
-    pub fn fmu_path(self, id: &str) -> String {
-        match self {
-            Platform::Linux64 => format!("binaries/linux64/{id}.so"),
-            Platform::LinuxAarch64 => format!("binaries/aarch64-linux/{id}.so"),
-            Platform::Win64 => format!("binaries/win64/{id}.dll"),
+    /// Path of the binary inside an FMU of FMI `version` (2 or 3) for
+    /// model identifier `id`: FMI 2.0's folder names for x86, FMI 3.0's
+    /// platform tuples otherwise.
+    pub fn fmu_path(self, id: &str, version: u8) -> String {
+        match (self, version) {
+            (Platform::Linux64, 2) => format!("binaries/linux64/{id}.so"),
+            (Platform::Linux64, _) => format!("binaries/x86_64-linux/{id}.so"),
+            (Platform::LinuxAarch64, _) => format!("binaries/aarch64-linux/{id}.so"),
+            (Platform::Win64, 2) => format!("binaries/win64/{id}.dll"),
+            (Platform::Win64, _) => format!("binaries/x86_64-windows/{id}.dll"),
         }
     }
 

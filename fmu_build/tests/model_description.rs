@@ -92,3 +92,25 @@ fn committed_force_in_vehicle_model_description_is_current() {
         path.display()
     );
 }
+
+#[test]
+fn committed_fmi3_model_descriptions_are_current() {
+    use fmu_build::model_description_fmi3 as md3;
+    let fmus = [
+        ("TrackSubgrade", md3::generate(4)),
+        ("TrackSubgradeContact", md3::generate_contact()),
+        ("VehicleCRH2C", md3::generate_vehicle()),
+        ("VehicleCRH2CForceIn", md3::generate_force_in_vehicle()),
+    ];
+    for (id, fresh) in fmus {
+        let fresh = fresh.expect("generation");
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../modelDescription/fmi3/{id}/modelDescription.xml"));
+        let committed = std::fs::read_to_string(&path).expect("committed FMI 3.0 description");
+        assert!(
+            committed == fresh,
+            "{} is stale: regenerate it with `cargo run --release -p fmu_build`",
+            path.display()
+        );
+    }
+}

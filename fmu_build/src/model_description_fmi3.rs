@@ -1,0 +1,228 @@
+//! modelDescription.xml for FMI 3.0 Co-Simulation, from the same variable
+//! tables and descriptions as the FMI 2.0 one (`model_description`). What
+//! FMI 3.0 writes differently: the type is the element (`Float64`,
+//! `Int32`, `Boolean`, `String`, with a String's start as a child), value
+//! references are unique across types, the independent variable `time` is
+//! declared (value reference [`fmi3::TIME_VR`]), and the model structure
+//! names value references rather than positions.
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use std::io;
+
+use fmi2::logger::CATEGORIES;
+use fmi2::variables::{Causality, Initial, Kind, Start, VariableTable};
+
+use crate::model_description::{
+    causality, start_text, track_description, variability, write_units, CONTACT_DESCRIPTION,
+    DEFAULT_STEP, DEFAULT_STOP, FORCE_IN_DESCRIPTION, VEHICLE_DESCRIPTION,
+};
+
+/// The track FMU's FMI 3.0 modelDescription.xml for `wheels` wheels.
+pub fn generate(wheels: usize) -> io::Result<String> {
+    generate_for(
+        &track_fmu::variables::table(wheels),
+        &track_description(wheels),
+    )
+}
+
+/// TrackSubgradeContact.fmu's FMI 3.0 modelDescription.xml.
+pub fn generate_contact() -> io::Result<String> {
+    generate_for(&track_fmu::contact_table(4), CONTACT_DESCRIPTION)
+}
+
+/// VehicleCRH2C.fmu's FMI 3.0 modelDescription.xml.
+pub fn generate_vehicle() -> io::Result<String> {
+    generate_for(&vehicle_fmu::variables::table(), VEHICLE_DESCRIPTION)
+}
+
+/// VehicleCRH2CForceIn.fmu's FMI 3.0 modelDescription.xml.
+pub fn generate_force_in_vehicle() -> io::Result<String> {
+    generate_for(
+        &vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn),
+        FORCE_IN_DESCRIPTION,
+    )
+}
+
+fn flag(b: bool) -> &'static str {
+    if b {
+        "true"
+    } else {
+        "false"
+    }
+}
+
+/// The FMI 3.0 modelDescription.xml of the FMU with variable `table`.
+/// Fails if the table takes the independent variable's name or value
+/// reference, or gives two variables one value reference.
+pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Result<String> {
+    check_references(table)?;
+    let model_identifier = table.model;
+    let token = table.guid();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let generator = format!("fmu_build {}", env!("CARGO_PKG_VERSION"));
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "3.0"),
+            ("modelName", model_identifier),
+            ("instantiationToken", token.as_str()),
+            ("description", description),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationTool", generator.as_str()),
+            ("variableNamingConvention", "structured"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", model_identifier),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canGetAndSetFMUState", "true"),
+                    ("canSerializeFMUState", "true"),
+                    (
+                        "providesDirectionalDerivatives",
+                        flag(table.provides_directional_derivative),
+                    ),
+                    ("providesAdjointDerivatives", "false"),
+                    ("providesPerElementDependencies", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("providesIntermediateUpdate", "false"),
+                    ("mightReturnEarlyFromDoStep", "false"),
+                    ("canReturnEarlyAfterIntermediateUpdate", "false"),
+                    ("hasEventMode", "false"),
+                    ("providesEvaluateDiscreteStates", "false"),
+                ])
+                .write_empty()?;
+            write_units(w, ["UnitDefinitions", "Unit", "BaseUnit"], table.units)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", *name), ("description", *description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            let (stop, step) = (format!("{DEFAULT_STOP}"), format!("{DEFAULT_STEP}"));
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", "0"),
+                    ("stopTime", stop.as_str()),
+                    ("stepSize", step.as_str()),
+                ])
+                .write_empty()?;
+            model_variables(w, table)?;
+            model_structure(w, table)?;
+            Ok(())
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn check_references<B>(table: &VariableTable<B>) -> io::Result<()> {
+    let mut seen = std::collections::BTreeSet::from([fmi3::TIME_VR]);
+    for v in &table.variables {
+        if v.name == "time" || !seen.insert(v.vr) {
+            return Err(io::Error::other(format!(
+                "{}: variable {} (value reference {}) collides with another or with the independent variable time (value reference {})",
+                table.model,
+                v.name,
+                v.vr,
+                fmi3::TIME_VR
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn model_variables<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
+    let time_vr = fmi3::TIME_VR.to_string();
+    w.create_element("ModelVariables")
+        .write_inner_content(|w| {
+            w.create_element("Float64")
+                .with_attributes([
+                    ("name", "time"),
+                    ("valueReference", time_vr.as_str()),
+                    ("description", "Simulation time"),
+                    ("causality", "independent"),
+                    ("variability", "continuous"),
+                    ("unit", "s"),
+                ])
+                .write_empty()?;
+            for v in &table.variables {
+                let vr = v.vr.to_string();
+                let mut attributes = vec![
+                    ("name", v.name.as_str()),
+                    ("valueReference", vr.as_str()),
+                    ("description", v.description.as_str()),
+                    ("causality", causality(v.causality)),
+                    ("variability", variability(v.variability)),
+                ];
+                match v.initial {
+                    Initial::Exact => attributes.push(("initial", "exact")),
+                    Initial::Calculated => attributes.push(("initial", "calculated")),
+                    Initial::Unspecified => {}
+                }
+                if !v.unit.is_empty() {
+                    attributes.push(("unit", v.unit));
+                }
+                let element = match v.kind {
+                    Kind::Real => "Float64",
+                    Kind::Integer => "Int32",
+                    Kind::Boolean => "Boolean",
+                    Kind::String => "String",
+                };
+                let start = v.start.map(start_text);
+                match (v.start, &start) {
+                    // A String's start is a child element in FMI 3.0.
+                    (Some(Start::String(_)), Some(text)) => {
+                        w.create_element(element)
+                            .with_attributes(attributes)
+                            .write_inner_content(|w| {
+                                w.create_element("Start")
+                                    .with_attribute(("value", text.as_str()))
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                    }
+                    _ => {
+                        if let Some(text) = &start {
+                            attributes.push(("start", text.as_str()));
+                        }
+                        w.create_element(element)
+                            .with_attributes(attributes)
+                            .write_empty()?;
+                    }
+                }
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn model_structure<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
+    let outputs: Vec<String> = table
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr.to_string())
+        .collect();
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            // As in FMI 2.0: outputs are the state at the end of the last
+            // step, so none depends on an input directly.
+            for vr in &outputs {
+                w.create_element("Output")
+                    .with_attributes([("valueReference", vr.as_str()), ("dependencies", "")])
+                    .write_empty()?;
+            }
+            for vr in &outputs {
+                w.create_element("InitialUnknown")
+                    .with_attribute(("valueReference", vr.as_str()))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
