@@ -104,8 +104,9 @@ fn committed_fmi3_model_descriptions_are_current() {
     ];
     for (id, fresh) in fmus {
         let fresh = fresh.expect("generation");
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join(format!("../modelDescription/fmi3/{id}/modelDescription.xml"));
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!(
+            "../modelDescription/fmi3/{id}/modelDescription.xml"
+        ));
         let committed = std::fs::read_to_string(&path).expect("committed FMI 3.0 description");
         assert!(
             committed == fresh,
