@@ -94,14 +94,14 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *mut $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::get_real::<$model>($crate::state_machine::GET_REAL, c, vr, nvr, value) }
+            unsafe { $crate::calls::fmi2GetReal::<$model>(c, vr, nvr, value) }
         }
 
         #[doc = "Reads Integer variables. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *mut $crate::types::fmi2Integer) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::get_integer::<$model>($crate::state_machine::GET_INTEGER, c, vr, nvr, value) }
+            unsafe { $crate::calls::fmi2GetInteger::<$model>(c, vr, nvr, value) }
         }
 
         #[doc = "Reads Boolean variables. See `fmi2::calls` for the contract."]
@@ -122,14 +122,14 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *const $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::set_real::<$model>($crate::state_machine::SET_REAL, c, vr, nvr, value) }
+            unsafe { $crate::calls::fmi2SetReal::<$model>(c, vr, nvr, value) }
         }
 
         #[doc = "Sets Integer variables, all or nothing. See `fmi2::calls` for the contract."]
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2SetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, nvr: usize, value: *const $crate::types::fmi2Integer) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::set_integer::<$model>($crate::state_machine::SET_INTEGER, c, vr, nvr, value) }
+            unsafe { $crate::calls::fmi2SetInteger::<$model>(c, vr, nvr, value) }
         }
 
         #[doc = "Sets Boolean variables, all or nothing. See `fmi2::calls` for the contract."]
@@ -192,7 +192,7 @@ macro_rules! fmi2_functions {
         $(#[$attr])*
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: $crate::types::fmi2Component, unknowns: *const $crate::types::fmi2ValueReference, n_unknown: usize, knowns: *const $crate::types::fmi2ValueReference, n_known: usize, dv_known: *const $crate::types::fmi2Real, dv_unknown: *mut $crate::types::fmi2Real) -> $crate::types::fmi2Status {
             // SAFETY: the host's FMI contract is the generic function's.
-            unsafe { $crate::calls::get_directional_derivative::<$model>($crate::state_machine::GET_DIRECTIONAL_DERIVATIVE, c, unknowns, n_unknown, knowns, n_known, dv_known, dv_unknown) }
+            unsafe { $crate::calls::fmi2GetDirectionalDerivative::<$model>(c, unknowns, n_unknown, knowns, n_known, dv_known, dv_unknown) }
         }
 
         #[doc = "Sets first time derivatives of inputs for the next step. See `fmi2::calls` for the contract."]

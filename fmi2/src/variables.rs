@@ -2,6 +2,7 @@
 //! in its model. Get/Set dispatch in the instance and the generated
 //! modelDescription.xml both read it, so the two cannot disagree.
 
+use super::arrays::{arrays_of, ArrayVariable};
 use super::hash::Fnv1a;
 
 /// FMI base type.
@@ -147,6 +148,9 @@ pub struct VariableTable<B> {
     /// The Real output, if any, that gives the instance's current time, s:
     /// the time its other outputs hold for, answered by the instance.
     pub time_output: Option<u32>,
+    /// The arrays FMI 3.0 declares over the scalars (see
+    /// [`crate::arrays`]).
+    pub arrays: Vec<ArrayVariable>,
 }
 
 impl<B> VariableTable<B> {
@@ -171,6 +175,7 @@ impl<B> VariableTable<B> {
         Self {
             model,
             units,
+            arrays: arrays_of(&variables),
             variables,
             input_slots,
             provides_directional_derivative: false,

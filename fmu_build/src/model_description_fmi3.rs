@@ -3,13 +3,15 @@
 //! FMI 3.0 writes differently: the type is the element (`Float64`,
 //! `Int32`, `Boolean`, `String`, with a String's start as a child), value
 //! references are unique across types, the independent variable `time` is
-//! declared (value reference [`fmi3::TIME_VR`]), and the model structure
+//! declared (value reference [`fmi3::TIME_VR`]), the arrays over indexed
+//! scalars (`fmi2::arrays`) follow the scalars, and the model structure
 //! names value references rather than positions.
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
 
+use fmi2::arrays::ArrayVariable;
 use fmi2::logger::CATEGORIES;
 use fmi2::variables::{Causality, Initial, Kind, Start, VariableTable};
 
@@ -121,14 +123,15 @@ pub fn generate_for<B>(table: &VariableTable<B>, description: &str) -> io::Resul
 }
 
 fn check_references<B>(table: &VariableTable<B>) -> io::Result<()> {
-    let mut seen = std::collections::BTreeSet::from([fmi3::TIME_VR]);
-    for v in &table.variables {
-        if v.name == "time" || !seen.insert(v.vr) {
+    let mut vrs = std::collections::BTreeSet::from([fmi3::TIME_VR]);
+    let mut names = std::collections::BTreeSet::from(["time"]);
+    let scalars = table.variables.iter().map(|v| (v.name.as_str(), v.vr));
+    let arrays = table.arrays.iter().map(|a| (a.name.as_str(), a.vr));
+    for (name, vr) in scalars.chain(arrays) {
+        if !names.insert(name) || !vrs.insert(vr) {
             return Err(io::Error::other(format!(
-                "{}: variable {} (value reference {}) collides with another or with the independent variable time (value reference {})",
+                "{}: variable {name} (value reference {vr}) takes the name or value reference of another, or of the independent variable time (value reference {})",
                 table.model,
-                v.name,
-                v.vr,
                 fmi3::TIME_VR
             )));
         }
@@ -167,12 +170,7 @@ fn model_variables<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::
                 if !v.unit.is_empty() {
                     attributes.push(("unit", v.unit));
                 }
-                let element = match v.kind {
-                    Kind::Real => "Float64",
-                    Kind::Integer => "Int32",
-                    Kind::Boolean => "Boolean",
-                    Kind::String => "String",
-                };
+                let element = type_element(v.kind);
                 let start = v.start.map(start_text);
                 match (v.start, &start) {
                     // A String's start is a child element in FMI 3.0.
@@ -196,17 +194,82 @@ fn model_variables<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::
                     }
                 }
             }
+            for a in &table.arrays {
+                array_variable(w, table, a)?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn type_element(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "Float64",
+        Kind::Integer => "Int32",
+        Kind::Boolean => "Boolean",
+        Kind::String => "String",
+    }
+}
+
+/// An array over scalars: the attributes of its first element, the
+/// elements' start values in order, its length as a fixed Dimension.
+fn array_variable<B>(
+    w: &mut Writer<Vec<u8>>,
+    table: &VariableTable<B>,
+    a: &ArrayVariable,
+) -> io::Result<()> {
+    let first = &table.variables[a.first];
+    let vr = a.vr.to_string();
+    let mut attributes = vec![
+        ("name", a.name.as_str()),
+        ("valueReference", vr.as_str()),
+        ("description", a.description.as_str()),
+        ("causality", causality(first.causality)),
+        ("variability", variability(first.variability)),
+    ];
+    match first.initial {
+        Initial::Exact => attributes.push(("initial", "exact")),
+        Initial::Calculated => attributes.push(("initial", "calculated")),
+        Initial::Unspecified => {}
+    }
+    if !first.unit.is_empty() {
+        attributes.push(("unit", first.unit));
+    }
+    let starts: Option<Vec<String>> = a
+        .elements
+        .iter()
+        .map(|&vr| {
+            table
+                .variables
+                .iter()
+                .find(|v| v.vr == vr)?
+                .start
+                .map(start_text)
+        })
+        .collect();
+    let start = starts.map(|s| s.join(" "));
+    if let Some(text) = &start {
+        attributes.push(("start", text.as_str()));
+    }
+    let length = a.elements.len().to_string();
+    w.create_element(type_element(first.kind))
+        .with_attributes(attributes)
+        .write_inner_content(|w| {
+            w.create_element("Dimension")
+                .with_attribute(("start", length.as_str()))
+                .write_empty()?;
             Ok(())
         })?;
     Ok(())
 }
 
 fn model_structure<B>(w: &mut Writer<Vec<u8>>, table: &VariableTable<B>) -> io::Result<()> {
-    let outputs: Vec<String> = table
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| v.vr.to_string())
+    let scalars = table.variables.iter().map(|v| (v.causality, v.vr));
+    let arrays = (table.arrays.iter()).map(|a| (table.variables[a.first].causality, a.vr));
+    let outputs: Vec<String> = scalars
+        .chain(arrays)
+        .filter(|&(c, _)| c == Causality::Output)
+        .map(|(_, vr)| vr.to_string())
         .collect();
     w.create_element("ModelStructure")
         .write_inner_content(|w| {

@@ -2,13 +2,17 @@
 tables as the FMI 2.0 ones and carrying the same binaries, they pass FMPy's
 validation (the FMI 3.0 schema and its rules), declare the same variables
 under the same names and value references (plus the independent variable
-`time` that FMI 3.0 requires), and give the same results as the FMI 2.0
-FMUs when FMPy runs both on each FMU's compatibility case.
+`time` that FMI 3.0 requires, and arrays over the indexed scalars, such as
+`wheels.x` over `wheel[1].x` to `wheel[4].x`), and give the same results
+as the FMI 2.0 FMUs when FMPy runs both on each FMU's compatibility case;
+an array reads what its scalars read.
 
 Tolerance for the results: none. The two FMUs run one binary, one model
 and one substep sequence on the same inputs; only the C functions the
 importer calls differ, and they hand the same values through, so any
 difference at all is a fault of the FMI 3.0 layer."""
+
+import shutil
 
 import numpy as np
 import pytest
@@ -49,8 +53,18 @@ def test_fmi3_declares_the_fmi2_variables(model):
         return (v.name, v.valueReference, type_name, v.causality, v.variability, v.initial, v.start, v.unit)
 
     expected = [signature(v, FMI3_TYPE[v.type]) for v in two.modelVariables]
-    actual = [signature(v, v.type) for v in three.modelVariables if v.causality != "independent"]
-    assert actual == expected
+    scalars = [v for v in three.modelVariables if v.causality != "independent" and not v.dimensions]
+    assert [signature(v, v.type) for v in scalars] == expected
+    by_name = {v.name: v for v in two.modelVariables}
+    arrays = [v for v in three.modelVariables if v.dimensions]
+    assert arrays, "every FMU has per-wheel variables"
+    for a in arrays:
+        prefix, rest = a.name.split("s.", 1)
+        n = int(a.dimensions[0].start)
+        elements = [by_name[f"{prefix}[{i}].{rest}"] for i in range(1, n + 1)]
+        assert f"{prefix}[{n + 1}].{rest}" not in by_name, a.name
+        assert {(e.type, e.causality, e.variability, e.unit) for e in elements} == {
+            ({v: k for k, v in FMI3_TYPE.items()}[a.type], a.causality, a.variability, a.unit)}, a.name
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -69,3 +83,43 @@ def test_fmi3_gives_the_fmi2_results(model):
     assert len(two) == len(three) == len(inputs)
     for name in ["time"] + outputs:
         assert np.array_equal(two[name], three[name]), name
+
+
+def test_an_array_reads_its_scalars_in_fmpy():
+    """The compatibility case of TrackSubgrade through FMPy's FMU3Slave:
+    after each step every array reads, element by element, what its
+    scalars read (bitwise: the same values handed through)."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave
+
+    model = "TrackSubgrade"
+    path = fmu(FMI3, model)
+    description = read_model_description(path)
+    folder = CASES / model
+    inputs = read_csv(str(folder / f"{model}_in.csv"))
+    options = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
+    vr = {v.name: v.valueReference for v in description.modelVariables}
+    arrays = [v for v in description.modelVariables if v.dimensions and v.causality == "output"]
+    elements = {a.name: [vr[a.name.replace("s.", f"[{i}].", 1)] for i in range(1, int(a.dimensions[0].start) + 1)]
+                for a in arrays}
+    unzipped = extract(path)
+    slave = FMU3Slave(guid=description.guid, unzipDirectory=unzipped,
+                      modelIdentifier=description.coSimulation.modelIdentifier, instanceName="arrays")
+    slave.instantiate()
+    slave.enterInitializationMode(startTime=0.0)
+    names = inputs.dtype.names[1:]
+    slave.setFloat64([vr[k] for k in names], [float(inputs[k][0]) for k in names])
+    slave.exitInitializationMode()
+    h = options["StepSize"]
+    for n in range(20):
+        slave.setFloat64([vr[k] for k in names], [float(inputs[k][n]) for k in names])
+        slave.doStep(n * h, h)
+        for a in arrays:
+            scalars = elements[a.name]
+            assert slave.getFloat64([a.valueReference], nValues=len(scalars)) == slave.getFloat64(scalars), a.name
+    loaded = slave.getFloat64([vr["wheels.z"]], nValues=4)
+    assert all(z > 5e-4 for z in loaded), loaded
+    slave.terminate()
+    slave.freeInstance()
+    slave.freeLibrary()
+    shutil.rmtree(unzipped, ignore_errors=True)

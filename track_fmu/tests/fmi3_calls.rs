@@ -289,7 +289,7 @@ fn fmi3_arguments_are_checked_by_name() {
     let s = unsafe { v3::fmi3GetFloat64(h.c, r.as_ptr(), 1, v.as_mut_ptr(), 2) };
     assert_eq!(s, fmi3Error);
     assert!(
-        h.logged_error(&["fmi3GetFloat64", "nValues = 2", "nValueReferences = 1"]),
+        h.logged_error(&["fmi3GetFloat64", "nValues = 2", "names 1 values"]),
         "{:?}",
         h.messages()
     );
@@ -346,4 +346,65 @@ fn booleans_cross_as_bytes() {
         assert_eq!(v3::fmi3GetInt32(h.c, seed.as_ptr(), 1, &mut n, 1), fmi3OK);
     }
     assert_eq!(n, 42);
+}
+
+fn array_vr(name: &str) -> u32 {
+    let table = track_fmu::variables::table(track_fmu::WHEELS);
+    let a = table.arrays.iter().find(|a| a.name == name);
+    a.unwrap_or_else(|| panic!("no array {name}")).vr
+}
+
+#[test]
+fn an_array_reads_and_writes_its_scalars() {
+    let h = Host3::initialized();
+    let n = track_fmu::WHEELS;
+    let mut xs = vec![f64::NAN; n];
+    // SAFETY: one reference holding n values, twice.
+    let s = unsafe {
+        v3::fmi3GetFloat64(h.c, [array_vr("wheels.x")].as_ptr(), 1, xs.as_mut_ptr(), n);
+        xs.iter_mut().for_each(|x| *x += SPEED * H);
+        v3::fmi3SetFloat64(h.c, [array_vr("wheels.x")].as_ptr(), 1, xs.as_ptr(), n)
+    };
+    assert_eq!(s, fmi3OK, "{:?}", h.messages());
+    h.step(0.0);
+    let scalars: Vec<u32> = (1..=n).map(|i| vr(&format!("wheel[{i}].z"))).collect();
+    let mut one_by_one = vec![f64::NAN; n];
+    let mut as_array = vec![f64::NAN; n + 1];
+    let refs = [vr("monitor.rail.z"), array_vr("wheels.z")];
+    // SAFETY: the arrays hold the announced elements.
+    unsafe {
+        let s = v3::fmi3GetFloat64(h.c, scalars.as_ptr(), n, one_by_one.as_mut_ptr(), n);
+        assert_eq!(s, fmi3OK);
+        let s = v3::fmi3GetFloat64(h.c, refs.as_ptr(), 2, as_array.as_mut_ptr(), n + 1);
+        assert_eq!(s, fmi3OK);
+    }
+    assert_eq!(as_array[1..], one_by_one[..]);
+    // Wheel 1 alone is loaded and deflects the rail downward.
+    assert!(one_by_one[0] > 5e-4, "{one_by_one:?}");
+    let mut positions = vec![f64::NAN; n];
+    let x_refs: Vec<u32> = (1..=n).map(|i| vr(&format!("wheel[{i}].x"))).collect();
+    // SAFETY: n references and n values.
+    unsafe { v3::fmi3GetFloat64(h.c, x_refs.as_ptr(), n, positions.as_mut_ptr(), n) };
+    assert_eq!(positions, xs);
+    // An array counts as its elements in nValues.
+    // SAFETY: one reference, at most n values read.
+    let s = unsafe {
+        v3::fmi3GetFloat64(
+            h.c,
+            [array_vr("wheels.z")].as_ptr(),
+            1,
+            as_array.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(s, fmi3Error);
+    assert!(
+        h.logged_error(&["nValues = 1", &format!("names {n} values")]),
+        "{:?}",
+        h.messages()
+    );
+    // SAFETY: one reference and one value.
+    let s = unsafe { v3::fmi3GetInt32(h.c, [array_vr("wheels.z")].as_ptr(), 1, &mut 0, 1) };
+    assert_eq!(s, fmi3Error);
+    assert!(h.logged_error(&["wheels.z", "is not a Int32 array"]));
 }

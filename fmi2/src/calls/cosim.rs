@@ -9,16 +9,14 @@ use crate::error::CallError;
 use crate::ffi::{out, slice, slice_mut, with_instance};
 use crate::instance::Instance;
 use crate::model::Fmu2Model;
-use crate::state_machine::{self as sm, Call};
+use crate::state_machine as sm;
 use crate::types::*;
 
 use fmi2Status::{fmi2Discard, fmi2OK};
 
 /// Directional derivatives of outputs with respect to inputs, where the
 /// model provides them (see `Fmu2Model::partial_derivative`).
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn get_directional_derivative<M: Fmu2Model>(
-    call: Call,
+pub unsafe fn fmi2GetDirectionalDerivative<M: Fmu2Model>(
     c: fmi2Component,
     vUnknown_ref: *const fmi2ValueReference,
     nUnknown: usize,
@@ -41,7 +39,7 @@ pub unsafe fn get_directional_derivative<M: Fmu2Model>(
             .map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, call, body) }
+    unsafe { with_instance(c, sm::GET_DIRECTIONAL_DERIVATIVE, body) }
 }
 
 /// Sets first time derivatives of inputs for the next step.

@@ -5,11 +5,11 @@
 //! and delegates to [`Instance`]; nothing here computes anything.
 //! `fmi2_functions!` turns them into `extern "C"` functions for one model.
 //!
-//! The functions whose C signature FMI 3.0 keeps (variable access but
-//! Boolean, FMU states, directional derivatives, the life cycle after
-//! instantiation) have plain names and take the [`Call`] they serve, which
-//! names them in messages and gives the states they are legal in: the
-//! `fmi3` crate serves its functions with the same bodies.
+//! The functions whose C signature and meaning FMI 3.0 keeps (Strings,
+//! FMU states, the life cycle after instantiation) have plain names and
+//! take the [`Call`] they serve, which names them in messages and gives
+//! the states they are legal in: the `fmi3` crate serves its functions
+//! with the same bodies.
 //!
 //! # Safety
 //! Every function has the contract of the FMI 2.0 standard: `c` is NULL or an
@@ -207,8 +207,7 @@ pub unsafe fn reset<M: Fmu2Model>(call: Call, c: fmi2Component) -> fmi2Status {
 }
 
 /// Reads Real variables.
-pub unsafe fn get_real<M: Fmu2Model>(
-    call: Call,
+pub unsafe fn fmi2GetReal<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -217,19 +216,18 @@ pub unsafe fn get_real<M: Fmu2Model>(
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
         // SAFETY: both arrays hold `nvr` elements by the FMI contract.
         let (vr, value) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        let status = inst.refresh_before_reading(vr, call.name);
+        let status = inst.refresh_before_reading(vr, sm::GET_REAL.name);
         for (v, &r) in value.iter_mut().zip(vr) {
             *v = inst.get_real(r)?;
         }
         Ok(status)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, call, body) }
+    unsafe { with_instance(c, sm::GET_REAL, body) }
 }
 
 /// Reads Integer variables.
-pub unsafe fn get_integer<M: Fmu2Model>(
-    call: Call,
+pub unsafe fn fmi2GetInteger<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -244,7 +242,7 @@ pub unsafe fn get_integer<M: Fmu2Model>(
         Ok(fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, call, body) }
+    unsafe { with_instance(c, sm::GET_INTEGER, body) }
 }
 
 /// Reads Boolean variables.
@@ -301,8 +299,7 @@ pub unsafe fn get_string<M: Fmu2Model>(
 
 /// Sets Real parameters (before the end of initialization) and inputs;
 /// non-finite values are rejected. All or nothing.
-pub unsafe fn set_real<M: Fmu2Model>(
-    call: Call,
+pub unsafe fn fmi2SetReal<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -314,12 +311,11 @@ pub unsafe fn set_real<M: Fmu2Model>(
         inst.set_reals(vr, value).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, call, body) }
+    unsafe { with_instance(c, sm::SET_REAL, body) }
 }
 
 /// Sets Integer parameters. All or nothing.
-pub unsafe fn set_integer<M: Fmu2Model>(
-    call: Call,
+pub unsafe fn fmi2SetInteger<M: Fmu2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -331,7 +327,7 @@ pub unsafe fn set_integer<M: Fmu2Model>(
         inst.set_integers(vr, value).map(|()| fmi2OK)
     };
     // SAFETY: `c` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(c, call, body) }
+    unsafe { with_instance(c, sm::SET_INTEGER, body) }
 }
 
 /// Sets Boolean parameters. All or nothing.

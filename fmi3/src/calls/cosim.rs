@@ -2,12 +2,12 @@
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use fmi2::calls as shared;
 use fmi2::error::CallError;
-use fmi2::ffi::{out, with_instance};
+use fmi2::ffi::{out, slice, slice_mut, with_instance};
 use fmi2::instance::Instance;
 use fmi2::model::Fmu2Model;
 use fmi2::types::fmi2Status;
+use fmi2::variables::Kind;
 
 use super::refuse;
 use crate::state_machine as sm;
@@ -76,7 +76,8 @@ pub unsafe fn fmi3GetOutputDerivatives<M: Fmu2Model>(
 }
 
 /// Directional derivatives of outputs with respect to inputs, where the
-/// model provides them: `sensitivity = d unknowns / d knowns * seed`.
+/// model provides them: `sensitivity = d unknowns / d knowns * seed`,
+/// arrays as their scalars in element order.
 pub unsafe fn fmi3GetDirectionalDerivative<M: Fmu2Model>(
     instance: fmi3Instance,
     unknowns: *const fmi3ValueReference,
@@ -88,25 +89,29 @@ pub unsafe fn fmi3GetDirectionalDerivative<M: Fmu2Model>(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    if nSeed != nKnowns || nSensitivity != nUnknowns {
-        let message = format!(
-            "nSeed = {nSeed} and nSensitivity = {nSensitivity} must equal nKnowns = {nKnowns} and nUnknowns = {nUnknowns}: every variable of this FMU is a scalar"
-        );
-        // SAFETY: `instance` is NULL or a live instance of this FMU.
-        return unsafe { refuse::<M>(sm::GET_DIRECTIONAL_DERIVATIVE, instance, message) };
-    }
-    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
-    unsafe {
-        shared::get_directional_derivative::<M>(
-            sm::GET_DIRECTIONAL_DERIVATIVE,
-            instance,
-            unknowns,
-            nUnknowns,
-            knowns,
-            nKnowns,
-            seed,
-            sensitivity,
-        )
-    }
-    .into()
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: the four arrays hold the announced elements by the FMI contract.
+        let (unknowns, knowns, seed, sensitivity) = unsafe {
+            (
+                slice(unknowns, nUnknowns, "unknowns[]")?,
+                slice(knowns, nKnowns, "knowns[]")?,
+                slice(seed, nSeed, "seed[]")?,
+                slice_mut(sensitivity, nSensitivity, "sensitivity[]")?,
+            )
+        };
+        let unknowns = inst.table.expand_arrays(unknowns, Kind::Real, "Float64")?;
+        let knowns = inst.table.expand_arrays(knowns, Kind::Real, "Float64")?;
+        if seed.len() != knowns.len() || sensitivity.len() != unknowns.len() {
+            return Err(format!(
+                "nSeed = {nSeed} and nSensitivity = {nSensitivity}, but the knowns hold {} values and the unknowns {}",
+                knowns.len(),
+                unknowns.len()
+            )
+            .into());
+        }
+        inst.directional_derivative(&unknowns, &knowns, seed, sensitivity)?;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::GET_DIRECTIONAL_DERIVATIVE, body) }.into()
 }

@@ -3,8 +3,8 @@
 //! derivatives in `cosim`, what these FMUs decline in `declined`. Where
 //! FMI 3.0 kept FMI 2.0's C signature the body is the `fmi2` crate's,
 //! served under this version's [`Call`]; the rest convert their arguments
-//! (one-byte Booleans, the count of values beside the count of
-//! references) and delegate to the same [`Instance`].
+//! (one-byte Booleans, arrays as their scalars, the count of values beside
+//! the count of references) and delegate to the same [`Instance`].
 //!
 //! # Safety
 //! Every function has the contract of the FMI 3.0 standard: `instance` is
@@ -29,6 +29,7 @@ use fmi2::logger::{Fmi3LogMessage, Logger, Sink};
 use fmi2::model::Fmu2Model;
 use fmi2::state_machine::{Call, State};
 use fmi2::types::{fmi2Status, fmi2String};
+use fmi2::variables::Kind;
 
 use crate::state_machine as sm;
 use crate::types::*;
@@ -58,16 +59,36 @@ unsafe fn refuse<M: Fmu2Model>(call: Call, instance: fmi3Instance, message: Stri
     unsafe { with_instance(instance, call, body) }.into()
 }
 
-/// Every variable of these FMUs is a scalar: FMI 3.0's count of values
-/// must equal the count of value references.
+/// Every String variable is a scalar: FMI 3.0's count of values must
+/// equal the count of value references.
 fn scalars(n_refs: usize, n_values: usize) -> Result<(), String> {
     if n_refs == n_values {
         Ok(())
     } else {
         Err(format!(
-            "nValues = {n_values} differs from nValueReferences = {n_refs}: every variable of this FMU is a scalar"
+            "nValues = {n_values} differs from nValueReferences = {n_refs}: every String variable is a scalar"
         ))
     }
+}
+
+/// The scalars that `vrs` of `kind` name, arrays expanded in element
+/// order; their count must be the host's `n_values`.
+fn expanded<M: Fmu2Model>(
+    inst: &Instance<M>,
+    vrs: &[u32],
+    kind: Kind,
+    type_name: &str,
+    n_values: usize,
+) -> Result<Vec<u32>, CallError> {
+    let scalars = inst.table.expand_arrays(vrs, kind, type_name)?;
+    if scalars.len() != n_values {
+        return Err(format!(
+            "nValues = {n_values}, but valueReferences[] names {} values (an array counts as its elements)",
+            scalars.len()
+        )
+        .into());
+    }
+    Ok(scalars)
 }
 
 /// Creates a Co-Simulation instance; NULL (with a logged reason) on any
@@ -193,7 +214,8 @@ pub unsafe fn fmi3Reset<M: Fmu2Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe { shared::reset::<M>(sm::RESET, instance) }.into()
 }
 
-/// Reads Float64 variables, the independent variable `time` among them.
+/// Reads Float64 variables and arrays, the independent variable `time`
+/// among them.
 pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -202,7 +224,6 @@ pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
     nValues: usize,
 ) -> fmi3Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        scalars(nValueReferences, nValues)?;
         // SAFETY: both arrays hold the announced elements by the FMI contract.
         let (vr, value) = unsafe {
             (
@@ -210,22 +231,25 @@ pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
                 slice_mut(values, nValues, "values[]")?,
             )
         };
-        let status = inst.refresh_before_reading(vr, sm::GET_FLOAT64.name);
-        for (v, &r) in value.iter_mut().zip(vr) {
-            *v = if r == TIME_VR {
+        let refs = expanded(inst, vr, Kind::Real, "Float64", nValues)?;
+        let status = inst.refresh_before_reading(&refs, sm::GET_FLOAT64.name);
+        let mut read = Vec::with_capacity(refs.len());
+        for &r in &refs {
+            read.push(if r == TIME_VR {
                 inst.time
             } else {
                 inst.get_real(r)?
-            };
+            });
         }
+        value.copy_from_slice(&read);
         Ok(status)
     };
     // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
     unsafe { with_instance(instance, sm::GET_FLOAT64, body) }.into()
 }
 
-/// Sets Float64 parameters (before the end of initialization) and inputs;
-/// non-finite values are rejected. All or nothing.
+/// Sets Float64 parameters (before the end of initialization) and inputs,
+/// scalars and arrays; non-finite values are rejected. All or nothing.
 pub unsafe fn fmi3SetFloat64<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -233,32 +257,26 @@ pub unsafe fn fmi3SetFloat64<M: Fmu2Model>(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    if let Err(e) = scalars(nValueReferences, nValues) {
-        // SAFETY: `instance` is NULL or a live instance of this FMU.
-        return unsafe { refuse::<M>(sm::SET_FLOAT64, instance, e) };
-    }
-    // SAFETY: `valueReferences` holds nValueReferences elements.
-    if let Ok(vr) = unsafe { slice(valueReferences, nValueReferences, "valueReferences[]") } {
-        if vr.contains(&TIME_VR) {
-            let message = "time is the independent variable: it cannot be set".to_owned();
-            // SAFETY: as above.
-            return unsafe { refuse::<M>(sm::SET_FLOAT64, instance, message) };
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice(values, nValues, "values[]")?,
+            )
+        };
+        let refs = expanded(inst, vr, Kind::Real, "Float64", nValues)?;
+        if refs.contains(&TIME_VR) {
+            return Err("time is the independent variable: it cannot be set".into());
         }
-    }
-    // SAFETY: the contract is the FMI 2.0 function's, with the same types.
-    unsafe {
-        shared::set_real::<M>(
-            sm::SET_FLOAT64,
-            instance,
-            valueReferences,
-            nValueReferences,
-            values,
-        )
-    }
-    .into()
+        inst.set_reals(&refs, value)?;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::SET_FLOAT64, body) }.into()
 }
 
-/// Reads Int32 variables.
+/// Reads Int32 variables and arrays.
 pub unsafe fn fmi3GetInt32<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -266,24 +284,27 @@ pub unsafe fn fmi3GetInt32<M: Fmu2Model>(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    if let Err(e) = scalars(nValueReferences, nValues) {
-        // SAFETY: `instance` is NULL or a live instance of this FMU.
-        return unsafe { refuse::<M>(sm::GET_INT32, instance, e) };
-    }
-    // SAFETY: the contract is the FMI 2.0 function's; fmi3Int32 is fmi2Integer.
-    unsafe {
-        shared::get_integer::<M>(
-            sm::GET_INT32,
-            instance,
-            valueReferences,
-            nValueReferences,
-            values,
-        )
-    }
-    .into()
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice_mut(values, nValues, "values[]")?,
+            )
+        };
+        let refs = expanded(inst, vr, Kind::Integer, "Int32", nValues)?;
+        let read = refs
+            .iter()
+            .map(|&r| inst.get_integer(r))
+            .collect::<Result<Vec<_>, _>>()?;
+        value.copy_from_slice(&read);
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::GET_INT32, body) }.into()
 }
 
-/// Sets Int32 parameters. All or nothing.
+/// Sets Int32 parameters, scalars and arrays. All or nothing.
 pub unsafe fn fmi3SetInt32<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -291,24 +312,23 @@ pub unsafe fn fmi3SetInt32<M: Fmu2Model>(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    if let Err(e) = scalars(nValueReferences, nValues) {
-        // SAFETY: `instance` is NULL or a live instance of this FMU.
-        return unsafe { refuse::<M>(sm::SET_INT32, instance, e) };
-    }
-    // SAFETY: the contract is the FMI 2.0 function's; fmi3Int32 is fmi2Integer.
-    unsafe {
-        shared::set_integer::<M>(
-            sm::SET_INT32,
-            instance,
-            valueReferences,
-            nValueReferences,
-            values,
-        )
-    }
-    .into()
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences[]")?,
+                slice(values, nValues, "values[]")?,
+            )
+        };
+        let refs = expanded(inst, vr, Kind::Integer, "Int32", nValues)?;
+        inst.set_integers(&refs, value)?;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, sm::SET_INT32, body) }.into()
 }
 
-/// Reads Boolean variables as one-byte `bool`s.
+/// Reads Boolean variables and arrays as one-byte `bool`s.
 pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -317,7 +337,6 @@ pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
     nValues: usize,
 ) -> fmi3Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        scalars(nValueReferences, nValues)?;
         // SAFETY: both arrays hold the announced elements by the FMI contract.
         let (vr, value) = unsafe {
             (
@@ -325,8 +344,9 @@ pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
                 slice_mut(values, nValues, "values[]")?,
             )
         };
-        let mut read = Vec::with_capacity(vr.len());
-        for &r in vr {
+        let refs = expanded(inst, vr, Kind::Boolean, "Boolean", nValues)?;
+        let mut read = Vec::with_capacity(refs.len());
+        for &r in &refs {
             read.push(if inst.get_boolean(r)? {
                 fmi3True
             } else {
@@ -340,7 +360,8 @@ pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
     unsafe { with_instance(instance, sm::GET_BOOLEAN, body) }.into()
 }
 
-/// Sets Boolean parameters; any byte but 0 is true. All or nothing.
+/// Sets Boolean parameters, scalars and arrays; any byte but 0 is true.
+/// All or nothing.
 pub unsafe fn fmi3SetBoolean<M: Fmu2Model>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -349,7 +370,6 @@ pub unsafe fn fmi3SetBoolean<M: Fmu2Model>(
     nValues: usize,
 ) -> fmi3Status {
     let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        scalars(nValueReferences, nValues)?;
         // SAFETY: both arrays hold the announced elements by the FMI contract.
         let (vr, value) = unsafe {
             (
@@ -357,7 +377,8 @@ pub unsafe fn fmi3SetBoolean<M: Fmu2Model>(
                 slice(values, nValues, "values[]")?,
             )
         };
-        inst.set_booleans(vr, value.iter().map(|&b| b != 0))?;
+        let refs = expanded(inst, vr, Kind::Boolean, "Boolean", nValues)?;
+        inst.set_booleans(&refs, value.iter().map(|&b| b != 0))?;
         Ok(fmi2Status::fmi2OK)
     };
     // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).

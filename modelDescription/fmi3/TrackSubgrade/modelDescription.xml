@@ -210,6 +210,48 @@
     <String name="line.file" valueReference="4000" description="Line file with more mud-pumping zones, support changes and lost CA mortar placed along the track (docs/line-file.md); a relative path is looked up in the FMU&apos;s resources, then the working directory; empty for none" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <Float64 name="monitors.rail.z" valueReference="1000000" description="Rail displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.slab.z" valueReference="1000001" description="Slab top displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.slab.a" valueReference="1000002" description="Slab top acceleration at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.base.z" valueReference="1000003" description="Concrete base top displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.base.a" valueReference="1000004" description="Concrete base top acceleration at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.z" valueReference="1000005" description="Displacement of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.v" valueReference="1000006" description="Velocity of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.a" valueReference="1000007" description="Acceleration of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.contact.p" valueReference="1000008" description="Base-subgrade contact pressure at a monitoring section (compression positive): the change from the unloaded track with the bilateral contact, the whole pressure with the unilateral one of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="Pa">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.x" valueReference="1000009" description="Position of wheel i along the track" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.F" valueReference="1000010" description="Wheel-rail force of wheel i on the rail (downward positive)" causality="input" variability="continuous" unit="N" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.z" valueReference="1000011" description="Rail displacement under wheel i (downward positive)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.v" valueReference="1000012" description="Rail velocity at the position of wheel i, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.eta" valueReference="1000013" description="Vertical track irregularity under wheel i (downward positive): the random profile when irregularity.enabled, plus the weld dips of line.file; 0 without either" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -287,6 +329,18 @@
     <Output valueReference="531" dependencies=""/>
     <Output valueReference="532" dependencies=""/>
     <Output valueReference="533" dependencies=""/>
+    <Output valueReference="1000000" dependencies=""/>
+    <Output valueReference="1000001" dependencies=""/>
+    <Output valueReference="1000002" dependencies=""/>
+    <Output valueReference="1000003" dependencies=""/>
+    <Output valueReference="1000004" dependencies=""/>
+    <Output valueReference="1000005" dependencies=""/>
+    <Output valueReference="1000006" dependencies=""/>
+    <Output valueReference="1000007" dependencies=""/>
+    <Output valueReference="1000008" dependencies=""/>
+    <Output valueReference="1000011" dependencies=""/>
+    <Output valueReference="1000012" dependencies=""/>
+    <Output valueReference="1000013" dependencies=""/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
@@ -362,5 +416,17 @@
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
     <InitialUnknown valueReference="533"/>
+    <InitialUnknown valueReference="1000000"/>
+    <InitialUnknown valueReference="1000001"/>
+    <InitialUnknown valueReference="1000002"/>
+    <InitialUnknown valueReference="1000003"/>
+    <InitialUnknown valueReference="1000004"/>
+    <InitialUnknown valueReference="1000005"/>
+    <InitialUnknown valueReference="1000006"/>
+    <InitialUnknown valueReference="1000007"/>
+    <InitialUnknown valueReference="1000008"/>
+    <InitialUnknown valueReference="1000011"/>
+    <InitialUnknown valueReference="1000012"/>
+    <InitialUnknown valueReference="1000013"/>
   </ModelStructure>
 </fmiModelDescription>

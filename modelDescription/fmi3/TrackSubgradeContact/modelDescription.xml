@@ -214,6 +214,60 @@
     <String name="line.file" valueReference="4000" description="Line file with more mud-pumping zones, support changes and lost CA mortar placed along the track (docs/line-file.md); a relative path is looked up in the FMU&apos;s resources, then the working directory; empty for none" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <Float64 name="monitors.rail.z" valueReference="1000000" description="Rail displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.slab.z" valueReference="1000001" description="Slab top displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.slab.a" valueReference="1000002" description="Slab top acceleration at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.base.z" valueReference="1000003" description="Concrete base top displacement at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.base.a" valueReference="1000004" description="Concrete base top acceleration at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.z" valueReference="1000005" description="Displacement of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.v" valueReference="1000006" description="Velocity of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.subgrade.a" valueReference="1000007" description="Acceleration of the top of the upper subgrade bed at a monitoring section (downward positive) of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="monitors.contact.p" valueReference="1000008" description="Base-subgrade contact pressure at a monitoring section (compression positive): the change from the unloaded track with the bilateral contact, the whole pressure with the unilateral one of the line file: the file&apos;s monitor line i (0 without it, or while the window does not hold it)" causality="output" variability="continuous" initial="calculated" unit="Pa">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.x" valueReference="1000009" description="Position of wheel i along the track" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.F" valueReference="1000010" description="Wheel-rail force of wheel 1 on the rail (downward positive): the Hertz contact of wheel[1].zWheel with the rail, solved with it in every substep" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.z" valueReference="1000011" description="Rail displacement under wheel i (downward positive)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.v" valueReference="1000012" description="Rail velocity at the position of wheel i, taken at fixed x (downward positive; the rate the moving wheel sees adds speed times the rail slope)" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.eta" valueReference="1000013" description="Vertical track irregularity under wheel i (downward positive): the random profile when irregularity.enabled, plus the weld dips of line.file; 0 without either" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.zWheel" valueReference="1000014" description="Vertical displacement of wheel i at the start of the step (downward positive, measured like the rail&apos;s): the contact compression is zWheel - z - eta" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.vWheel" valueReference="1000015" description="Vertical velocity of wheel i at the start of the step (downward positive)" causality="input" variability="continuous" unit="m/s" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.aWheel" valueReference="1000016" description="Vertical acceleration of wheel 1 at the start of the step (downward positive): over the step the wheel is at zWheel + vWheel t + aWheel t^2 / 2 (+ j t^3 / 6 with the input derivative j of aWheel)" causality="input" variability="continuous" unit="m/s2" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.flat.depth" valueReference="1000017" description="Depth of the flat on wheel i, [0, 0.005] m (0: no flat)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -280,6 +334,19 @@
     <Output valueReference="133" dependencies=""/>
     <Output valueReference="134" dependencies=""/>
     <Output valueReference="900" dependencies=""/>
+    <Output valueReference="1000000" dependencies=""/>
+    <Output valueReference="1000001" dependencies=""/>
+    <Output valueReference="1000002" dependencies=""/>
+    <Output valueReference="1000003" dependencies=""/>
+    <Output valueReference="1000004" dependencies=""/>
+    <Output valueReference="1000005" dependencies=""/>
+    <Output valueReference="1000006" dependencies=""/>
+    <Output valueReference="1000007" dependencies=""/>
+    <Output valueReference="1000008" dependencies=""/>
+    <Output valueReference="1000010" dependencies=""/>
+    <Output valueReference="1000011" dependencies=""/>
+    <Output valueReference="1000012" dependencies=""/>
+    <Output valueReference="1000013" dependencies=""/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
@@ -344,5 +411,18 @@
     <InitialUnknown valueReference="133"/>
     <InitialUnknown valueReference="134"/>
     <InitialUnknown valueReference="900"/>
+    <InitialUnknown valueReference="1000000"/>
+    <InitialUnknown valueReference="1000001"/>
+    <InitialUnknown valueReference="1000002"/>
+    <InitialUnknown valueReference="1000003"/>
+    <InitialUnknown valueReference="1000004"/>
+    <InitialUnknown valueReference="1000005"/>
+    <InitialUnknown valueReference="1000006"/>
+    <InitialUnknown valueReference="1000007"/>
+    <InitialUnknown valueReference="1000008"/>
+    <InitialUnknown valueReference="1000010"/>
+    <InitialUnknown valueReference="1000011"/>
+    <InitialUnknown valueReference="1000012"/>
+    <InitialUnknown valueReference="1000013"/>
   </ModelStructure>
 </fmiModelDescription>

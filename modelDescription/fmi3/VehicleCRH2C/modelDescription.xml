@@ -86,6 +86,24 @@
     <Float64 name="wheel[3].flat.depth" valueReference="1912" description="Depth of the flat on wheel 3, [0, 0.005] m (0: no flat)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="wheel[4].flat.depth" valueReference="1913" description="Depth of the flat on wheel 4, [0, 0.005] m (0: no flat)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Int32 name="solver.maxSubsteps" valueReference="2000" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact" start="100000"/>
+    <Float64 name="wheels.zRail" valueReference="1000000" description="Rail displacement under wheel i (downward positive)" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.eta" valueReference="1000001" description="Vertical track irregularity under wheel i (downward positive); the rail top is zRail + eta" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.x" valueReference="1000002" description="Position of wheel 1 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.F" valueReference="1000003" description="Wheel-rail force of wheel i on the rail (downward positive), Hertzian" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.z" valueReference="1000004" description="Displacement of wheelset i (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.flat.depth" valueReference="1000005" description="Depth of the flat on wheel i, [0, 0.005] m (0: no flat)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -103,6 +121,9 @@
     <Output valueReference="132" dependencies=""/>
     <Output valueReference="133" dependencies=""/>
     <Output valueReference="134" dependencies=""/>
+    <Output valueReference="1000002" dependencies=""/>
+    <Output valueReference="1000003" dependencies=""/>
+    <Output valueReference="1000004" dependencies=""/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
@@ -118,5 +139,8 @@
     <InitialUnknown valueReference="132"/>
     <InitialUnknown valueReference="133"/>
     <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="1000002"/>
+    <InitialUnknown valueReference="1000003"/>
+    <InitialUnknown valueReference="1000004"/>
   </ModelStructure>
 </fmiModelDescription>

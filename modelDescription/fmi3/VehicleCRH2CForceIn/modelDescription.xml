@@ -89,6 +89,27 @@
     <Float64 name="vehicle.halfWheelbase" valueReference="1013" description="Half wheelbase of a bogie (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.25"/>
     <Float64 name="vehicle.wheelRadius" valueReference="1014" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.43"/>
     <Int32 name="solver.maxSubsteps" valueReference="2000" description="Largest number of substeps in one communication step; a longer step is refused before it starts" causality="parameter" variability="fixed" initial="exact" start="100000"/>
+    <Float64 name="wheels.zRail" valueReference="1000000" description="Rail displacement under wheel i (downward positive), read only for the static state before the first step" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.eta" valueReference="1000001" description="Vertical track irregularity under wheel i (downward positive), read only for the static state before the first step" causality="input" variability="continuous" unit="m" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.x" valueReference="1000002" description="Position of wheel 1 along the track (wheel 1 leads)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.F" valueReference="1000003" description="Wheel-rail force of wheel i on the rail (downward positive): over a step it follows its input derivative, or else the line through its values at the last two communication points" causality="input" variability="continuous" unit="N" start="0 0 0 0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.z" valueReference="1000004" description="Displacement of wheelset i (downward positive, from the unloaded vehicle)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.v" valueReference="1000005" description="Vertical velocity of wheelset i (downward positive)" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="wheels.a" valueReference="1000006" description="Vertical acceleration of wheelset i (downward positive)" causality="output" variability="continuous" initial="calculated" unit="m/s2">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -110,6 +131,10 @@
     <Output valueReference="134" dependencies=""/>
     <Output valueReference="135" dependencies=""/>
     <Output valueReference="136" dependencies=""/>
+    <Output valueReference="1000002" dependencies=""/>
+    <Output valueReference="1000004" dependencies=""/>
+    <Output valueReference="1000005" dependencies=""/>
+    <Output valueReference="1000006" dependencies=""/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
@@ -129,5 +154,9 @@
     <InitialUnknown valueReference="134"/>
     <InitialUnknown valueReference="135"/>
     <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="1000002"/>
+    <InitialUnknown valueReference="1000004"/>
+    <InitialUnknown valueReference="1000005"/>
+    <InitialUnknown valueReference="1000006"/>
   </ModelStructure>
 </fmiModelDescription>
