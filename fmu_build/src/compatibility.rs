@@ -1,5 +1,6 @@
 //! The FMUs' compatibility information, in the layout of the FMI
-//! cross-check (`fmus/2.0/cs/linux64/<tool>/<version>/<Model>/`): per FMU
+//! cross-check (`fmus/2.0/cs/linux64/<tool>/<version>/<Model>/`, and for
+//! the FMI 3.0 FMUs `fmus/3.0/cs/x86_64-linux/...`): per FMU
 //! the FMU itself, its inputs `<Model>_in.csv`, the reference result
 //! `<Model>_ref.csv`, the options that reproduce it `<Model>_ref.opt` and
 //! a ReadMe that names the importers it is tested with. The reference is
@@ -191,9 +192,11 @@ fn reference<M: Fmu2Model>(case: &Case) -> Result<(String, String), String> {
     Ok((in_csv, ref_csv))
 }
 
-/// The importers the tests run, with their versions as `requirements.txt`
-/// and `tests/rust_importer/Cargo.toml` pin them.
-fn importers(root: &Path) -> Result<String, String> {
+/// The importers the tests run on FMUs of FMI `fmi` ("2.0" or "3.0")
+/// with results under `platform`, with their versions as
+/// `requirements.txt` and `tests/rust_importer/Cargo.toml` pin them.
+/// libcosim and fmu-runner import FMI 2.0 only.
+fn importers(root: &Path, fmi: &str, platform: &str) -> Result<String, String> {
     let read = |file: &str| {
         let path = root.join(file);
         fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))
@@ -216,79 +219,104 @@ fn importers(root: &Path) -> Result<String, String> {
                 format!("{package} is pinned in neither requirements.txt nor tests/rust_importer")
             })
     };
-    Ok(format!(
-        "- FMPy {} (`fmpy.simulate_fmu` with the inputs file), results under \
-         `results/2.0/cs/linux64/FMPy/{}/`\n\
-         - libcosim through libcosimpy {} (the inputs set at every step), results under \
-         `results/2.0/cs/linux64/libcosim/{}/`\n\
-         - fmu-runner {} (the Rust crate, in `tests/rust_importer`), results under \
-         `results/2.0/cs/linux64/fmu-runner/{}/`\n",
-        version("fmpy")?,
-        version("fmpy")?,
-        version("libcosimpy")?,
-        version("libcosimpy")?,
-        version("fmu-runner")?,
-        version("fmu-runner")?,
-    ))
+    let results = format!("results/{fmi}/cs/{platform}");
+    let fmpy = version("fmpy")?;
+    let mut text = format!(
+        "- FMPy {fmpy} (`fmpy.simulate_fmu` with the inputs file, in \
+         `tests/python/test_compatibility.py`), results under `{results}/FMPy/{fmpy}/`\n"
+    );
+    if fmi == "2.0" {
+        let (libcosim, runner) = (version("libcosimpy")?, version("fmu-runner")?);
+        let _ = write!(
+            text,
+            "- libcosim through libcosimpy {libcosim} (the inputs set at every step, in \
+             `tests/python/test_compatibility.py`), results under \
+             `{results}/libcosim/{libcosim}/`\n\
+             - fmu-runner {runner} (the Rust crate, in `tests/rust_importer`), results under \
+             `{results}/fmu-runner/{runner}/`\n"
+        );
+    }
+    Ok(text)
 }
 
 fn write(path: &Path, text: &str) -> Result<(), String> {
     fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Writes the compatibility information of the FMUs `fmus` (model
-/// identifier, packed file) under `<out>/compatibility`; returns the
-/// directory.
-pub fn write_all(root: &Path, out: &Path, fmus: &[(&str, &Path)]) -> Result<PathBuf, String> {
+/// Writes the compatibility information of the FMI 2.0 FMUs `fmus` and
+/// the FMI 3.0 FMUs `fmus3` (model identifier, packed file) under
+/// `<out>/compatibility`; one reference run serves both versions. Returns
+/// the directory.
+pub fn write_all(
+    root: &Path,
+    out: &Path,
+    fmus: &[(&str, &Path)],
+    fmus3: &[(&str, &Path)],
+) -> Result<PathBuf, String> {
     let dir = out.join("compatibility");
-    let tested = importers(root)?;
+    let versions = [("2.0", "linux64", fmus), ("3.0", "x86_64-linux", fmus3)];
     for case in cases() {
-        let Some((_, fmu)) = fmus.iter().find(|(id, _)| *id == case.model) else {
-            continue;
-        };
         let (in_csv, ref_csv) = match case.model {
             "TrackSubgrade" => reference::<track_fmu::TrackFmu>(&case)?,
             "TrackSubgradeContact" => reference::<track_fmu::ContactFmu>(&case)?,
             "VehicleCRH2C" => reference::<vehicle_fmu::VehicleFmu>(&case)?,
             _ => reference::<vehicle_fmu::ForceInVehicle>(&case)?,
         };
-        let model_dir = dir
-            .join("fmus/2.0/cs/linux64")
-            .join(TOOL)
-            .join(VERSION)
-            .join(case.model);
-        fs::create_dir_all(&model_dir).map_err(|e| format!("{}: {e}", model_dir.display()))?;
-        let file = |suffix: &str| model_dir.join(format!("{}{suffix}", case.model));
-        fs::copy(fmu, file(".fmu")).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        write(&file("_in.csv"), &in_csv)?;
-        write(&file("_ref.csv"), &ref_csv)?;
-        write(
-            &file("_ref.opt"),
-            &format!(
-                "StartTime, 0.0\nStopTime, {}\nStepSize, {:e}\nRelTol, 1e-4\n",
-                case.stop, case.step
-            ),
-        )?;
-        write(
-            &model_dir.join("ReadMe.md"),
-            &format!(
-                "# {model}\n\n\
-                 Exported by {TOOL} {VERSION} (`cargo run --release -p fmu_build`).\n\n\
-                 The reference case: {story}, from 0 to {stop} s in communication steps of \
-                 {step:e} s, every parameter at its default. Each input is set at every \
-                 communication point to its row of `{model}_in.csv` (the rows are the \
-                 communication points); `{model}_ref.csv` holds the outputs there, from the \
-                 exporting tool's own run of the FMU's model.\n\n\
-                 Importers it is tested with (`tests/python/test_compatibility.py` and \
-                 `tests/rust_importer`, which check each run against the reference to 1e-9 of \
-                 each output's peak, and the Python one with FMPy's cross-check rule too):\n\n\
-                 {tested}",
-                model = case.model,
-                story = case.story,
-                stop = case.stop,
-                step = case.step,
-            ),
-        )?;
+        for (fmi, platform, packed) in versions {
+            let Some((_, fmu)) = packed.iter().find(|(id, _)| *id == case.model) else {
+                continue;
+            };
+            let tested = importers(root, fmi, platform)?;
+            let model_dir = dir
+                .join(format!("fmus/{fmi}/cs/{platform}"))
+                .join(TOOL)
+                .join(VERSION)
+                .join(case.model);
+            write_folder(&model_dir, &case, fmu, &in_csv, &ref_csv, &tested)?;
+        }
     }
     Ok(dir)
+}
+
+/// One FMU's folder: the FMU, inputs, reference, options and ReadMe.
+fn write_folder(
+    model_dir: &Path,
+    case: &Case,
+    fmu: &Path,
+    in_csv: &str,
+    ref_csv: &str,
+    tested: &str,
+) -> Result<(), String> {
+    fs::create_dir_all(model_dir).map_err(|e| format!("{}: {e}", model_dir.display()))?;
+    let file = |suffix: &str| model_dir.join(format!("{}{suffix}", case.model));
+    fs::copy(fmu, file(".fmu")).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    write(&file("_in.csv"), in_csv)?;
+    write(&file("_ref.csv"), ref_csv)?;
+    write(
+        &file("_ref.opt"),
+        &format!(
+            "StartTime, 0.0\nStopTime, {}\nStepSize, {:e}\nRelTol, 1e-4\n",
+            case.stop, case.step
+        ),
+    )?;
+    write(
+        &model_dir.join("ReadMe.md"),
+        &format!(
+            "# {model}\n\n\
+             Exported by {TOOL} {VERSION} (`cargo run --release -p fmu_build`).\n\n\
+             The reference case: {story}, from 0 to {stop} s in communication steps of \
+             {step:e} s, every parameter at its default. Each input is set at every \
+             communication point to its row of `{model}_in.csv` (the rows are the \
+             communication points); `{model}_ref.csv` holds the outputs there, from the \
+             exporting tool's own run of the FMU's model.\n\n\
+             Importers it is tested with (each run is checked against the reference to 1e-9 \
+             of each output's peak, and in `tests/python/test_compatibility.py` with FMPy's \
+             cross-check rule too):\n\n\
+             {tested}",
+            model = case.model,
+            story = case.story,
+            stop = case.stop,
+            step = case.step,
+        ),
+    )
 }

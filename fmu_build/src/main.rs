@@ -333,6 +333,12 @@ fn run() -> Result<Vec<PathBuf>, String> {
             ("VehicleCRH2C", &vehicle),
             ("VehicleCRH2CForceIn", &force_in),
         ],
+        &[
+            ("TrackSubgrade", &track3),
+            ("TrackSubgradeContact", &contact3),
+            ("VehicleCRH2C", &vehicle3),
+            ("VehicleCRH2CForceIn", &force_in3),
+        ],
     )?;
     Ok(vec![
         track,

@@ -1,10 +1,11 @@
 """The compatibility information fmu_build writes (target/fmu/compatibility,
-the FMI cross-check layout): each FMU's folder passes FMPy's own check of
-an exported FMU, and each importer the ReadMe names, run on the folder's
+the FMI cross-check layout): each FMU's folder, FMI 2.0 and FMI 3.0, passes
+FMPy's own check of an exported FMU, and each importer the ReadMe names
+(FMPy for both versions, libcosim for FMI 2.0), run on the folder's
 inputs and options, reproduces the reference. The runs are written where
-the cross-check layout puts importers' results (results/2.0/cs/linux64/
-<importer>/<version>/<exporter>/<version>/<Model>/: the output CSV, a
-ReadMe and `passed`), and pass FMPy's check of a result (its tube rule) and
+the cross-check layout puts importers' results (results/<fmi>/cs/
+<platform>/<importer>/<version>/<exporter>/<version>/<Model>/: the output
+CSV, a ReadMe and `passed`), and pass FMPy's check of a result (its tube rule) and
 ours: every output within 1e-9 of its peak of the reference. The reference
 is the FMU's model run in the exporting process, the runs are the shipped
 binary in each importer; what may separate them is the importers' step
@@ -30,27 +31,33 @@ from libcosimpy.CosimSlave import CosimLocalSlave
 from conftest import ROOT
 
 COMPATIBILITY = ROOT / "target" / "fmu" / "compatibility"
-EXPORTER = COMPATIBILITY / "fmus" / "2.0" / "cs" / "linux64" / "track_subgrade" / "0.1.0"
+# FMI version: the platform folder of its layout.
+PLATFORMS = {"2.0": "linux64", "3.0": "x86_64-linux"}
 MODELS = ["TrackSubgrade", "TrackSubgradeContact", "VehicleCRH2C", "VehicleCRH2CForceIn"]
 
 
-def case(model):
-    folder = EXPORTER / model
+def exporter(fmi):
+    return COMPATIBILITY / "fmus" / fmi / "cs" / PLATFORMS[fmi] / "track_subgrade" / "0.1.0"
+
+
+def case(model, fmi="2.0"):
+    folder = exporter(fmi) / model
     assert folder.is_dir(), f"{folder} is missing: run `cargo run --release -p fmu_build` first"
     options = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
     return folder, options, read_csv(str(folder / f"{model}_in.csv")), read_csv(str(folder / f"{model}_ref.csv"))
 
 
-def run_fmpy(model):
-    folder, options, inputs, reference = case(model)
+def run_fmpy(model, fmi):
+    folder, options, inputs, reference = case(model, fmi)
     return simulate_fmu(str(folder / f"{model}.fmu"), start_time=options["StartTime"],
                         stop_time=options["StopTime"], step_size=options["StepSize"],
                         output_interval=options["StepSize"], input=inputs,
                         output=list(reference.dtype.names[1:]))
 
 
-def run_libcosim(model):
-    folder, options, inputs, reference = case(model)
+def run_libcosim(model, fmi):
+    assert fmi == "2.0", "libcosim imports FMI 2.0"
+    folder, options, inputs, reference = case(model, fmi)
     log_output_level(CosimLogLevel.WARNING)
     h = options["StepSize"]
     execution = CosimExecution.from_step_size(step_size=int(round(h * 1e9)))
@@ -93,21 +100,28 @@ pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning:fmpy.cross_c
 
 IMPORTERS = {"FMPy": (fmpy.__version__, run_fmpy),
              "libcosim": (importlib.metadata.version("libcosimpy"), run_libcosim)}
+# How a ReadMe names each importer.
+NAMED = {"FMPy": f"FMPy {fmpy.__version__}", "libcosim": f"libcosimpy {IMPORTERS['libcosim'][0]}"}
+# (FMI version, importer) pairs the ReadMes name.
+RUNS = [("2.0", "FMPy"), ("2.0", "libcosim"), ("3.0", "FMPy")]
 
 
+@pytest.mark.parametrize("fmi", sorted(PLATFORMS))
 @pytest.mark.parametrize("model", MODELS)
-def test_the_exported_folder_passes_fmpys_check(model):
-    assert validate_test_fmu(str(EXPORTER / model)) == []
+def test_the_exported_folder_passes_fmpys_check(model, fmi):
+    assert validate_test_fmu(str(exporter(fmi) / model)) == []
 
 
-@pytest.mark.parametrize("importer", sorted(IMPORTERS))
+@pytest.mark.parametrize("fmi,importer", RUNS)
 @pytest.mark.parametrize("model", MODELS)
-def test_each_importer_reproduces_the_reference(importer, model):
+def test_each_importer_reproduces_the_reference(importer, model, fmi):
     version, run = IMPORTERS[importer]
-    folder, options, inputs, reference = case(model)
-    assert version in (folder / "ReadMe.md").read_text(), f"the ReadMe does not name {importer} {version}"
-    result = run(model)
-    out_dir = COMPATIBILITY / "results" / "2.0" / "cs" / "linux64" / importer / version / "track_subgrade" / \
+    folder, options, inputs, reference = case(model, fmi)
+    readme = (folder / "ReadMe.md").read_text()
+    for other, name in NAMED.items():
+        assert (name in readme) == ((fmi, other) in RUNS), f"the FMI {fmi} ReadMe and the runs disagree on {other}"
+    result = run(model, fmi)
+    out_dir = COMPATIBILITY / "results" / fmi / "cs" / PLATFORMS[fmi] / importer / version / "track_subgrade" / \
         "0.1.0" / model
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "passed").unlink(missing_ok=True)
