@@ -124,7 +124,7 @@ pub unsafe fn serialize_fmu_state<M: Fmu2Model>(
         let bytes = s.to_bytes();
         if buffer.len() < bytes.len() {
             return Err(format!(
-                "the buffer holds {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
+                "the buffer holds {size} bytes, the state needs {} (ask for the serialized size first)",
                 bytes.len()
             )
             .into());
