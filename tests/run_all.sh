@@ -33,8 +33,11 @@ fi
 # installed (it says so otherwise); tests/fuzz_corpus.rs ran the same bodies.
 FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash tests/fuzz.sh
 cargo run --release -p fmu_build
-# A 64-wheel track beside them, for the test of a train's build in fmpy.
+# A 64-wheel track beside them, for the test of a train's build in fmpy,
+# and the train pair of two cars (an 8-wheel contact track and a two-car
+# vehicle).
 cargo run --release -p fmu_build -- --wheels 64 --linux-only
+cargo run --release -p fmu_build -- --cars 2 --linux-only
 # fmu_build writes the FMUs and the SSP to <workspace>/target/fmu whatever
 # CARGO_TARGET_DIR is.
 TRACK_FMU="$PWD/target/fmu/TrackSubgrade.fmu" VEHICLE_FMU="$PWD/target/fmu/VehicleCRH2C.fmu" \

@@ -1,4 +1,4 @@
-//! `cargo run --release -p fmu_build [-- --wheels N] [--linux-only]`:
+//! `cargo run --release -p fmu_build [-- --wheels N | --cars N] [--linux-only]`:
 //! builds the track_fmu cdylib in release mode for N wheels (default 4),
 //! for Linux x86-64 and, where the cross toolchains are installed, Linux
 //! aarch64 and Windows (`--linux-only`: Linux x86-64 only); writes
@@ -13,6 +13,9 @@
 //! systems `target/fmu/VehicleTrack.ssp` and `VehicleTrackContact.ssp`
 //! (SSP 1.0), and the FMUs' compatibility information under
 //! `target/fmu/compatibility` (see `compatibility`).
+//!
+//! `--cars N` (2, 4, 8 or 16) builds only the train pair:
+//! `TrackSubgradeContact-<4N>wheels.fmu` and `VehicleCRH2CForceIn-<N>cars.fmu`.
 //!
 //! Each FMU has an FMI 3.0 sibling of the same name under
 //! `target/fmu/fmi3/`, with the same binaries (they export both versions'
@@ -32,6 +35,9 @@ mod platform;
 use platform::Platform;
 
 const DEFAULT_WHEELS: usize = 4;
+/// The train lengths `--cars` builds (`vehicle_force_in_cdylib`'s
+/// features), each on a contact track of 4 wheels per car.
+const TRAIN_CARS: [usize; 4] = [2, 4, 8, 16];
 
 fn workspace_root() -> PathBuf {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -41,6 +47,8 @@ fn workspace_root() -> PathBuf {
 /// Command-line options.
 struct Options {
     wheels: usize,
+    /// `--cars N`: the train pair of N cars instead.
+    cars: Option<usize>,
     platforms: Vec<Platform>,
     linux: platform::LinuxLink,
 }
@@ -48,6 +56,7 @@ struct Options {
 fn parse_options() -> Result<Options, String> {
     let mut options = Options {
         wheels: DEFAULT_WHEELS,
+        cars: None,
         platforms: vec![Platform::Linux64, Platform::LinuxAarch64, Platform::Win64],
         linux: platform::LinuxLink::Native,
     };
@@ -64,8 +73,16 @@ fn parse_options() -> Result<Options, String> {
                 }
                 options.wheels = n;
             }
+            "--cars" => {
+                let n = args.next().unwrap_or_default();
+                let n: usize = n.parse().map_err(|_| format!("--cars {n}: not a number"))?;
+                if !TRAIN_CARS.contains(&n) {
+                    return Err(format!("--cars {n}: supported are {TRAIN_CARS:?}"));
+                }
+                options.cars = Some(n);
+            }
             "--linux-only" => options.platforms = vec![Platform::Linux64],
-            _ => return Err("usage: fmu_build [--wheels N] [--linux-only]".to_owned()),
+            _ => return Err("usage: fmu_build [--wheels N | --cars N] [--linux-only]".to_owned()),
         }
     }
     let (linux, reason) = platform::linux_link(&workspace_root());
@@ -296,9 +313,58 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
     Ok(out)
 }
 
+/// The train pair for `cars` cars: `TrackSubgradeContact-<4 cars>wheels.fmu`
+/// and `VehicleCRH2CForceIn-<cars>cars.fmu`, with their FMI 3.0 siblings.
+fn train(root: &Path, options: &Options, cars: usize) -> Result<Vec<PathBuf>, String> {
+    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
+    let wheels = 4 * cars;
+    let features = format!("wheels-{wheels}");
+    let bins = binaries(root, "track_contact_cdylib", Some(&features), options)?;
+    let table = track_fmu::contact_table(wheels);
+    let description = md2::CONTACT_DESCRIPTION.replace("4 wheels", &format!("{wheels} wheels"));
+    let xml = [
+        md2::generate_for(&table, &description),
+        md3::generate_for(&table, &description),
+    ];
+    let extras = Extras {
+        html: fmu_build::documentation::generate_contact(),
+        png: fmu_build::model_png::track(true),
+    };
+    let file = format!("TrackSubgradeContact-{wheels}wheels.fmu");
+    let track = pack_both(
+        root,
+        "TrackSubgradeContact",
+        &file,
+        &bins,
+        xml,
+        extras,
+        None,
+    )?;
+    let features = format!("cars-{cars}");
+    let bins = binaries(root, "vehicle_force_in_cdylib", Some(&features), options)?;
+    let table = vehicle_fmu::train::train_table(cars);
+    let description = format!(
+        "A train of {cars} CRH2C cars, each a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out"
+    );
+    let xml = [
+        md2::generate_for(&table, &description),
+        md3::generate_for(&table, &description),
+    ];
+    let extras = Extras {
+        html: fmu_build::vehicle_documentation::generate_force_in(),
+        png: fmu_build::model_png::vehicle(true),
+    };
+    let file = format!("VehicleCRH2CForceIn-{cars}cars.fmu");
+    let vehicle = pack_both(root, "VehicleCRH2CForceIn", &file, &bins, xml, extras, None)?;
+    Ok(track.into_iter().chain(vehicle).collect())
+}
+
 fn run() -> Result<Vec<PathBuf>, String> {
     let options = parse_options()?;
     let root = workspace_root();
+    if let Some(cars) = options.cars {
+        return train(&root, &options, cars);
+    }
     let [track, track3] = track(&root, &options)?;
     // The vehicles and systems have four wheels: a track of another wheel
     // count is built alone, next to them.

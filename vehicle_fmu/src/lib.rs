@@ -3,15 +3,18 @@
 //! [`VehicleFmu`] takes the rail and holds the Hertz contact (`cdylib/`
 //! makes it `VehicleCRH2C.so`); [`ForceInVehicle`] takes the wheel forces
 //! of a track that holds the contact (`force_in_cdylib/`,
-//! `VehicleCRH2CForceIn.so`).
+//! `VehicleCRH2CForceIn.so`); [`ForceInTrain`] is a train of those cars
+//! (`force_in_cdylib/` with a `cars-N` feature).
 
 mod force_in_model;
 mod model;
 pub mod snapshot;
+pub mod train;
 pub mod variables;
 
 pub use force_in_model::{ForceInSnapshot, ForceInVehicle};
 pub use model::VehicleFmu;
+pub use train::ForceInTrain;
 
 /// The vehicle's 34 C functions with Rust-mangled names, for the tests;
 /// the cdylib exports the same functions unmangled.
@@ -25,4 +28,11 @@ pub mod exports {
 pub mod force_in_exports {
     #![allow(non_snake_case, clippy::missing_safety_doc)]
     fmi2::fmi2_functions!(crate::ForceInVehicle);
+}
+
+/// A two-car train's 34 C functions with Rust-mangled names, for the
+/// tests.
+pub mod train_exports {
+    #![allow(non_snake_case, clippy::missing_safety_doc)]
+    fmi2::fmi2_functions!(crate::ForceInTrain<2>);
 }

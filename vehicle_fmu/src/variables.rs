@@ -164,7 +164,7 @@ pub enum Interface {
     ForceIn,
 }
 
-fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Binding>> {
+pub(crate) fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Binding>> {
     let n = i + 1;
     let vr = |k: usize| (100 + 10 * i + k) as u32;
     let name = |suffix: &str| format!("wheel[{n}].{suffix}");

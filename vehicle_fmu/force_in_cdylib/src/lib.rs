@@ -1,14 +1,31 @@
-//! `VehicleCRH2CForceIn.so`: the FMI 2.0 and FMI 3.0 Co-Simulation symbols of the half
-//! car driven by wheel forces. The model is `vehicle_fmu::ForceInVehicle`;
-//! the functions are `fmi2`'s and `fmi3`'s,
-//! and the FMUs of both versions carry this one binary.
+//! `VehicleCRH2CForceIn.so`: the FMI 2.0 and FMI 3.0 Co-Simulation symbols
+//! of the half car driven by wheel forces, `vehicle_fmu::ForceInVehicle`,
+//! or with a `cars-N` feature of the train of N such cars,
+//! `vehicle_fmu::ForceInTrain<N>`. The functions are `fmi2`'s and
+//! `fmi3`'s, and the FMUs of both versions carry this one binary.
+
+#[cfg(not(any(
+    feature = "cars-2",
+    feature = "cars-4",
+    feature = "cars-8",
+    feature = "cars-16"
+)))]
+type Model = vehicle_fmu::ForceInVehicle;
+#[cfg(feature = "cars-2")]
+type Model = vehicle_fmu::ForceInTrain<2>;
+#[cfg(feature = "cars-4")]
+type Model = vehicle_fmu::ForceInTrain<4>;
+#[cfg(feature = "cars-8")]
+type Model = vehicle_fmu::ForceInTrain<8>;
+#[cfg(feature = "cars-16")]
+type Model = vehicle_fmu::ForceInTrain<16>;
 
 fmi2::fmi2_functions!(
     #[no_mangle]
-    vehicle_fmu::ForceInVehicle
+    Model
 );
 
 fmi3::fmi3_functions!(
     #[no_mangle]
-    vehicle_fmu::ForceInVehicle
+    Model
 );
