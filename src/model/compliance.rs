@@ -30,8 +30,10 @@ pub struct ComplianceCache {
     interpolations: Vec<([Option<usize>; 4], nalgebra::SVector<f64, 4>)>,
 }
 
-/// Kept columns beyond which the cache starts afresh (each is one vector of
-/// the model's size; four wheels use at most 16 at a time).
+/// Kept columns beyond which those no wheel stands on now are dropped
+/// (each is one vector of the model's size): a wheel uses 4 at a time, 2
+/// more when it enters the next rail element. A train of n wheels keeps
+/// up to 6 n.
 const MAX_COLUMNS: usize = 64;
 
 impl TrackModel {
@@ -56,7 +58,7 @@ impl TrackModel {
 
     fn one_substep(&mut self, x: &[f64], dt: f64, out: &mut [f64]) {
         let n = x.len();
-        if self.compliance_cache.dt != dt || self.compliance_cache.columns.len() > MAX_COLUMNS {
+        if self.compliance_cache.dt != dt {
             self.compliance_cache.dt = dt;
             self.compliance_cache.columns.clear();
         }
@@ -98,6 +100,17 @@ impl TrackModel {
                 }
                 out[i * n + j] = scale * c;
             }
+        }
+        if self.compliance_cache.columns.len() > MAX_COLUMNS.max(6 * n) {
+            // Dropping only what no wheel uses keeps a long train from
+            // solving for all its columns again at once.
+            let in_use: std::collections::HashSet<usize> = interpolations
+                .iter()
+                .flat_map(|(dofs, _)| dofs.iter().flatten().copied())
+                .collect();
+            self.compliance_cache
+                .columns
+                .retain(|d, _| in_use.contains(d));
         }
         self.compliance_cache.interpolations = interpolations;
     }

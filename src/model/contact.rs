@@ -42,6 +42,9 @@ pub struct ContactWork {
     free_state: Option<Kinematics>,
     shifted: Vec<f64>,
     last: Vec<f64>,
+    /// The wheels' load vector, then its response, when one solve is
+    /// cheaper than the columns (see `add_wheel_forces`).
+    response: Vec<f64>,
 }
 
 /// Passes of the wheel forces against the base contact's forces before
@@ -148,7 +151,7 @@ impl TrackModel {
                 forces,
                 &mut work.newton,
             )?;
-            self.add_wheel_forces(dt, wheels, forces, trial);
+            self.add_wheel_forces(dt, wheels, forces, trial, &mut work.response);
         }
         if let Some(cause) =
             crate::newmark::out_of_bounds(trial.u.iter().copied(), self.params.displacement_limit)
@@ -161,39 +164,75 @@ impl TrackModel {
         Ok(())
     }
 
-    /// Adds the substep's response to the wheel forces, F_j A^-1 N_j, to
-    /// `trial`.
+    /// Adds the substep's response to the wheel forces, A^-1 sum F_j N_j,
+    /// to `trial`: as the sum of the kept columns A^-1 e_d, or, for a
+    /// train whose columns hold more values than two passes over the
+    /// factor read, by one more solve of their load vector (`response` is
+    /// its buffer).
     fn add_wheel_forces(
-        &self,
+        &mut self,
         dt: f64,
         wheels: &[ContactWheel],
         forces: &[f64],
         trial: &mut Kinematics,
+        response: &mut Vec<f64>,
+    ) {
+        let length = self.params.track_length;
+        let loaded = wheels
+            .iter()
+            .zip(forces)
+            .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
+            .count();
+        let by_solve = 4 * loaded * self.mesh.dof_count > 2 * self.symbolic.factor_nnz();
+        self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
+    }
+
+    /// [`Self::add_wheel_forces`] by one solve or by the columns.
+    fn add_wheel_response(
+        &mut self,
+        dt: f64,
+        wheels: &[ContactWheel],
+        forces: &[f64],
+        trial: &mut Kinematics,
+        response: &mut Vec<f64>,
+        by_solve: bool,
     ) {
         let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
         let length = self.params.track_length;
-        for (w, &f) in wheels.iter().zip(forces.iter()) {
-            if f == 0.0 || !(0.0..=length).contains(&w.x) {
-                continue;
+        let loaded = |(w, &f): &(&ContactWheel, &f64)| f != 0.0 && (0.0..=length).contains(&w.x);
+        let add = |trial: &mut Kinematics, scale: f64, column: &[f64]| {
+            let kinematics = (trial.a.iter_mut())
+                .zip(trial.u.iter_mut())
+                .zip(trial.v.iter_mut());
+            for (((a, u), v), c) in kinematics.zip(column) {
+                let da = scale * c;
+                *a += da;
+                *u += bh2 * da;
+                *v += gh * da;
             }
+        };
+        if !by_solve {
+            for (w, &f) in wheels.iter().zip(forces).filter(|p| loaded(p)) {
+                let (dofs, shape) = self.rail_interpolation(w.x);
+                for (d, s) in dofs.iter().zip(shape.iter()) {
+                    let Some(d) = d else { continue };
+                    add(trial, f * s, &self.compliance_cache.columns[d]);
+                }
+            }
+            return;
+        }
+        response.clear();
+        response.resize(self.mesh.dof_count, 0.0);
+        for (w, &f) in wheels.iter().zip(forces).filter(|p| loaded(p)) {
             let (dofs, shape) = self.rail_interpolation(w.x);
             for (d, s) in dofs.iter().zip(shape.iter()) {
-                let Some(d) = d else { continue };
-                let column = &self.compliance_cache.columns[d];
-                let scale = f * s;
-                let kinematics = trial
-                    .a
-                    .iter_mut()
-                    .zip(trial.u.iter_mut())
-                    .zip(trial.v.iter_mut());
-                for (((a, u), v), c) in kinematics.zip(column) {
-                    let da = scale * c;
-                    *a += da;
-                    *u += bh2 * da;
-                    *v += gh * da;
+                if let Some(d) = d {
+                    response[*d] += f * s;
                 }
             }
         }
+        self.integrator.solve(&self.symbolic, response);
+        add(trial, 1.0, response);
     }
 
     /// The substep's wheel forces and base-contact forces together, from
@@ -238,7 +277,7 @@ impl TrackModel {
             trial.u.copy_from_slice(&free_state.u);
             trial.v.copy_from_slice(&free_state.v);
             trial.a.copy_from_slice(&free_state.a);
-            self.add_wheel_forces(dt, wheels, forces, trial);
+            self.add_wheel_forces(dt, wheels, forces, trial, &mut work.response);
             let (integrator, symbolic) = (&mut self.integrator, &self.symbolic);
             contact
                 .settle(&trial.u, Some(&trial.v), unknown, columns, &mut |x| {
@@ -456,4 +495,67 @@ fn check(wheels: &[ContactWheel]) -> Result<(), ModelError> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::MudPumping;
+    use crate::TrackParams;
+
+    /// The two ways of adding the wheels' response compute the same
+    /// linear map in another order: they agree to round-off, bounded here
+    /// by 1e-10 of the largest value (the effective matrix's condition
+    /// number at dt = 1e-4 s, well under 1e4, times the 48 summed columns
+    /// times the unit round-off is far below it).
+    #[test]
+    fn one_solve_is_the_sum_of_the_columns() {
+        let centre = 32.76;
+        let p = TrackParams {
+            track_length: 60.48,
+            monitor_x: centre,
+            mud_pumping: MudPumping {
+                start: centre - 3.15,
+                length: 6.3,
+                ..TrackParams::default().mud_pumping
+            },
+            ..TrackParams::default()
+        };
+        let mut m = TrackModel::new(p).expect("valid parameters");
+        let wheels: Vec<ContactWheel> = (0..12)
+            .map(|k| ContactWheel {
+                x: 20.0 + 1.7 * k as f64,
+                wheel_z: 8e-4,
+            })
+            .collect();
+        let forces: Vec<f64> = (0..12).map(|k| 6e4 + 1e3 * k as f64).collect();
+        let (dt, x) = (1e-4, wheels.iter().map(|w| w.x).collect::<Vec<_>>());
+        // The compliance keeps the columns the first way reads.
+        let mut compliance = vec![0.0; 144];
+        m.compliance(&x, dt, 1, &mut compliance)
+            .expect("compliance");
+        let mut by_columns = Kinematics::zeros(m.mesh.dof_count);
+        let mut by_solve = by_columns.clone();
+        let mut buffer = Vec::new();
+        m.add_wheel_response(dt, &wheels, &forces, &mut by_columns, &mut buffer, false);
+        m.add_wheel_response(dt, &wheels, &forces, &mut by_solve, &mut buffer, true);
+        let peak = by_solve.a.iter().fold(0.0f64, |p, a| p.max(a.abs()));
+        assert!(peak > 0.0);
+        for (name, x, y) in [
+            ("a", &by_columns.a, &by_solve.a),
+            ("u", &by_columns.u, &by_solve.u),
+            ("v", &by_columns.v, &by_solve.v),
+        ] {
+            let scale = y.iter().fold(0.0f64, |p, v| p.max(v.abs()));
+            let worst = x
+                .iter()
+                .zip(y)
+                .fold(0.0f64, |w, (a, b)| w.max((a - b).abs()));
+            println!(
+                "{name}: largest difference {:.1e} of the largest value",
+                worst / scale
+            );
+            assert!(worst <= 1e-10 * scale, "{name}: {worst:e} of {scale:e}");
+        }
+    }
 }
