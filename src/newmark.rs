@@ -12,7 +12,7 @@
 //! A few factors are kept, most recently used first, for masters that
 //! alternate step sizes. A step size within [`SAME_STEP`] (relative) of a
 //! factorized one reuses that factor and integrates with its step size: a
-//! master that passes h as the difference of two time points t[k+1] - t[k]
+//! master that passes h as the difference of two time points `t[k+1] - t[k]`
 //! makes h wobble by a few ulp of t, which is 1e-6 of h = 1e-4 s at t of
 //! about 4e5 s. Integrating with a step 1e-6 off shifts the model's
 //! frequencies by at most 1e-6 relative, far below the scheme's own period

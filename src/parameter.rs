@@ -1,6 +1,7 @@
 //! The one parameter-table mechanism of the physics, used by the track
 //! ([`crate::params::TRACK_PARAMETERS`]) and by the vehicle run
-//! ([`crate::vehicle_settings::VEHICLE_PARAMETERS`]): per parameter its key,
+//! ([`crate::vehicle_settings::VEHICLE_RUN`] and
+//! [`crate::vehicle_settings::VEHICLE_DATA`]): per parameter its key,
 //! SI unit, valid range and field access. The FMI variable tables, the
 //! serialized states and the range checks all read it.
 

@@ -1,9 +1,9 @@
 //! Cholesky factorization of matrices on the track's pattern, in the layout
 //! that solves it faster: an envelope in reverse Cuthill–McKee order for the
-//! usual strip of track ([`envelope`]), or, with the crate's feature
+//! usual strip of track (`envelope`), or, with the crate's feature
 //! `supernodal`, faer's supernodal factor with a minimum-degree ordering
 //! where the strip is so deep that its band holds far more than the nested
-//! fill ([`supernodal`]). The symbolic analysis is done once; numeric
+//! fill (`supernodal`). The symbolic analysis is done once; numeric
 //! factorizations reuse it, and solves reuse their work space, so a solve
 //! allocates nothing.
 

@@ -1,5 +1,5 @@
 //! Time per communication step of the track FMU as masters pass the step
-//! size: a constant h; h as the difference of two time points t[k+1] - t[k]
+//! size: a constant h; h as the difference of two time points `t[k+1] - t[k]`
 //! (as libcosim does with its nanosecond clock, here in f64 seconds) from
 //! t = 1 s and from t = 1000 s, where h wobbles in its last bits; and h
 //! alternating between 1e-4 and 1.5e-4 s; and a constant h with the 16
@@ -99,7 +99,7 @@ fn run(start: f64, h: impl Fn(usize) -> f64) -> f64 {
     run_reading(start, h, &[])
 }
 
-/// h as t[k+1] - t[k] on the grid t[k] = start + k 1e-4 s.
+/// h as `t[k+1] - t[k]` on the grid `t[k] = start + k 1e-4` s.
 fn grid(start: f64) -> impl Fn(usize) -> f64 {
     move |k| (start + (k + 1) as f64 * 1e-4) - (start + k as f64 * 1e-4)
 }
@@ -113,11 +113,11 @@ fn main() {
     let cases: Vec<Case> = vec![
         ("constant 1e-4 s", Box::new(|| run(1.0, |_| 1e-4))),
         (
-            "t[k+1] - t[k] from t = 1 s",
+            "`t[k+1] - t[k]` from t = 1 s",
             Box::new(|| run(1.0, grid(1.0))),
         ),
         (
-            "t[k+1] - t[k] from t = 1000 s",
+            "`t[k+1] - t[k]` from t = 1000 s",
             Box::new(|| run(1000.0, grid(1000.0))),
         ),
         (
