@@ -17,6 +17,8 @@ cargo clippy --all-targets -- -D warnings
 cargo clippy -p rust_importer --all-targets -- -D warnings
 # The physics as the FMUs build it: without faer's supernodal factor.
 cargo clippy -p track_subgrade --no-default-features --all-targets -- -D warnings
+# The documentation builds without a broken or private link.
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
 cargo test --release
 # A 64-wheel build (16 cars) of the track FMU through its C functions.
 cargo test --release -p track_fmu --no-default-features --features wheels-64 --test trains
