@@ -73,34 +73,45 @@ impl Call {
     }
 }
 
-const INST: u16 = State::Instantiated.bit();
-const INIT: u16 = State::InitializationMode.bit();
-const COMPLETE: u16 = State::StepComplete.bit();
-const FAILED: u16 = State::StepFailed.bit();
-const TERM: u16 = State::Terminated.bit();
-const ERR: u16 = State::Error.bit();
-const FATAL: u16 = State::Fatal.bit();
+/// Bit of `instantiated`.
+pub const INST: u16 = State::Instantiated.bit();
+/// Bit of `initializationMode`.
+pub const INIT: u16 = State::InitializationMode.bit();
+/// Bit of `stepComplete`.
+pub const COMPLETE: u16 = State::StepComplete.bit();
+/// Bit of `stepFailed`.
+pub const FAILED: u16 = State::StepFailed.bit();
+/// Bit of `terminated`.
+pub const TERM: u16 = State::Terminated.bit();
+/// Bit of `error`.
+pub const ERR: u16 = State::Error.bit();
+/// Bit of `fatal`.
+pub const FATAL: u16 = State::Fatal.bit();
 
 /// Every state but `Fatal`.
-const ALIVE: u16 = INST | INIT | COMPLETE | FAILED | TERM | ERR;
+pub const ALIVE: u16 = INST | INIT | COMPLETE | FAILED | TERM | ERR;
 /// Where values can be read: from initialization on, errors included, so
 /// that the last good outputs stay readable after a failed step.
-const READABLE: u16 = INIT | COMPLETE | FAILED | TERM | ERR;
+pub const READABLE: u16 = INIT | COMPLETE | FAILED | TERM | ERR;
 /// Where inputs and (before the end of initialization) parameters are set.
-const SETTABLE: u16 = INST | INIT | COMPLETE;
+pub const SETTABLE: u16 = INST | INIT | COMPLETE;
 
-macro_rules! calls {
+/// Defines a [`Call`] constant per `ID = "name", mask;` line and
+/// `ALL_CALLS`, the list of them, for exhaustive tests.
+#[macro_export]
+macro_rules! call_table {
     ($($id:ident = $name:literal, $mask:expr;)+) => {
         $(
             #[doc = concat!("`", $name, "`.")]
-            pub const $id: Call = Call { name: $name, mask: $mask };
+            pub const $id: $crate::state_machine::Call =
+                $crate::state_machine::Call { name: $name, mask: $mask };
         )+
-        /// Every function that takes an instance, for exhaustive tests.
-        pub const ALL_CALLS: &[Call] = &[$($id),+];
+        /// Every function of the table, for exhaustive tests.
+        pub const ALL_CALLS: &[$crate::state_machine::Call] = &[$($id),+];
     };
 }
 
-calls! {
+crate::call_table! {
     SET_DEBUG_LOGGING = "fmi2SetDebugLogging", ALIVE;
     // Freeing must always be possible, even after a fault, or memory leaks.
     FREE_INSTANCE = "fmi2FreeInstance", ALIVE | FATAL;

@@ -5,36 +5,10 @@
 //! stepFailed. Event, configuration, reconfiguration, clock activation and
 //! intermediate update modes are never entered.
 
-use fmi2::state_machine::{Call, State};
+use fmi2::state_machine::{Call, ALIVE, COMPLETE as STEP, ERR, FAILED as DISCARDED, FATAL};
+use fmi2::state_machine::{INIT, INST, READABLE, SETTABLE, TERM};
 
-const INST: u16 = State::Instantiated.bit();
-const INIT: u16 = State::InitializationMode.bit();
-const STEP: u16 = State::StepComplete.bit();
-const DISCARDED: u16 = State::StepFailed.bit();
-const TERM: u16 = State::Terminated.bit();
-const ERR: u16 = State::Error.bit();
-const FATAL: u16 = State::Fatal.bit();
-
-/// Every state but `Fatal`.
-const ALIVE: u16 = INST | INIT | STEP | DISCARDED | TERM | ERR;
-/// Where values can be read: from initialization on, errors included, so
-/// that the last good outputs stay readable after a failed step.
-const READABLE: u16 = INIT | STEP | DISCARDED | TERM | ERR;
-/// Where inputs and (before the end of initialization) parameters are set.
-const SETTABLE: u16 = INST | INIT | STEP;
-
-macro_rules! calls {
-    ($($id:ident = $name:literal, $mask:expr;)+) => {
-        $(
-            #[doc = concat!("`", $name, "`.")]
-            pub const $id: Call = Call { name: $name, mask: $mask };
-        )+
-        /// Every function of this table, for exhaustive tests.
-        pub const ALL_CALLS: &[Call] = &[$($id),+];
-    };
-}
-
-calls! {
+fmi2::call_table! {
     SET_DEBUG_LOGGING = "fmi3SetDebugLogging", ALIVE;
     ENTER_INITIALIZATION_MODE = "fmi3EnterInitializationMode", INST;
     EXIT_INITIALIZATION_MODE = "fmi3ExitInitializationMode", INIT;
@@ -73,6 +47,7 @@ pub const fn declined(name: &'static str) -> Call {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi2::state_machine::State;
 
     #[test]
     fn stepping_only_in_step_mode() {

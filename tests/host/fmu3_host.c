@@ -10,19 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library_t;
-static library_t open_library(const char *path) { return LoadLibraryA(path); }
-static void *symbol(library_t lib, const char *name) { return (void *)GetProcAddress(lib, name); }
-static void close_library(library_t lib) { FreeLibrary(lib); }
-#else
-#include <dlfcn.h>
-typedef void *library_t;
-static library_t open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); }
-static void close_library(library_t lib) { dlclose(lib); }
-#endif
+#include "library.h"
 
 typedef void *fmi3Instance;
 typedef unsigned int fmi3ValueReference;
@@ -33,13 +21,6 @@ static void logger(void *env, fmi3Status status, const char *category, const cha
     (void)env;
     fprintf(stderr, "[%s] status %d: %s\n", category, status, message);
 }
-
-#define LOAD(type, name)                                              \
-    type name = (type)symbol(lib, #name);                             \
-    if (!name) {                                                      \
-        fprintf(stderr, "missing symbol %s\n", #name);                \
-        return 3;                                                     \
-    }
 
 typedef fmi3Instance (*instantiate_t)(const char *, const char *, const char *, bool, bool, bool, bool,
                                       const fmi3ValueReference *, size_t, void *, log_t, void *);

@@ -15,19 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library_t;
-static library_t open_library(const char *path) { return LoadLibraryA(path); }
-static void *symbol(library_t lib, const char *name) { return (void *)GetProcAddress(lib, name); }
-static void close_library(library_t lib) { FreeLibrary(lib); }
-#else
-#include <dlfcn.h>
-typedef void *library_t;
-static library_t open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); }
-static void close_library(library_t lib) { dlclose(lib); }
-#endif
+#include "library.h"
 
 typedef void *fmi2Component;
 typedef void *fmi2ComponentEnvironment;
@@ -53,13 +41,6 @@ static void logger(fmi2ComponentEnvironment env, const char *name, fmi2Status st
     va_end(args);
     fputc('\n', stderr);
 }
-
-#define LOAD(type, name)                                              \
-    type name = (type)symbol(lib, #name);                             \
-    if (!name) {                                                      \
-        fprintf(stderr, "missing symbol %s\n", #name);                \
-        return 3;                                                     \
-    }
 
 typedef fmi2Component (*instantiate_t)(const char *, int, const char *, const char *,
                                        const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);

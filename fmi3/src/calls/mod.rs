@@ -214,6 +214,65 @@ pub unsafe fn fmi3Reset<M: Fmu2Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe { shared::reset::<M>(sm::RESET, instance) }.into()
 }
 
+/// A Get of `kind` (`type_name` in messages): each scalar the references
+/// name, arrays expanded, read by `read` after `before` (which returns the
+/// call's status) into `values`; all or nothing.
+unsafe fn get_values<M: Fmu2Model, T: Copy>(
+    call: Call,
+    instance: fmi3Instance,
+    (refs, n_refs): (*const fmi3ValueReference, usize),
+    (values, n_values): (*mut T, usize),
+    (kind, type_name): (Kind, &str),
+    before: impl FnOnce(&mut Instance<M>, &[u32]) -> fmi2Status,
+    read: impl Fn(&mut Instance<M>, u32) -> Result<T, CallError>,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(refs, n_refs, "valueReferences[]")?,
+                slice_mut(values, n_values, "values[]")?,
+            )
+        };
+        let scalars = expanded(inst, vr, kind, type_name, n_values)?;
+        let status = before(inst, &scalars);
+        let read = scalars
+            .iter()
+            .map(|&r| read(inst, r))
+            .collect::<Result<Vec<T>, _>>()?;
+        value.copy_from_slice(&read);
+        Ok(status)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, call, body) }.into()
+}
+
+/// A Set of `kind`: `write` of the scalars the references name, arrays
+/// expanded, and the host's values, all checked first by `write`.
+unsafe fn set_values<M: Fmu2Model, T: Copy>(
+    call: Call,
+    instance: fmi3Instance,
+    (refs, n_refs): (*const fmi3ValueReference, usize),
+    (values, n_values): (*const T, usize),
+    (kind, type_name): (Kind, &str),
+    write: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> Result<(), CallError>,
+) -> fmi3Status {
+    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
+        // SAFETY: both arrays hold the announced elements by the FMI contract.
+        let (vr, value) = unsafe {
+            (
+                slice(refs, n_refs, "valueReferences[]")?,
+                slice(values, n_values, "values[]")?,
+            )
+        };
+        let scalars = expanded(inst, vr, kind, type_name, n_values)?;
+        write(inst, &scalars, value)?;
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
+    unsafe { with_instance(instance, call, body) }.into()
+}
+
 /// Reads Float64 variables and arrays, the independent variable `time`
 /// among them.
 pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
@@ -223,29 +282,27 @@ pub unsafe fn fmi3GetFloat64<M: Fmu2Model>(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice_mut(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Real, "Float64", nValues)?;
-        let status = inst.refresh_before_reading(&refs, sm::GET_FLOAT64.name);
-        let mut read = Vec::with_capacity(refs.len());
-        for &r in &refs {
-            read.push(if r == TIME_VR {
-                inst.time
-            } else {
-                inst.get_real(r)?
-            });
-        }
-        value.copy_from_slice(&read);
-        Ok(status)
+    let refresh = |inst: &mut Instance<M>, refs: &[u32]| {
+        inst.refresh_before_reading(refs, sm::GET_FLOAT64.name)
     };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::GET_FLOAT64, body) }.into()
+    let read = |inst: &mut Instance<M>, r| match r {
+        TIME_VR => Ok(inst.time),
+        _ => inst.get_real(r),
+    };
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Real, "Float64");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        get_values(
+            sm::GET_FLOAT64,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            refresh,
+            read,
+        )
+    }
 }
 
 /// Sets Float64 parameters (before the end of initialization) and inputs,
@@ -257,23 +314,25 @@ pub unsafe fn fmi3SetFloat64<M: Fmu2Model>(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Real, "Float64", nValues)?;
+    let write = |inst: &mut Instance<M>, refs: &[u32], values: &[f64]| {
         if refs.contains(&TIME_VR) {
             return Err("time is the independent variable: it cannot be set".into());
         }
-        inst.set_reals(&refs, value)?;
-        Ok(fmi2Status::fmi2OK)
+        inst.set_reals(refs, values)
     };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::SET_FLOAT64, body) }.into()
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Real, "Float64");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        set_values(
+            sm::SET_FLOAT64,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            write,
+        )
+    }
 }
 
 /// Reads Int32 variables and arrays.
@@ -284,24 +343,22 @@ pub unsafe fn fmi3GetInt32<M: Fmu2Model>(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice_mut(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Integer, "Int32", nValues)?;
-        let read = refs
-            .iter()
-            .map(|&r| inst.get_integer(r))
-            .collect::<Result<Vec<_>, _>>()?;
-        value.copy_from_slice(&read);
-        Ok(fmi2Status::fmi2OK)
-    };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::GET_INT32, body) }.into()
+    let ok = |_: &mut Instance<M>, _: &[u32]| fmi2Status::fmi2OK;
+    let read = |inst: &mut Instance<M>, r| inst.get_integer(r);
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Integer, "Int32");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        get_values(
+            sm::GET_INT32,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            ok,
+            read,
+        )
+    }
 }
 
 /// Sets Int32 parameters, scalars and arrays. All or nothing.
@@ -312,20 +369,21 @@ pub unsafe fn fmi3SetInt32<M: Fmu2Model>(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Integer, "Int32", nValues)?;
-        inst.set_integers(&refs, value)?;
-        Ok(fmi2Status::fmi2OK)
-    };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::SET_INT32, body) }.into()
+    let write =
+        |inst: &mut Instance<M>, refs: &[u32], values: &[i32]| inst.set_integers(refs, values);
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Integer, "Int32");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        set_values(
+            sm::SET_INT32,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            write,
+        )
+    }
 }
 
 /// Reads Boolean variables and arrays as one-byte `bool`s.
@@ -336,28 +394,28 @@ pub unsafe fn fmi3GetBoolean<M: Fmu2Model>(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice_mut(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Boolean, "Boolean", nValues)?;
-        let mut read = Vec::with_capacity(refs.len());
-        for &r in &refs {
-            read.push(if inst.get_boolean(r)? {
-                fmi3True
-            } else {
-                fmi3False
-            });
-        }
-        value.copy_from_slice(&read);
-        Ok(fmi2Status::fmi2OK)
+    let ok = |_: &mut Instance<M>, _: &[u32]| fmi2Status::fmi2OK;
+    let read = |inst: &mut Instance<M>, r| {
+        Ok(if inst.get_boolean(r)? {
+            fmi3True
+        } else {
+            fmi3False
+        })
     };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::GET_BOOLEAN, body) }.into()
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Boolean, "Boolean");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        get_values(
+            sm::GET_BOOLEAN,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            ok,
+            read,
+        )
+    }
 }
 
 /// Sets Boolean parameters, scalars and arrays; any byte but 0 is true.
@@ -369,20 +427,22 @@ pub unsafe fn fmi3SetBoolean<M: Fmu2Model>(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    let body = |inst: &mut Instance<M>| -> Result<fmi2Status, CallError> {
-        // SAFETY: both arrays hold the announced elements by the FMI contract.
-        let (vr, value) = unsafe {
-            (
-                slice(valueReferences, nValueReferences, "valueReferences[]")?,
-                slice(values, nValues, "values[]")?,
-            )
-        };
-        let refs = expanded(inst, vr, Kind::Boolean, "Boolean", nValues)?;
-        inst.set_booleans(&refs, value.iter().map(|&b| b != 0))?;
-        Ok(fmi2Status::fmi2OK)
+    let write = |inst: &mut Instance<M>, refs: &[u32], values: &[u8]| {
+        inst.set_booleans(refs, values.iter().map(|&b| b != 0))
     };
-    // SAFETY: `instance` is NULL or a live instance of this FMU (FMI contract).
-    unsafe { with_instance(instance, sm::SET_BOOLEAN, body) }.into()
+    let refs = (valueReferences, nValueReferences);
+    let kind = (Kind::Boolean, "Boolean");
+    // SAFETY: the FMI contract on the arrays and the instance.
+    unsafe {
+        set_values(
+            sm::SET_BOOLEAN,
+            instance,
+            refs,
+            (values, nValues),
+            kind,
+            write,
+        )
+    }
 }
 
 /// Reads String variables. The strings stay valid until the next call to
