@@ -42,8 +42,8 @@ pub struct ContactWork {
     free_state: Option<Kinematics>,
     shifted: Vec<f64>,
     last: Vec<f64>,
-    /// The wheels' load vector, then its response, when one solve is
-    /// cheaper than the columns (see `add_wheel_forces`).
+    /// The response in accelerations to the wheels' forces (by one
+    /// solve: first their load vector; see `add_wheel_forces`).
     response: Vec<f64>,
 }
 
@@ -167,8 +167,8 @@ impl TrackModel {
     /// Adds the substep's response to the wheel forces, A^-1 sum F_j N_j,
     /// to `trial`: as the sum of the kept columns A^-1 e_d, or, for a
     /// train whose columns hold more values than two passes over the
-    /// factor read, by one more solve of their load vector (`response` is
-    /// its buffer).
+    /// factor read, by one more solve of their load vector (`response`
+    /// holds it).
     fn add_wheel_forces(
         &mut self,
         dt: f64,
@@ -187,7 +187,10 @@ impl TrackModel {
         self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
     }
 
-    /// [`Self::add_wheel_forces`] by one solve or by the columns.
+    /// [`Self::add_wheel_forces`] by one solve or by the columns: either
+    /// way the response in accelerations goes into `response` first and
+    /// then, in one pass, into the accelerations, displacements and
+    /// velocities.
     fn add_wheel_response(
         &mut self,
         dt: f64,
@@ -197,42 +200,39 @@ impl TrackModel {
         response: &mut Vec<f64>,
         by_solve: bool,
     ) {
-        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
         let length = self.params.track_length;
-        let loaded = |(w, &f): &(&ContactWheel, &f64)| f != 0.0 && (0.0..=length).contains(&w.x);
-        let add = |trial: &mut Kinematics, scale: f64, column: &[f64]| {
-            let kinematics = (trial.a.iter_mut())
-                .zip(trial.u.iter_mut())
-                .zip(trial.v.iter_mut());
-            for (((a, u), v), c) in kinematics.zip(column) {
-                let da = scale * c;
-                *a += da;
-                *u += bh2 * da;
-                *v += gh * da;
-            }
-        };
-        if !by_solve {
-            for (w, &f) in wheels.iter().zip(forces).filter(|p| loaded(p)) {
-                let (dofs, shape) = self.rail_interpolation(w.x);
-                for (d, s) in dofs.iter().zip(shape.iter()) {
-                    let Some(d) = d else { continue };
-                    add(trial, f * s, &self.compliance_cache.columns[d]);
-                }
-            }
-            return;
-        }
         response.clear();
         response.resize(self.mesh.dof_count, 0.0);
-        for (w, &f) in wheels.iter().zip(forces).filter(|p| loaded(p)) {
+        let loaded = wheels
+            .iter()
+            .zip(forces)
+            .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x));
+        for (w, &f) in loaded {
             let (dofs, shape) = self.rail_interpolation(w.x);
             for (d, s) in dofs.iter().zip(shape.iter()) {
-                if let Some(d) = d {
+                let Some(d) = d else { continue };
+                if by_solve {
                     response[*d] += f * s;
+                } else {
+                    let column = &self.compliance_cache.columns[d];
+                    for (r, c) in response.iter_mut().zip(column) {
+                        *r += f * s * c;
+                    }
                 }
             }
         }
-        self.integrator.solve(&self.symbolic, response);
-        add(trial, 1.0, response);
+        if by_solve {
+            self.integrator.solve(&self.symbolic, response);
+        }
+        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
+        let kinematics = (trial.a.iter_mut())
+            .zip(trial.u.iter_mut())
+            .zip(trial.v.iter_mut());
+        for (((a, u), v), da) in kinematics.zip(response.iter()) {
+            *a += da;
+            *u += bh2 * da;
+            *v += gh * da;
+        }
     }
 
     /// The substep's wheel forces and base-contact forces together, from
