@@ -29,15 +29,15 @@ H = 1e-4
 SPACING = 25.0
 
 
-def fmus(cars):
+def fmus(cars, directory):
     if cars == 1:
-        return FMU_DIR / "TrackSubgradeContact.fmu", FMU_DIR / "VehicleCRH2CForceIn.fmu"
-    return FMU_DIR / f"TrackSubgradeContact-{4 * cars}wheels.fmu", FMU_DIR / f"VehicleCRH2CForceIn-{cars}cars.fmu"
+        return directory / "TrackSubgradeContact.fmu", directory / "VehicleCRH2CForceIn.fmu"
+    return directory / f"TrackSubgradeContact-{4 * cars}wheels.fmu", directory / f"VehicleCRH2CForceIn-{cars}cars.fmu"
 
 
-def run(cars, seconds):
+def run(cars, seconds, directory=FMU_DIR):
     """One run; returns its wall time, s."""
-    track_path, vehicle_path = fmus(cars)
+    track_path, vehicle_path = fmus(cars, directory)
     for path in (track_path, vehicle_path):
         if not path.is_file():
             raise SystemExit(f"{path} is missing: run `cargo run --release -p fmu_build -- --cars {cars} --linux-only`")
@@ -74,11 +74,12 @@ def main():
     parser.add_argument("--cars", type=int, nargs="+", default=[1, 8])
     parser.add_argument("--seconds", type=float, default=0.5, help="simulated time per run, s")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--fmu-dir", type=pathlib.Path, default=FMU_DIR)
     args = parser.parse_args()
     log_output_level(CosimLogLevel.ERROR)
     print(f"{'cars':>4} {'wheels':>6} {'runs (s)':>24} {'median':>8} {'per step':>10} {'real-time factor':>17}")
     for cars in args.cars:
-        walls = [run(cars, args.seconds) for _ in range(args.repeats)]
+        walls = [run(cars, args.seconds, args.fmu_dir) for _ in range(args.repeats)]
         median = statistics.median(walls)
         steps = args.seconds / H
         print(f"{cars:>4} {4 * cars:>6} {', '.join(f'{w:.2f}' for w in walls):>24} {median:>7.2f}s "
