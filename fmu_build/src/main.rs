@@ -27,6 +27,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use fmu_build::model_description::{self as md, Fmi};
 use track_fmu::SUPPORTED_WHEELS;
 use zip::write::SimpleFileOptions;
 
@@ -200,7 +201,6 @@ fn write_committed(root: &Path, dir: &str, xml: &str) -> Result<(), String> {
 }
 
 fn track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
     let wheels = options.wheels;
     // `wheels-4` is the default feature; other counts replace it.
     let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
@@ -214,25 +214,33 @@ fn track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
     } else {
         (format!("TrackSubgrade-{wheels}wheels.fmu"), None)
     };
-    let xml = [md2::generate(wheels), md3::generate(wheels)];
+    let xml = Fmi::BOTH.map(|v| md::generate(wheels, v));
     pack_both(root, "TrackSubgrade", &file, &bins, xml, extras, committed)
 }
 
-/// TrackSubgradeContact.fmu: the track with the wheel–rail contact inside.
-fn contact_track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
-    let bins = binaries(root, "track_contact_cdylib", None, options)?;
+/// TrackSubgradeContact.fmu: the track with the wheel–rail contact inside,
+/// for `wheels` wheels (`TrackSubgradeContact-<wheels>wheels.fmu` but for
+/// the default four).
+fn contact_track(root: &Path, options: &Options, wheels: usize) -> Result<[PathBuf; 2], String> {
+    let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
+    let bins = binaries(root, "track_contact_cdylib", features.as_deref(), options)?;
     let extras = Extras {
         html: fmu_build::documentation::generate_contact(),
         png: fmu_build::model_png::track(true),
     };
-    let xml = [md2::generate_contact(), md3::generate_contact()];
-    let id = "TrackSubgradeContact";
-    let committed = Some("modelDescription/TrackSubgradeContact");
+    let xml = Fmi::BOTH.map(|v| md::generate_contact(wheels, v));
+    let (file, committed) = if wheels == DEFAULT_WHEELS {
+        (
+            "TrackSubgradeContact.fmu".to_owned(),
+            Some("modelDescription/TrackSubgradeContact"),
+        )
+    } else {
+        (format!("TrackSubgradeContact-{wheels}wheels.fmu"), None)
+    };
     pack_both(
         root,
-        id,
-        "TrackSubgradeContact.fmu",
+        "TrackSubgradeContact",
+        &file,
         &bins,
         xml,
         extras,
@@ -241,13 +249,12 @@ fn contact_track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String>
 }
 
 fn vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
     let bins = binaries(root, "vehicle_fmu_cdylib", None, options)?;
     let extras = Extras {
         html: fmu_build::vehicle_documentation::generate(),
         png: fmu_build::model_png::vehicle(false),
     };
-    let xml = [md2::generate_vehicle(), md3::generate_vehicle()];
+    let xml = Fmi::BOTH.map(md::generate_vehicle);
     let committed = Some("modelDescription/VehicleCRH2C");
     pack_both(
         root,
@@ -261,24 +268,33 @@ fn vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
 }
 
 /// VehicleCRH2CForceIn.fmu: the half car driven by wheel forces, the
-/// companion of TrackSubgradeContact.fmu.
-fn force_in_vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
-    let bins = binaries(root, "vehicle_force_in_cdylib", None, options)?;
+/// companion of TrackSubgradeContact.fmu; for more than one car the train
+/// `VehicleCRH2CForceIn-<cars>cars.fmu`.
+fn force_in_vehicle(root: &Path, options: &Options, cars: usize) -> Result<[PathBuf; 2], String> {
+    let features = (cars > 1).then(|| format!("cars-{cars}"));
+    let bins = binaries(
+        root,
+        "vehicle_force_in_cdylib",
+        features.as_deref(),
+        options,
+    )?;
     let extras = Extras {
         html: fmu_build::vehicle_documentation::generate_force_in(),
         png: fmu_build::model_png::vehicle(true),
     };
-    let xml = [
-        md2::generate_force_in_vehicle(),
-        md3::generate_force_in_vehicle(),
-    ];
-    let id = "VehicleCRH2CForceIn";
-    let committed = Some("modelDescription/VehicleCRH2CForceIn");
+    let xml = Fmi::BOTH.map(|v| md::generate_force_in_vehicle(cars, v));
+    let (file, committed) = if cars == 1 {
+        (
+            "VehicleCRH2CForceIn.fmu".to_owned(),
+            Some("modelDescription/VehicleCRH2CForceIn"),
+        )
+    } else {
+        (format!("VehicleCRH2CForceIn-{cars}cars.fmu"), None)
+    };
     pack_both(
         root,
-        id,
-        "VehicleCRH2CForceIn.fmu",
+        "VehicleCRH2CForceIn",
+        &file,
         &bins,
         xml,
         extras,
@@ -316,46 +332,8 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
 /// The train pair for `cars` cars: `TrackSubgradeContact-<4 cars>wheels.fmu`
 /// and `VehicleCRH2CForceIn-<cars>cars.fmu`, with their FMI 3.0 siblings.
 fn train(root: &Path, options: &Options, cars: usize) -> Result<Vec<PathBuf>, String> {
-    use fmu_build::{model_description as md2, model_description_fmi3 as md3};
-    let wheels = 4 * cars;
-    let features = format!("wheels-{wheels}");
-    let bins = binaries(root, "track_contact_cdylib", Some(&features), options)?;
-    let table = track_fmu::contact_table(wheels);
-    let description = md2::CONTACT_DESCRIPTION.replace("4 wheels", &format!("{wheels} wheels"));
-    let xml = [
-        md2::generate_for(&table, &description),
-        md3::generate_for(&table, &description),
-    ];
-    let extras = Extras {
-        html: fmu_build::documentation::generate_contact(),
-        png: fmu_build::model_png::track(true),
-    };
-    let file = format!("TrackSubgradeContact-{wheels}wheels.fmu");
-    let track = pack_both(
-        root,
-        "TrackSubgradeContact",
-        &file,
-        &bins,
-        xml,
-        extras,
-        None,
-    )?;
-    let features = format!("cars-{cars}");
-    let bins = binaries(root, "vehicle_force_in_cdylib", Some(&features), options)?;
-    let table = vehicle_fmu::train::train_table(cars);
-    let description = format!(
-        "A train of {cars} CRH2C cars, each a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out"
-    );
-    let xml = [
-        md2::generate_for(&table, &description),
-        md3::generate_for(&table, &description),
-    ];
-    let extras = Extras {
-        html: fmu_build::vehicle_documentation::generate_force_in(),
-        png: fmu_build::model_png::vehicle(true),
-    };
-    let file = format!("VehicleCRH2CForceIn-{cars}cars.fmu");
-    let vehicle = pack_both(root, "VehicleCRH2CForceIn", &file, &bins, xml, extras, None)?;
+    let track = contact_track(root, options, 4 * cars)?;
+    let vehicle = force_in_vehicle(root, options, cars)?;
     Ok(track.into_iter().chain(vehicle).collect())
 }
 
@@ -373,8 +351,8 @@ fn run() -> Result<Vec<PathBuf>, String> {
     }
     let [vehicle, vehicle3] = vehicle(&root, &options)?;
     use fmu_build::ssp;
-    let [contact, contact3] = contact_track(&root, &options)?;
-    let [force_in, force_in3] = force_in_vehicle(&root, &options)?;
+    let [contact, contact3] = contact_track(&root, &options, DEFAULT_WHEELS)?;
+    let [force_in, force_in3] = force_in_vehicle(&root, &options, 1)?;
     let pair = system(
         &root,
         ssp::VEHICLE_TRACK,

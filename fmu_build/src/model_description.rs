@@ -46,37 +46,87 @@ pub fn track_description(wheels: usize) -> String {
     )
 }
 
-/// TrackSubgradeContact.fmu's description.
-pub const CONTACT_DESCRIPTION: &str = "Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out";
-/// VehicleCRH2C.fmu's description.
-pub const VEHICLE_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out";
-/// VehicleCRH2CForceIn.fmu's description.
-pub const FORCE_IN_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail, driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out";
-
-/// The track FMU's modelDescription.xml for `wheels` wheels.
-pub fn generate(wheels: usize) -> io::Result<String> {
-    generate_for(
-        &track_fmu::variables::table(wheels),
-        &track_description(wheels),
+/// TrackSubgradeContact.fmu's description for `wheels` wheels.
+pub fn contact_description(wheels: usize) -> String {
+    format!(
+        "Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, {wheels} wheels): wheel displacements in, wheel-rail forces out"
     )
 }
 
-/// The modelDescription.xml of TrackSubgradeContact.fmu (four wheels).
-pub fn generate_contact() -> io::Result<String> {
-    generate_for(&track_fmu::contact_table(4), CONTACT_DESCRIPTION)
+/// VehicleCRH2C.fmu's description.
+pub const VEHICLE_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out";
+
+/// VehicleCRH2CForceIn.fmu's description for a train of `cars` cars.
+pub fn force_in_description(cars: usize) -> String {
+    let driven = "driven by the wheel-rail forces of a track that solves the contact: wheel forces in, wheel motion out";
+    if cars == 1 {
+        format!("CRH2C car as a 10-DOF half car on one rail, {driven}")
+    } else {
+        format!("A train of {cars} CRH2C cars, each a 10-DOF half car on one rail, {driven}")
+    }
+}
+
+/// The FMI version of a modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fmi {
+    /// FMI 2.0 Co-Simulation (this module).
+    V2,
+    /// FMI 3.0 Co-Simulation (`model_description_fmi3`).
+    V3,
+}
+
+impl Fmi {
+    /// Both versions, in the order the build packs them.
+    pub const BOTH: [Fmi; 2] = [Fmi::V2, Fmi::V3];
+}
+
+/// The modelDescription.xml of FMI `version` for `table`.
+pub fn generate_in<B>(
+    version: Fmi,
+    table: &VariableTable<B>,
+    description: &str,
+) -> io::Result<String> {
+    match version {
+        Fmi::V2 => generate_for(table, description),
+        Fmi::V3 => crate::model_description_fmi3::generate_for(table, description),
+    }
+}
+
+/// The track FMU's modelDescription.xml for `wheels` wheels.
+pub fn generate(wheels: usize, version: Fmi) -> io::Result<String> {
+    let table = track_fmu::variables::table(wheels);
+    generate_in(version, &table, &track_description(wheels))
+}
+
+/// The modelDescription.xml of TrackSubgradeContact.fmu for `wheels` wheels.
+pub fn generate_contact(wheels: usize, version: Fmi) -> io::Result<String> {
+    let table = track_fmu::contact_table(wheels);
+    generate_in(version, &table, &contact_description(wheels))
 }
 
 /// The vehicle FMU's modelDescription.xml.
-pub fn generate_vehicle() -> io::Result<String> {
-    generate_for(&vehicle_fmu::variables::table(), VEHICLE_DESCRIPTION)
+pub fn generate_vehicle(version: Fmi) -> io::Result<String> {
+    generate_in(
+        version,
+        &vehicle_fmu::variables::table(),
+        VEHICLE_DESCRIPTION,
+    )
 }
 
-/// The force-in vehicle FMU's modelDescription.xml.
-pub fn generate_force_in_vehicle() -> io::Result<String> {
-    generate_for(
-        &vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn),
-        FORCE_IN_DESCRIPTION,
-    )
+/// The force-in vehicle FMU's modelDescription.xml for a train of `cars`
+/// cars (one: `VehicleCRH2CForceIn`).
+pub fn generate_force_in_vehicle(cars: usize, version: Fmi) -> io::Result<String> {
+    let description = force_in_description(cars);
+    if cars == 1 {
+        let table = vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn);
+        generate_in(version, &table, &description)
+    } else {
+        generate_in(
+            version,
+            &vehicle_fmu::train::train_table(cars),
+            &description,
+        )
+    }
 }
 
 /// The modelDescription.xml of the FMU with variable `table`.

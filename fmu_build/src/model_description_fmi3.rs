@@ -1,5 +1,6 @@
 //! modelDescription.xml for FMI 3.0 Co-Simulation, from the same variable
-//! tables and descriptions as the FMI 2.0 one (`model_description`). What
+//! tables and descriptions as the FMI 2.0 one (`model_description`, whose
+//! per-FMU functions take the version). What
 //! FMI 3.0 writes differently: the type is the element (`Float64`,
 //! `Int32`, `Boolean`, `String`, with a String's start as a child), value
 //! references are unique across types, the independent variable `time` is
@@ -16,35 +17,8 @@ use fmi2::logger::CATEGORIES;
 use fmi2::variables::{Causality, Initial, Kind, Start, VariableTable};
 
 use crate::model_description::{
-    causality, start_text, track_description, variability, write_units, CONTACT_DESCRIPTION,
-    DEFAULT_STEP, DEFAULT_STOP, FORCE_IN_DESCRIPTION, VEHICLE_DESCRIPTION,
+    causality, start_text, variability, write_units, DEFAULT_STEP, DEFAULT_STOP,
 };
-
-/// The track FMU's FMI 3.0 modelDescription.xml for `wheels` wheels.
-pub fn generate(wheels: usize) -> io::Result<String> {
-    generate_for(
-        &track_fmu::variables::table(wheels),
-        &track_description(wheels),
-    )
-}
-
-/// TrackSubgradeContact.fmu's FMI 3.0 modelDescription.xml.
-pub fn generate_contact() -> io::Result<String> {
-    generate_for(&track_fmu::contact_table(4), CONTACT_DESCRIPTION)
-}
-
-/// VehicleCRH2C.fmu's FMI 3.0 modelDescription.xml.
-pub fn generate_vehicle() -> io::Result<String> {
-    generate_for(&vehicle_fmu::variables::table(), VEHICLE_DESCRIPTION)
-}
-
-/// VehicleCRH2CForceIn.fmu's FMI 3.0 modelDescription.xml.
-pub fn generate_force_in_vehicle() -> io::Result<String> {
-    generate_for(
-        &vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn),
-        FORCE_IN_DESCRIPTION,
-    )
-}
 
 fn flag(b: bool) -> &'static str {
     if b {

@@ -4,9 +4,11 @@
 
 use std::path::Path;
 
+use fmu_build::model_description::Fmi;
+
 #[test]
 fn committed_model_description_is_current() {
-    let fresh = fmu_build::model_description::generate(4).expect("generation");
+    let fresh = fmu_build::model_description::generate(4, Fmi::V2).expect("generation");
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
     let committed = std::fs::read_to_string(&path).expect("modelDescription/modelDescription.xml");
@@ -20,7 +22,7 @@ fn committed_model_description_is_current() {
 #[test]
 fn every_wheel_count_describes_its_own_variables() {
     for wheels in track_fmu::SUPPORTED_WHEELS {
-        let xml = fmu_build::model_description::generate(wheels).expect("generation");
+        let xml = fmu_build::model_description::generate(wheels, Fmi::V2).expect("generation");
         assert!(xml.contains(&format!("name=\"wheel[{wheels}].eta\"")));
         assert!(!xml.contains(&format!("name=\"wheel[{}].x\"", wheels + 1)));
         let compliance = xml.contains("name=\"wheel[1].compliance[1]\"");
@@ -36,7 +38,7 @@ fn every_wheel_count_describes_its_own_variables() {
 
 #[test]
 fn committed_contact_model_description_is_current() {
-    let fresh = fmu_build::model_description::generate_contact().expect("generation");
+    let fresh = fmu_build::model_description::generate_contact(4, Fmi::V2).expect("generation");
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../modelDescription/TrackSubgradeContact/modelDescription.xml");
     let committed = std::fs::read_to_string(&path)
@@ -50,7 +52,7 @@ fn committed_contact_model_description_is_current() {
 
 #[test]
 fn committed_vehicle_model_description_is_current() {
-    let fresh = fmu_build::model_description::generate_vehicle().expect("generation");
+    let fresh = fmu_build::model_description::generate_vehicle(Fmi::V2).expect("generation");
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../modelDescription/VehicleCRH2C/modelDescription.xml");
     let committed =
@@ -81,7 +83,8 @@ fn vehicle_documentation_lists_every_variable() {
 
 #[test]
 fn committed_force_in_vehicle_model_description_is_current() {
-    let fresh = fmu_build::model_description::generate_force_in_vehicle().expect("generation");
+    let fresh =
+        fmu_build::model_description::generate_force_in_vehicle(1, Fmi::V2).expect("generation");
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../modelDescription/VehicleCRH2CForceIn/modelDescription.xml");
     let committed = std::fs::read_to_string(&path)
@@ -95,12 +98,15 @@ fn committed_force_in_vehicle_model_description_is_current() {
 
 #[test]
 fn committed_fmi3_model_descriptions_are_current() {
-    use fmu_build::model_description_fmi3 as md3;
+    use fmu_build::model_description as md;
     let fmus = [
-        ("TrackSubgrade", md3::generate(4)),
-        ("TrackSubgradeContact", md3::generate_contact()),
-        ("VehicleCRH2C", md3::generate_vehicle()),
-        ("VehicleCRH2CForceIn", md3::generate_force_in_vehicle()),
+        ("TrackSubgrade", md::generate(4, Fmi::V3)),
+        ("TrackSubgradeContact", md::generate_contact(4, Fmi::V3)),
+        ("VehicleCRH2C", md::generate_vehicle(Fmi::V3)),
+        (
+            "VehicleCRH2CForceIn",
+            md::generate_force_in_vehicle(1, Fmi::V3),
+        ),
     ];
     for (id, fresh) in fmus {
         let fresh = fresh.expect("generation");
