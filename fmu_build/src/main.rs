@@ -15,7 +15,8 @@
 //! `target/fmu/compatibility` (see `compatibility`).
 //!
 //! `--cars N` (2, 4, 8 or 16) builds only the train pair:
-//! `TrackSubgradeContact-<4N>wheels.fmu` and `VehicleCRH2CForceIn-<N>cars.fmu`.
+//! `TrackSubgradeContact-<4N>wheels.fmu`, `VehicleCRH2CForceIn-<N>cars.fmu`
+//! and the system of the two, `VehicleTrackContact-<N>cars.ssp`.
 //!
 //! Each FMU has an FMI 3.0 sibling of the same name under
 //! `target/fmu/fmi3/`, with the same binaries (they export both versions'
@@ -307,18 +308,18 @@ fn force_in_vehicle(root: &Path, options: &Options, cars: usize) -> Result<[Path
 /// point.
 fn system(
     root: &Path,
-    kind: fmu_build::ssp::SystemKind,
+    name: &str,
     ssd: std::io::Result<String>,
     fmus: [(&str, &Path); 2],
 ) -> Result<PathBuf, String> {
     use fmu_build::ssp;
-    let ssd = ssd.map_err(|e| format!("{}: SystemStructure.ssd: {e}", kind.name))?;
+    let ssd = ssd.map_err(|e| format!("{name}: SystemStructure.ssd: {e}"))?;
     let mut files = vec![("SystemStructure.ssd".to_owned(), ssd.into_bytes())];
     for (id, fmu) in fmus {
         let bytes = fs::read(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         files.push((ssp::source(id), bytes));
     }
-    let out = output_dir(root)?.join(format!("{}.ssp", kind.name));
+    let out = output_dir(root)?.join(format!("{name}.ssp"));
     pack(&out, &files)?;
     Ok(out)
 }
@@ -330,11 +331,22 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
 }
 
 /// The train pair for `cars` cars: `TrackSubgradeContact-<4 cars>wheels.fmu`
-/// and `VehicleCRH2CForceIn-<cars>cars.fmu`, with their FMI 3.0 siblings.
+/// and `VehicleCRH2CForceIn-<cars>cars.fmu`, with their FMI 3.0 siblings,
+/// and the system of the two, `VehicleTrackContact-<cars>cars.ssp`.
 fn train(root: &Path, options: &Options, cars: usize) -> Result<Vec<PathBuf>, String> {
-    let track = contact_track(root, options, 4 * cars)?;
-    let vehicle = force_in_vehicle(root, options, cars)?;
-    Ok(track.into_iter().chain(vehicle).collect())
+    use fmu_build::ssp;
+    let [track, track3] = contact_track(root, options, 4 * cars)?;
+    let [vehicle, vehicle3] = force_in_vehicle(root, options, cars)?;
+    let pair = system(
+        root,
+        &ssp::train_system_name(cars),
+        ssp::generate_train(cars),
+        [
+            ("TrackSubgradeContact", &track),
+            ("VehicleCRH2CForceIn", &vehicle),
+        ],
+    )?;
+    Ok(vec![track, vehicle, track3, vehicle3, pair])
 }
 
 fn run() -> Result<Vec<PathBuf>, String> {
@@ -355,13 +367,13 @@ fn run() -> Result<Vec<PathBuf>, String> {
     let [force_in, force_in3] = force_in_vehicle(&root, &options, 1)?;
     let pair = system(
         &root,
-        ssp::VEHICLE_TRACK,
+        ssp::VEHICLE_TRACK.name,
         ssp::generate(),
         [("TrackSubgrade", &track), ("VehicleCRH2C", &vehicle)],
     )?;
     let contact_pair = system(
         &root,
-        ssp::VEHICLE_TRACK_CONTACT,
+        ssp::VEHICLE_TRACK_CONTACT.name,
         ssp::generate_contact(),
         [
             ("TrackSubgradeContact", &contact),

@@ -1,7 +1,8 @@
 //! SystemStructure.ssd (SSP 1.0) of the two shipped systems:
 //! `VehicleTrack.ssp` (VehicleCRH2C on TrackSubgrade, the contact in the
 //! vehicle) and `VehicleTrackContact.ssp` (VehicleCRH2CForceIn on
-//! TrackSubgradeContact, the contact in the track), wheel by wheel.
+//! TrackSubgradeContact, the contact in the track), wheel by wheel; and
+//! `VehicleTrackContact-<N>cars.ssp`, the same for a train of N cars.
 //! Connectors and connections are taken from the variable tables (matched
 //! by what each variable is bound to, not by spelling), so a system cannot
 //! name a variable the FMUs lack.
@@ -10,8 +11,9 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
 
-use fmi2::variables::{Causality, Unit, VariableTable};
+use fmi2::variables::{Causality, Kind, Start, Unit, VariableTable};
 use track_fmu::variables::{table as track_table, Binding as TrackBinding};
+use vehicle_fmu::train::{train_binding, train_table, TrainBinding, DEFAULT_CAR_SPACING};
 use vehicle_fmu::variables::{self as vehicle, Binding as VehicleBinding, Interface};
 
 /// Element name of the track component.
@@ -30,11 +32,11 @@ const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValue
 // has no element for a step size.
 const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 
-/// What sets a shipped system apart: its name and the step its fixed-step
-/// exchange is stable at. Every component gets only `solver.dt` = `step`
-/// from the system; the case itself (track, defect, speed, start) keeps
-/// the FMUs' defaults, which put the car 30 m before the monitoring
-/// section of the 500 m track.
+/// What sets a shipped one-car system apart: its name and the step its
+/// fixed-step exchange is stable at. Every component gets only
+/// `solver.dt` = `step` from the system; the case itself (track, defect,
+/// speed, start) keeps the FMUs' defaults, which put the car 30 m before
+/// the monitoring section of the 500 m track.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SystemKind {
     /// Name of the system and of the `.ssp` file (without extension).
@@ -108,8 +110,44 @@ fn track_wheels(track: &VariableTable<TrackBinding>) -> usize {
     wheel_count(track, |b| matches!(b, TrackBinding::WheelX(_)))
 }
 
-fn vehicle_wheels(vehicle: &VariableTable<VehicleBinding>) -> usize {
-    wheel_count(vehicle, |b| matches!(b, VehicleBinding::WheelX(_)))
+/// How a vehicle table binds what a one-car binding means (wheel i
+/// counting the wheels of the whole vehicle): itself in the one-car
+/// table, car i / 4's wheel i mod 4 in a train's.
+pub trait VehicleSide: PartialEq + std::fmt::Debug + Sized {
+    /// This table's binding of `single`, if it has one.
+    fn of(single: VehicleBinding) -> Option<Self>;
+}
+
+impl VehicleSide for VehicleBinding {
+    fn of(single: VehicleBinding) -> Option<Self> {
+        Some(single)
+    }
+}
+
+impl VehicleSide for TrainBinding {
+    fn of(single: VehicleBinding) -> Option<Self> {
+        train_binding(single)
+    }
+}
+
+/// The name of the vehicle variable bound to what `single` means.
+fn vehicle_name<B: VehicleSide>(
+    vehicle: &VariableTable<B>,
+    single: VehicleBinding,
+) -> io::Result<String> {
+    let binding = B::of(single).ok_or_else(|| {
+        io::Error::other(format!("{}: no variable for {single:?}", vehicle.model))
+    })?;
+    name_of(vehicle, binding)
+}
+
+fn vehicle_wheels<B: VehicleSide>(vehicle: &VariableTable<B>) -> usize {
+    (0..)
+        .take_while(|&w| {
+            B::of(VehicleBinding::WheelX(w))
+                .is_some_and(|b| vehicle.variables.iter().any(|v| v.binding == b))
+        })
+        .count()
 }
 
 /// A signal of wheel w: from the vehicle to the track or back.
@@ -119,9 +157,9 @@ enum Link {
 }
 
 /// The connections of every wheel, from its links.
-fn wheel_connections(
+fn wheel_connections<B: VehicleSide>(
     track: &VariableTable<TrackBinding>,
-    vehicle: &VariableTable<VehicleBinding>,
+    vehicle: &VariableTable<B>,
     links: impl Fn(usize) -> Vec<Link>,
 ) -> io::Result<Vec<Connection>> {
     let wheels = track_wheels(track);
@@ -138,7 +176,7 @@ fn wheel_connections(
             all.push(match link {
                 Link::ToTrack(from, to) => Connection {
                     from: VEHICLE,
-                    start: name_of(vehicle, from)?,
+                    start: vehicle_name(vehicle, from)?,
                     to: TRACK,
                     end: name_of(track, to)?,
                 },
@@ -146,7 +184,7 @@ fn wheel_connections(
                     from: TRACK,
                     start: name_of(track, from)?,
                     to: VEHICLE,
-                    end: name_of(vehicle, to)?,
+                    end: vehicle_name(vehicle, to)?,
                 },
             });
         }
@@ -175,9 +213,9 @@ pub fn connections(
 /// start rail displacement and irregularity, back; and the track's time,
 /// which tells the vehicle whether the forces are of its step's start or
 /// end.
-pub fn contact_connections(
+pub fn contact_connections<B: VehicleSide>(
     track: &VariableTable<TrackBinding>,
-    vehicle: &VariableTable<VehicleBinding>,
+    vehicle: &VariableTable<B>,
 ) -> io::Result<Vec<Connection>> {
     let mut all = wheel_connections(track, vehicle, |w| {
         vec![
@@ -200,7 +238,7 @@ pub fn contact_connections(
         from: TRACK,
         start: name_of(track, TrackBinding::Time)?,
         to: VEHICLE,
-        end: name_of(vehicle, VehicleBinding::TrackTime)?,
+        end: vehicle_name(vehicle, VehicleBinding::TrackTime)?,
     });
     Ok(all)
 }
@@ -211,7 +249,8 @@ pub fn generate() -> io::Result<String> {
     let vehicle = vehicle::table();
     let track = track_table(vehicle_wheels(&vehicle));
     let links = connections(&track, &vehicle)?;
-    generate_for(VEHICLE_TRACK, &track, &vehicle, &links)
+    let bound = [step_only(VEHICLE_TRACK.step), step_only(VEHICLE_TRACK.step)];
+    generate_for(&system_of(VEHICLE_TRACK), &track, &vehicle, &links, &bound)
 }
 
 /// The SystemStructure.ssd of VehicleTrackContact.ssp.
@@ -219,14 +258,124 @@ pub fn generate_contact() -> io::Result<String> {
     let vehicle = vehicle::table_for(Interface::ForceIn);
     let track = track_fmu::contact_table(vehicle_wheels(&vehicle));
     let links = contact_connections(&track, &vehicle)?;
-    generate_for(VEHICLE_TRACK_CONTACT, &track, &vehicle, &links)
+    let step = VEHICLE_TRACK_CONTACT.step;
+    let bound = [step_only(step), step_only(step)];
+    generate_for(
+        &system_of(VEHICLE_TRACK_CONTACT),
+        &track,
+        &vehicle,
+        &links,
+        &bound,
+    )
 }
 
-fn generate_for(
-    kind: SystemKind,
+/// Name of the train system of `cars` cars and of its `.ssp` file.
+pub fn train_system_name(cars: usize) -> String {
+    format!("{}-{cars}cars", VEHICLE_TRACK_CONTACT.name)
+}
+
+/// The SystemStructure.ssd of `VehicleTrackContact-<cars>cars.ssp`: the
+/// train's force-in vehicle on the contact track with its 4 `cars`
+/// wheels, at the one-car system's step. A train does not fit the default
+/// case (the 500 m track with the car 30 m before its middle), so the
+/// system lengthens the line by the train's length L = (cars - 1)
+/// `train.carSpacing`, moves the zone, the monitoring section and the
+/// leading car's start by L, so that the last car starts where the one
+/// car does and the leading car meets the section as the one car does,
+/// and computes the line on the moving window, lengthened by L rounded
+/// up to whole slab periods (docs/performance.md measures that window).
+pub fn generate_train(cars: usize) -> io::Result<String> {
+    let vehicle = train_table(cars);
+    let track = track_fmu::contact_table(vehicle_wheels(&vehicle));
+    let links = contact_connections(&track, &vehicle)?;
+    let step = VEHICLE_TRACK_CONTACT.step;
+    let train_length = DEFAULT_CAR_SPACING * (cars - 1) as f64;
+    let period = real_start(&track, "slab.length")? + real_start(&track, "slab.gap")?;
+    let window = real_start(&track, "window.length")? + (train_length / period).ceil() * period;
+    let moved = |name| -> io::Result<(&'static str, Bound)> {
+        Ok((name, Bound::Real(real_start(&track, name)? + train_length)))
+    };
+    let track_bound = vec![
+        ("solver.dt", Bound::Real(step)),
+        moved("track.length")?,
+        ("window.enabled", Bound::Boolean(true)),
+        ("window.length", Bound::Real(window)),
+        moved("mudPumping.start")?,
+        moved("monitor.x")?,
+    ];
+    let vehicle_bound = vec![
+        ("solver.dt", Bound::Real(step)),
+        (
+            "vehicle.startX",
+            Bound::Real(real_start(&vehicle, "vehicle.startX")? + train_length),
+        ),
+        ("train.carSpacing", Bound::Real(DEFAULT_CAR_SPACING)),
+    ];
+    let system = System {
+        name: train_system_name(cars),
+        description: format!(
+            "VehicleCRH2CForceIn train of {cars} cars on the TrackSubgradeContact slab track, \
+             which solves the wheel-rail contact, coupled wheel by wheel, the line computed on \
+             a window that follows the train"
+        ),
+        step,
+    };
+    generate_for(
+        &system,
+        &track,
+        &vehicle,
+        &links,
+        &[vehicle_bound, track_bound],
+    )
+}
+
+/// The start value the FMU declares for Real variable `name`.
+fn real_start<B>(table: &VariableTable<B>, name: &str) -> io::Result<f64> {
+    match table.by_name(name).and_then(|v| v.start) {
+        Some(Start::Real(x)) => Ok(x),
+        _ => Err(io::Error::other(format!(
+            "{}: no Real start for {name}",
+            table.model
+        ))),
+    }
+}
+
+/// A parameter value a system binds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    /// A Real parameter's value.
+    Real(f64),
+    /// A Boolean parameter's value.
+    Boolean(bool),
+}
+
+/// Name, description and step of the system being written.
+struct System {
+    name: String,
+    description: String,
+    step: f64,
+}
+
+fn system_of(kind: SystemKind) -> System {
+    System {
+        name: kind.name.to_owned(),
+        description: kind.description.to_owned(),
+        step: kind.step,
+    }
+}
+
+/// The one parameter a one-car system binds: `solver.dt` = `step` s.
+fn step_only(step: f64) -> Vec<(&'static str, Bound)> {
+    vec![(STEP_PARAMETER, Bound::Real(step))]
+}
+
+/// `bound` holds the vehicle's parameter values, then the track's.
+fn generate_for<B>(
+    system: &System,
     track: &VariableTable<TrackBinding>,
-    vehicle: &VariableTable<VehicleBinding>,
+    vehicle: &VariableTable<B>,
     links: &[Connection],
+    bound: &[Vec<(&'static str, Bound)>; 2],
 ) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
@@ -238,16 +387,19 @@ fn generate_for(
             ("xmlns:ssv", NS_SSV),
             ("xmlns:osp", NS_OSP),
             ("version", "1.0"),
-            ("name", kind.name),
+            ("name", system.name.as_str()),
             ("generationTool", generator.as_str()),
         ])
         .write_inner_content(|w| {
             w.create_element("ssd:System")
-                .with_attributes([("name", kind.name), ("description", kind.description)])
+                .with_attributes([
+                    ("name", system.name.as_str()),
+                    ("description", system.description.as_str()),
+                ])
                 .write_inner_content(|w| {
                     w.create_element("ssd:Elements").write_inner_content(|w| {
-                        component(w, VEHICLE, vehicle, kind.step)?;
-                        component(w, TRACK, track, kind.step)
+                        component(w, VEHICLE, vehicle, &bound[0])?;
+                        component(w, TRACK, track, &bound[1])
                     })?;
                     w.create_element("ssd:Connections")
                         .write_inner_content(|w| {
@@ -266,30 +418,44 @@ fn generate_for(
                     Ok(())
                 })?;
             units(w, track, vehicle)?;
-            default_experiment(w, kind.step)
+            default_experiment(w, system.step)
         })?;
     let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
     text.push('\n');
     Ok(text)
 }
 
-/// The parameter a component gets from the system.
-const BOUND: &str = "solver.dt";
+/// The parameter every component gets from the system.
+const STEP_PARAMETER: &str = "solver.dt";
 
 /// A component with a connector for every input and output of its FMU (a
-/// partner can observe any of them) and the system's parameter binding.
+/// partner can observe any of them) and the system's parameter binding,
+/// which must set `solver.dt` and only parameters of the kind the FMU
+/// declares.
 fn component<B>(
     w: &mut Writer<Vec<u8>>,
     name: &str,
     table: &VariableTable<B>,
-    step: f64,
+    bound: &[(&'static str, Bound)],
 ) -> io::Result<()> {
-    let v = table.by_name(BOUND);
-    if v.map(|v| v.causality) != Some(Causality::Parameter) {
+    if !bound.iter().any(|(p, _)| *p == STEP_PARAMETER) {
         return Err(io::Error::other(format!(
-            "{}: no parameter {BOUND}",
+            "{}: {STEP_PARAMETER} is not bound",
             table.model
         )));
+    }
+    for (parameter, value) in bound {
+        let v = table.by_name(parameter);
+        let kind = match value {
+            Bound::Real(_) => Kind::Real,
+            Bound::Boolean(_) => Kind::Boolean,
+        };
+        if v.map(|v| (v.causality, v.kind)) != Some((Causality::Parameter, kind)) {
+            return Err(io::Error::other(format!(
+                "{}: no {kind:?} parameter {parameter}",
+                table.model
+            )));
+        }
     }
     let source = source(table.model);
     w.create_element("ssd:Component")
@@ -327,7 +493,7 @@ fn component<B>(
                     w.create_element("ssd:ParameterBinding")
                         .write_inner_content(|w| {
                             w.create_element("ssd:ParameterValues")
-                                .write_inner_content(|w| parameter_set(w, name, step))?;
+                                .write_inner_content(|w| parameter_set(w, name, bound))?;
                             Ok(())
                         })?;
                     Ok(())
@@ -337,22 +503,31 @@ fn component<B>(
     Ok(())
 }
 
-fn parameter_set(w: &mut Writer<Vec<u8>>, component: &str, step: f64) -> io::Result<()> {
+fn parameter_set(
+    w: &mut Writer<Vec<u8>>,
+    component: &str,
+    bound: &[(&'static str, Bound)],
+) -> io::Result<()> {
     let set_name = format!("{component}.coupling");
     w.create_element("ssv:ParameterSet")
         .with_attributes([("version", "1.0"), ("name", set_name.as_str())])
         .write_inner_content(|w| {
             w.create_element("ssv:Parameters")
                 .write_inner_content(|w| {
-                    let value = format!("{step}");
-                    w.create_element("ssv:Parameter")
-                        .with_attribute(("name", BOUND))
-                        .write_inner_content(|w| {
-                            w.create_element("ssv:Real")
-                                .with_attribute(("value", value.as_str()))
-                                .write_empty()?;
-                            Ok(())
-                        })?;
+                    for (parameter, value) in bound {
+                        let (element, text) = match value {
+                            Bound::Real(x) => ("ssv:Real", format!("{x}")),
+                            Bound::Boolean(b) => ("ssv:Boolean", format!("{b}")),
+                        };
+                        w.create_element("ssv:Parameter")
+                            .with_attribute(("name", *parameter))
+                            .write_inner_content(|w| {
+                                w.create_element(element)
+                                    .with_attribute(("value", text.as_str()))
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                    }
                     Ok(())
                 })?;
             Ok(())
@@ -500,8 +675,63 @@ mod tests {
         let track = track_fmu::contact_table(4);
         let links = contact_connections(&track, &vehicle).expect("connections");
         assert_eq!(links.len(), 29);
-        for (element, table_inputs) in [(TRACK, inputs_of(&track)), (VEHICLE, inputs_of(&vehicle))]
-        {
+        assert_every_input_fed_once(&track, &vehicle, &links);
+        assert!(links.contains(&Connection {
+            from: VEHICLE,
+            start: "wheel[2].v".to_owned(),
+            to: TRACK,
+            end: "wheel[2].vWheel".to_owned(),
+        }));
+        let ssd = generate_contact().expect("ssd");
+        assert_eq!(ssd.matches("<ssv:Real value=\"0.0001\"/>").count(), 2);
+        assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0001\"/>"));
+        assert!(ssd.contains("source=\"resources/TrackSubgradeContact.fmu\""));
+        assert!(ssd.contains("source=\"resources/VehicleCRH2CForceIn.fmu\""));
+    }
+
+    /// The train's system connects each of its 4 N wheels to the track's
+    /// wheel of the same number, and moves the case by the train's length.
+    #[test]
+    fn in_the_train_system_every_input_is_fed_by_one_output() {
+        let vehicle = train_table(2);
+        let track = track_fmu::contact_table(8);
+        let links = contact_connections(&track, &vehicle).expect("connections");
+        assert_eq!(links.len(), 7 * 8 + 1);
+        assert_every_input_fed_once(&track, &vehicle, &links);
+        assert!(links.contains(&Connection {
+            from: TRACK,
+            start: "wheel[8].F".to_owned(),
+            to: VEHICLE,
+            end: "wheel[8].F".to_owned(),
+        }));
+        let ssd = generate_train(2).expect("ssd");
+        let flat: String = ssd.split_whitespace().collect::<Vec<_>>().join(" ");
+        for (parameter, value) in [
+            ("track.length", "<ssv:Real value=\"525\"/>"),
+            ("window.enabled", "<ssv:Boolean value=\"true\"/>"),
+            ("window.length", "<ssv:Real value=\"126\"/>"),
+            ("vehicle.startX", "<ssv:Real value=\"244.48\"/>"),
+        ] {
+            let bound = format!("<ssv:Parameter name=\"{parameter}\"> {value}");
+            assert!(flat.contains(&bound), "{bound}");
+        }
+        assert!(ssd.contains("name=\"VehicleTrackContact-2cars\""));
+        // Only parameters the FMUs declare, of their kind, are bound.
+        let track_bound = [
+            ("track.length", Bound::Boolean(true)),
+            (STEP_PARAMETER, Bound::Real(1e-4)),
+        ];
+        let mut w = Writer::new(Vec::new());
+        assert!(component(&mut w, TRACK, &track, &track_bound).is_err());
+        assert!(component(&mut w, TRACK, &track, &[("track.length", Bound::Real(1.0))]).is_err());
+    }
+
+    fn assert_every_input_fed_once<B>(
+        track: &VariableTable<TrackBinding>,
+        vehicle: &VariableTable<B>,
+        links: &[Connection],
+    ) {
+        for (element, table_inputs) in [(TRACK, inputs_of(track)), (VEHICLE, inputs_of(vehicle))] {
             for name in table_inputs {
                 let feeds: Vec<_> = links
                     .iter()
@@ -518,17 +748,6 @@ mod tests {
                 assert_eq!((feeds[0].from, *source), (from, Some(Causality::Output)));
             }
         }
-        assert!(links.contains(&Connection {
-            from: VEHICLE,
-            start: "wheel[2].v".to_owned(),
-            to: TRACK,
-            end: "wheel[2].vWheel".to_owned(),
-        }));
-        let ssd = generate_contact().expect("ssd");
-        assert_eq!(ssd.matches("<ssv:Real value=\"0.0001\"/>").count(), 2);
-        assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0001\"/>"));
-        assert!(ssd.contains("source=\"resources/TrackSubgradeContact.fmu\""));
-        assert!(ssd.contains("source=\"resources/VehicleCRH2CForceIn.fmu\""));
     }
 
     fn inputs_of<B>(table: &VariableTable<B>) -> Vec<String> {

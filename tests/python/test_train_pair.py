@@ -6,14 +6,22 @@ started 25 m apart on the same track. The cars share nothing but the
 track, and each car of the train is the one-car model fed its own
 wheels (vehicle_fmu/tests/train.rs shows that through the C functions),
 so a difference would be a fault of the build: a wheel bound to the wrong
-variable or a car placed wrong."""
+variable or a car placed wrong.
+
+VehicleTrackContact-2cars.ssp, the system of the two, is SSP 1.0 and
+connects every wheel; libcosim, which applies the system's parameter
+bindings, runs it as it runs the two FMUs connected by hand with the case
+that docs/fmu-vehicle-force-in.md gives for the system, bitwise."""
 
 import pathlib
 import sys
+import zipfile
 
 import numpy as np
 import pytest
+import fmpy.ssp
 from fmpy.validation import validate_fmu
+from lxml import etree
 
 from conftest import ROOT
 
@@ -24,13 +32,17 @@ FMU_DIR = ROOT / "target" / "fmu"
 TRACK = FMU_DIR / "TrackSubgradeContact-8wheels.fmu"
 TRAIN = FMU_DIR / "VehicleCRH2CForceIn-2cars.fmu"
 CAR = FMU_DIR / "VehicleCRH2CForceIn.fmu"
+SSP = FMU_DIR / "VehicleTrackContact-2cars.ssp"
+SCHEMA = pathlib.Path(fmpy.ssp.__file__).parent / "schema" / "SystemStructureDescription.xsd"
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
 SPACING = 25.0
 H = 1e-4
 STEPS = 100
 TRACK_PARAMETERS = {"track.length": 100.8, "mudPumping.start": 48.0, "monitor.x": 52.92}
 START_X = 60.0
 
-pytestmark = pytest.mark.skipif(not (TRACK.is_file() and TRAIN.is_file()), reason=f"{TRAIN} is missing: run "
+pytestmark = pytest.mark.skipif(not (TRACK.is_file() and TRAIN.is_file() and SSP.is_file()), reason=f"{TRAIN} is missing: run "
                                 "`cargo run --release -p fmu_build -- --cars 2 --linux-only`")
 
 
@@ -116,3 +128,94 @@ def test_a_two_car_train_is_two_cars():
     assert np.all(forces > 5e4), forces.min()
     x = train[0, 16:24]
     assert np.allclose(x[4:] - x[:4], -SPACING, rtol=0, atol=1e-12)
+
+
+# The case the train's system binds, from the FMUs' defaults (a 500 m
+# track, the zone and the section at 249.48 m, the car starting at 219.48
+# m, a 100.8 m window of 5.04 m slab periods), moved by the train's length
+# (25 m) so that the last car starts where the one car does: written out
+# here from docs/fmu-vehicle-force-in.md, not read from the system.
+SYSTEM_TRACK = {"solver.dt": H, "track.length": 525.0, "window.enabled": True, "window.length": 126.0,
+                "mudPumping.start": 274.48, "monitor.x": 274.48}
+SYSTEM_VEHICLE = {"solver.dt": H, "vehicle.startX": 244.48, "train.carSpacing": SPACING}
+SYSTEM_STEPS = 1000
+# m of travel before the loads are checked, and the check, as for the
+# one-car VehicleTrackContact.ssp (test_contact_pair.py): libcosim's first
+# pass reads the track's forces for wheels still at x = 0.
+RUN_IN = 5.0
+STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
+
+
+def test_the_train_system_is_ssp_1_0_and_connects_every_wheel():
+    with zipfile.ZipFile(SSP) as archive:
+        names_in = set(archive.namelist())
+        root = etree.fromstring(archive.read("SystemStructure.ssd"))
+    assert names_in == {"SystemStructure.ssd", "resources/", "resources/TrackSubgradeContact.fmu",
+                        "resources/VehicleCRH2CForceIn.fmu"}
+    schema = etree.XMLSchema(file=str(SCHEMA))
+    assert schema.validate(root), schema.error_log
+    connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+                   for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    expected = {("track", "track.time", "vehicle", "track.time")}
+    for i in range(1, 9):
+        w = f"wheel[{i}]"
+        expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
+                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
+                     ("track", f"{w}.F", "vehicle", f"{w}.F"),
+                     ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
+    assert connections == expected
+
+
+def libcosim_run(execution, track, vehicle, track_refs):
+    """SYSTEM_STEPS steps of `execution`; the track's outputs `track_refs`
+    after each."""
+    from libcosimpy.CosimObserver import CosimObserver
+
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    rows = []
+    for _ in range(SYSTEM_STEPS):
+        assert execution.step(step_count=1)
+        rows.append(observer.last_real_values(slave_index=track, variable_references=track_refs))
+    return np.array(rows)
+
+
+def test_libcosim_runs_the_train_system_as_the_pair_connected_by_hand():
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    outputs = names("F", 8) + names("z", 8) + ["window.start", "monitor.rail.z"]
+
+    system = CosimExecution.from_ssp_file(str(SSP))
+    index = {s.name.decode(): s.index for s in system.slave_infos()}
+    refs = {v.name.decode(): v.reference for v in system.slave_variables(index["track"])}
+    from_system = libcosim_run(system, index["track"], index["vehicle"], [refs[n] for n in outputs])
+
+    by_hand = CosimExecution.from_step_size(step_size=int(round(H * 1e9)))
+    track = by_hand.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(TRACK), instance_name="track"))
+    vehicle = by_hand.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(TRAIN), instance_name="vehicle"))
+    t_refs = {v.name.decode(): v.reference for v in by_hand.slave_variables(track)}
+    v_refs = {v.name.decode(): v.reference for v in by_hand.slave_variables(vehicle)}
+    for slave, refs_of, values in ((track, t_refs, SYSTEM_TRACK), (vehicle, v_refs, SYSTEM_VEHICLE)):
+        for name, value in values.items():
+            args = {"slave_index": slave, "variable_reference": refs_of[name], "value": value}
+            if isinstance(value, bool):
+                by_hand.boolean_initial_value(**args)
+            else:
+                by_hand.real_initial_value(**args)
+    for w in range(1, 9):
+        for out, into in [("x", "x"), ("z", "zWheel"), ("v", "vWheel"), ("a", "aWheel")]:
+            by_hand.connect_real_variables(vehicle, v_refs[f"wheel[{w}].{out}"], track, t_refs[f"wheel[{w}].{into}"])
+        for out, into in [("F", "F"), ("z", "zRail"), ("eta", "eta")]:
+            by_hand.connect_real_variables(track, t_refs[f"wheel[{w}].{out}"], vehicle, v_refs[f"wheel[{w}].{into}"])
+    by_hand.connect_real_variables(track, t_refs["track.time"], vehicle, v_refs["track.time"])
+    connected = libcosim_run(by_hand, track, vehicle, [t_refs[n] for n in outputs])
+
+    assert np.array_equal(from_system, connected)
+    # The run is the case bound: the line on a window that starts past 0,
+    # every wheel of both cars within 15 % of its static load after RUN_IN.
+    assert from_system[-1, 16] > 0.0
+    rolling = from_system[round(RUN_IN / (250 / 3.6) / H):, :8]
+    assert np.all(np.abs(rolling - STATIC) < 0.15 * STATIC), (rolling.min(), rolling.max())

@@ -48,6 +48,27 @@ pub enum TrainBinding {
     CarSpacing,
 }
 
+/// The train's binding of `binding`, a single car's binding whose wheel
+/// index counts the wheels of the whole train: wheel i is wheel i mod 4 of
+/// car i / 4 (0-based); parameters and `track.time` are shared. None for
+/// the body outputs, which every car has.
+pub fn train_binding(binding: Binding) -> Option<TrainBinding> {
+    let on_car = |i: usize, local: fn(usize) -> Binding| {
+        Some(TrainBinding::Car(i / WHEELS, local(i % WHEELS)))
+    };
+    match binding {
+        Binding::RailZ(i) => on_car(i, Binding::RailZ),
+        Binding::Eta(i) => on_car(i, Binding::Eta),
+        Binding::WheelX(i) => on_car(i, Binding::WheelX),
+        Binding::WheelForce(i) => on_car(i, Binding::WheelForce),
+        Binding::WheelZ(i) => on_car(i, Binding::WheelZ),
+        Binding::WheelV(i) => on_car(i, Binding::WheelV),
+        Binding::WheelA(i) => on_car(i, Binding::WheelA),
+        Binding::BodyZ | Binding::BodyA | Binding::BodyPitch => None,
+        shared => Some(TrainBinding::Shared(shared)),
+    }
+}
+
 /// The Real parameter index of `vehicle.startX`.
 fn start_x_index() -> usize {
     (0..real_parameter_count())
@@ -98,20 +119,11 @@ pub fn train_table(cars: usize) -> VariableTable<TrainBinding> {
         }
     }
     for i in 0..WHEELS * cars {
-        let (car, wheel) = (i / WHEELS, i % WHEELS);
-        variables.extend(wheel_variables(i, Interface::ForceIn).iter().map(|v| {
-            let local = match v.binding {
-                Binding::RailZ(_) => Binding::RailZ(wheel),
-                Binding::Eta(_) => Binding::Eta(wheel),
-                Binding::WheelX(_) => Binding::WheelX(wheel),
-                Binding::WheelForce(_) => Binding::WheelForce(wheel),
-                Binding::WheelZ(_) => Binding::WheelZ(wheel),
-                Binding::WheelV(_) => Binding::WheelV(wheel),
-                Binding::WheelA(_) => Binding::WheelA(wheel),
-                other => other,
-            };
-            relabel(v, TrainBinding::Car(car, local))
-        }));
+        variables.extend(
+            wheel_variables(i, Interface::ForceIn)
+                .iter()
+                .filter_map(|v| Some(relabel(v, train_binding(v.binding)?))),
+        );
     }
     variables.push(parameter(
         "train.carSpacing",
