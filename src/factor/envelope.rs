@@ -46,6 +46,15 @@ impl EnvelopeSymbolic {
                 }
             }
         }
+        // Rows are widened by a few zeros so that the part of each row a
+        // solve sums as a block is a whole number of lanes; a row's
+        // factor is zero left of its first entry in A, so the zeros stay.
+        for (i, f) in first.iter_mut().enumerate() {
+            let width = i - *f;
+            if width > RECENT {
+                *f = i.saturating_sub(RECENT + (width - RECENT).div_ceil(LANES) * LANES);
+            }
+        }
         let mut start = Vec::with_capacity(n + 1);
         start.push(0);
         for (i, &f) in first.iter().enumerate() {
@@ -82,6 +91,9 @@ impl EnvelopeSymbolic {
 /// A numeric L L^T factorization with its solve work vector.
 pub struct EnvelopeFactor {
     values: Vec<f64>,
+    /// 1 / L_ii: a solve multiplies, since a division's latency would sit
+    /// on the chain from each row to the next.
+    inverse_diagonal: Vec<f64>,
     work: Vec<f64>,
 }
 
@@ -90,6 +102,7 @@ impl EnvelopeFactor {
     pub fn empty(symbolic: &EnvelopeSymbolic) -> EnvelopeFactor {
         EnvelopeFactor {
             values: vec![0.0; symbolic.factor_nnz()],
+            inverse_diagonal: vec![0.0; symbolic.order.len()],
             work: vec![0.0; symbolic.order.len()],
         }
     }
@@ -134,32 +147,53 @@ impl EnvelopeFactor {
                 )));
             }
             lii[0] = pivot.sqrt();
+            self.inverse_diagonal[i] = 1.0 / lii[0];
         }
         Ok(())
     }
 
     /// Overwrites `rhs` with the solution of A x = rhs.
+    ///
+    /// Each row of a pass needs the value of the row just before it, so a
+    /// pass is a chain of rows; what is on that chain is kept short: the
+    /// [`RECENT`] previous rows' values go in one by one after the block
+    /// sum of the rest, and in the backward pass the next row's value
+    /// stays in a register.
     pub fn solve_in_place(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
         let y = &mut self.work;
         for (y, &dof) in y.iter_mut().zip(&symbolic.order) {
             *y = rhs[dof];
         }
+        let inverse = &self.inverse_diagonal;
         // L y = b, row by row.
         for i in 0..y.len() {
             let (f, row) = symbolic.row(&self.values, i);
-            let (off, diagonal) = row.split_at(row.len() - 1);
-            y[i] = (y[i] - dot(off, &y[f..i])) / diagonal[0];
+            let off = &row[..row.len() - 1];
+            let (far, recent) = off.split_at(off.len().saturating_sub(RECENT));
+            let (y_far, rest) = y[f..=i].split_at_mut(far.len());
+            let (y_recent, yi) = rest.split_at_mut(recent.len());
+            let mut sum = yi[0] - dot(far, y_far);
+            for (l, x) in recent.iter().zip(y_recent.iter()) {
+                sum -= l * x;
+            }
+            yi[0] = sum * inverse[i];
         }
         // L^T x = y: rows taken bottom up, each row's solved value removed
-        // from the values above it.
+        // from the values above it; the row above's value is carried.
+        let mut carried = y.last().copied().unwrap_or(0.0);
         for i in (0..y.len()).rev() {
             let (f, row) = symbolic.row(&self.values, i);
-            let (off, diagonal) = row.split_at(row.len() - 1);
-            let (above, rest) = y[f..=i].split_at_mut(i - f);
-            let x = rest[0] / diagonal[0];
-            rest[0] = x;
-            for (a, l) in above.iter_mut().zip(off) {
-                *a -= l * x;
+            let off = &row[..row.len() - 1];
+            let x = carried * inverse[i];
+            let (above, xi) = y[f..=i].split_at_mut(i - f);
+            xi[0] = x;
+            match (above.split_last_mut(), off.split_last()) {
+                (Some((next, above)), Some((l_next, off))) => {
+                    carried = *next - l_next * x;
+                    *next = carried;
+                    subtract_multiple(above, off, x);
+                }
+                _ => carried = if i > 0 { y[i - 1] } else { 0.0 },
             }
         }
         for (y, &dof) in y.iter().zip(&symbolic.order) {
@@ -168,23 +202,40 @@ impl EnvelopeFactor {
     }
 }
 
-/// Dot product with eight partial sums, so that the additions pipeline.
+/// The previous rows whose values a forward row adds one by one after the
+/// block sum of the rest, so that the chain from row to row holds few
+/// additions.
+const RECENT: usize = 2;
+
+/// The block sums' width: the number of partial sums, and the multiple
+/// that rows are widened to.
+const LANES: usize = 4;
+
+/// Dot product with [`LANES`] partial sums, so that the additions pipeline.
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut sums = [0.0; 8];
-    let (a8, b8) = (a.chunks_exact(8), b.chunks_exact(8));
-    let tail: f64 = a8
+    let mut sums = [0.0; LANES];
+    let (a4, b4) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let tail: f64 = a4
         .remainder()
         .iter()
-        .zip(b8.remainder())
+        .zip(b4.remainder())
         .map(|(x, y)| x * y)
         .sum();
-    for (x, y) in a8.zip(b8) {
-        for k in 0..8 {
+    for (x, y) in a4.zip(b4) {
+        for k in 0..LANES {
             sums[k] += x[k] * y[k];
         }
     }
-    let halves = [0, 1, 2, 3].map(|k| sums[k] + sums[k + 4]);
-    (halves[0] + halves[2]) + (halves[1] + halves[3]) + tail
+    (sums[0] + sums[2]) + (sums[1] + sums[3]) + tail
+}
+
+/// `a -= x l`, element by element.
+#[inline(always)]
+fn subtract_multiple(a: &mut [f64], l: &[f64], x: f64) {
+    for (a, l) in a.iter_mut().zip(l) {
+        *a -= l * x;
+    }
 }
 
 #[cfg(test)]
