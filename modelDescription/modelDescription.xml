@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{382eeb9e-4442-f996-63e2-eb3fbc0754e7}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{8a4e958a-0fdb-132c-5ed2-aa955f3a3cbb}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -471,6 +471,9 @@
     </ScalarVariable>
     <ScalarVariable name="window.frontMargin" valueReference="1054" description="Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows; 0.4 m brings the intact-track subgrade velocity from 6 % to 0.3 % of a mesh 8 times finer, at twice the cost per step" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2"/>

@@ -444,9 +444,10 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
         ),
         Valid::MeshTooLarge { max, dofs } => format!(
             "values that keep the model under {max:e} degrees of freedom (this mesh: about {dofs:.2e}; \
-             {}, {}, {} and {} count too)",
+             {}, {}, {}, {} and {} count too)",
             track(TrackParam::SoilTopHeight),
             track(TrackParam::SoilGrowth),
+            track(TrackParam::SoilMaxHeight),
             track(TrackParam::PlateRows),
             track(TrackParam::TrackLength)
         ),

@@ -2,21 +2,59 @@
 //! shared by the mesh and by the size estimate of the parameter check.
 
 /// Element heights through a stack of layers: geometric growth by `growth`
-/// from `first`, rescaled within each layer so its boundaries are node rows.
-/// Returns (height, layer index) per element row.
-pub fn graded_rows(thicknesses: &[f64], first: f64, growth: f64) -> Vec<(f64, usize)> {
+/// from `first`, none taller than `cap`, rescaled within each layer so its
+/// boundaries are node rows (rescaling only shrinks them). Returns (height,
+/// layer index) per element row.
+pub fn graded_rows(thicknesses: &[f64], first: f64, growth: f64, cap: f64) -> Vec<(f64, usize)> {
     let mut rows = Vec::new();
-    let mut h = first;
+    let mut h = first.min(cap);
     for (layer, &t) in thicknesses.iter().enumerate() {
         let mut heights = Vec::new();
         let mut sum = 0.0;
         while sum < t * (1.0 - 1e-9) {
             heights.push(h);
             sum += h;
-            h *= growth;
+            h = (h * growth).min(cap);
         }
         // The last element would overshoot; rescale the layer to fit exactly.
         rows.extend(heights.iter().map(|&hi| (hi * t / sum, layer)));
     }
     rows
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LAYERS: [f64; 3] = [0.4, 2.3, 3.0];
+
+    /// A cap above every row leaves the grading as it is, bit for bit.
+    #[test]
+    fn a_cap_above_every_row_changes_nothing() {
+        let free = graded_rows(&LAYERS, 0.2, 1.5, f64::INFINITY);
+        assert_eq!(graded_rows(&LAYERS, 0.2, 1.5, 100.0), free);
+        assert!(
+            free.iter().any(|&(h, _)| h > 1.0),
+            "the test needs tall rows"
+        );
+    }
+
+    /// Capped rows are no taller than the cap and still fill each layer.
+    #[test]
+    fn capped_rows_fill_the_layers_below_the_cap() {
+        let rows = graded_rows(&LAYERS, 0.2, 1.5, 0.3);
+        for (layer, &t) in LAYERS.iter().enumerate() {
+            let heights: Vec<f64> = rows
+                .iter()
+                .filter(|&&(_, l)| l == layer)
+                .map(|&(h, _)| h)
+                .collect();
+            assert!((heights.iter().sum::<f64>() - t).abs() < 1e-12 * t);
+            assert!(
+                heights.iter().all(|&h| h <= 0.3 * (1.0 + 1e-9)),
+                "{heights:?}"
+            );
+        }
+        assert_eq!(rows.len(), 2 + 8 + 10);
+    }
 }

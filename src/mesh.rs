@@ -11,7 +11,6 @@
 //! ordering.
 
 use crate::error::{ModelError, Valid};
-use crate::grading::graded_rows;
 use crate::params::TrackParam;
 use crate::params::TrackParams;
 
@@ -341,11 +340,7 @@ impl Mesh {
         let base_z: Vec<f64> = (0..=plate_rows)
             .map(|r| p.slab.thickness + p.base.thickness * r as f64 / plate_rows as f64)
             .collect();
-        let soil_rows = graded_rows(
-            &[p.upper.thickness, p.bottom.thickness, p.body.thickness],
-            p.soil_top_height,
-            p.soil_growth,
-        );
+        let soil_rows = p.soil_rows();
         let mut soil_z = vec![p.slab.thickness + p.base.thickness];
         for &(h, _) in &soil_rows {
             soil_z.push(soil_z.last().copied().unwrap_or(0.0) + h);

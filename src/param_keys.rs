@@ -116,6 +116,8 @@ pub enum TrackParam {
     SoilGrowth,
     /// `TrackParams::displacement_limit`, m.
     DisplacementLimit,
+    /// `TrackParams::soil_max_height`, m.
+    SoilMaxHeight,
     /// `TrackParams::rail_divisions`.
     RailDivisions,
     /// `TrackParams::plate_rows`.

@@ -30,7 +30,12 @@ const TOLERANCES: [f64; 4] = [0.05, 0.05, 0.03, 0.05];
 /// Checks that fail at these tolerances, printed and not asserted: on
 /// intact track the subgrade rows' refinement moves the base acceleration
 /// by 5.9 % and the subgrade velocity by 3.2 % (docs/verification.md). The
-/// 6.3 m case, where Table 2's limits lie, converges.
+/// 6.3 m case, where Table 2's limits lie, converges. Against a mesh 8
+/// times finer (`cargo run --release --bin soil_convergence`) the default
+/// base acceleration is within 0.4 %, so its 5.9 % is the halved mesh's
+/// own departure, while the subgrade velocity is 6.1 % high: the deep
+/// rows'. With the soil rows capped at 0.3 m both checks pass (the last
+/// test).
 const KNOWN_DEPARTURES: [(&str, &str); 2] = [
     ("0 m, every subgrade row halved", "base acceleration"),
     ("0 m, every subgrade row halved", "subgrade velocity"),
@@ -144,6 +149,58 @@ fn dynamic_peaks_converge_under_refinement() {
                         100.0 * change
                     ));
                 }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Soil rows no taller than [`CAP`] m (`mesh.soilMaxHeight`), and every
+/// subgrade row halved (the top row and the cap halved, the growth ratio
+/// square-rooted), on intact track and over 6.3 m of mud pumping. The
+/// default grading's deepest rows are 1.2 and 1.8 m, a few to a
+/// wavelength of the soil's waves at the frequencies of the moving load.
+/// With the cap the intact checks above pass; one check fails here and is
+/// printed, not asserted ([`CAPPED_DEPARTURES`]).
+const CAP: f64 = 0.3;
+
+/// With the cap, halving every row moves the 6.3 m case's subgrade
+/// acceleration peak by 5.55 % (docs/verification.md): the soil's peak
+/// accelerations move by a few per cent from mesh to mesh even this fine.
+const CAPPED_DEPARTURES: [(f64, &str); 1] = [(6.3, "subgrade acceleration")];
+
+#[test]
+fn capped_soil_rows_converge_under_refinement_but_for_one_peak() {
+    let mut failures = Vec::new();
+    for mud in [0.0, 6.3] {
+        let capped = TrackParams {
+            soil_max_height: CAP,
+            ..track(60.48, mud)
+        };
+        let halved = TrackParams {
+            soil_top_height: 0.5 * capped.soil_top_height,
+            soil_growth: capped.soil_growth.sqrt(),
+            soil_max_height: 0.5 * CAP,
+            ..capped.clone()
+        };
+        let (base, fine) = (peaks(capped), peaks(halved));
+        for k in 0..4 {
+            let change = (base[k] - fine[k]).abs() / fine[k];
+            println!(
+                "{mud} m, rows capped at {CAP} m, every subgrade row halved: {} {:.4e} -> {:.4e} ({:.2} %)",
+                NAMES[k],
+                base[k],
+                fine[k],
+                100.0 * change
+            );
+            if CAPPED_DEPARTURES.contains(&(mud, NAMES[k])) {
+                println!("  known departure, not asserted");
+            } else if change >= TOLERANCES[k] {
+                failures.push(format!(
+                    "{mud} m: {} changes by {:.2} %",
+                    NAMES[k],
+                    100.0 * change
+                ));
             }
         }
     }

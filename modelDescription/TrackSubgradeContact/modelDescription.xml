@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{e9fa3b92-8a25-86f6-a798-e8d20dcca31a}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{6f41893b-de4b-bd2c-4b5c-41d28a5efdcf}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -462,6 +462,9 @@
     </ScalarVariable>
     <ScalarVariable name="window.frontMargin" valueReference="1054" description="Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows; 0.4 m brings the intact-track subgrade velocity from 6 % to 0.3 % of a mesh 8 times finer, at twice the cost per step" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.radius" valueReference="1900" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of the contact (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.43" unit="m"/>

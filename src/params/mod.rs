@@ -21,6 +21,14 @@ pub const MAX_TRACK_LENGTH: f64 = 5000.0;
 /// Longest line computed on a moving window, m.
 pub const MAX_LINE_LENGTH: f64 = 1.0e6;
 
+/// Default `mesh.soilMaxHeight`, m: taller than any row the default
+/// grading makes (1.8 m at most), so the default mesh is uncapped. On
+/// intact track its deep rows make the subgrade velocity 6 % high; a cap
+/// of 0.4 m brings it within 0.3 % of a mesh 8 times finer, at twice the
+/// cost per step (`cargo run --release --bin soil_convergence`,
+/// docs/verification.md).
+pub const DEFAULT_SOIL_MAX_HEIGHT: f64 = 100.0;
+
 pub use features::{CaLoss, Features, Knot, Located, Origin, ProfilePoint, RailDip};
 pub use mud_pumping::MudPumping;
 pub use table::*;
@@ -134,6 +142,9 @@ pub struct TrackParams {
     pub soil_top_height: f64,
     /// Growth ratio of soil element heights with depth, -.
     pub soil_growth: f64,
+    /// Largest soil element height, m: rows the growth would make taller
+    /// are this tall. The default caps no row of the default layers.
+    pub soil_max_height: f64,
     /// Whether the track irregularity is applied.
     pub irregularity_enabled: bool,
     /// Seed of the irregularity generator.
@@ -228,6 +239,7 @@ impl Default for TrackParams {
             plate_rows: 1,
             soil_top_height: 0.2,
             soil_growth: 1.5,
+            soil_max_height: DEFAULT_SOIL_MAX_HEIGHT,
             irregularity_enabled: false,
             irregularity_seed: 1,
             irregularity_spectrum: 0,
@@ -260,11 +272,9 @@ impl TrackParams {
         local >= 0.5 * self.slab_gap && local <= period - 0.5 * self.slab_gap
     }
 
-    /// Upper estimate of the degrees of freedom of the mesh: uniform columns
-    /// at `mesh.elementLength` plus the slab ends and gaps, times the node
-    /// rows of slab, base and subgrade, plus the rail.
-    pub fn estimated_dofs(&self) -> f64 {
-        let soil_rows = graded_rows(
+    /// The soil's element rows, top down: (height m, layer index).
+    pub fn soil_rows(&self) -> Vec<(f64, usize)> {
+        graded_rows(
             &[
                 self.upper.thickness,
                 self.bottom.thickness,
@@ -272,8 +282,15 @@ impl TrackParams {
             ],
             self.soil_top_height,
             self.soil_growth,
+            self.soil_max_height,
         )
-        .len();
+    }
+
+    /// Upper estimate of the degrees of freedom of the mesh: uniform columns
+    /// at `mesh.elementLength` plus the slab ends and gaps, times the node
+    /// rows of slab, base and subgrade, plus the rail.
+    pub fn estimated_dofs(&self) -> f64 {
+        let soil_rows = self.soil_rows().len();
         let columns =
             self.track_length / self.element_length + 3.0 * self.track_length / self.slab_period();
         let rows = (soil_rows + 1 + 2 * (self.plate_rows as usize + 1)) as f64;

@@ -105,6 +105,7 @@ pub const REAL_PARAMETERS: &[RealParameter<TrackParams, TrackParam>] = &[
     real!(WindowLength, "m", Range { min: 0.0, min_inclusive: false, max: MAX_TRACK_LENGTH, max_inclusive: true }, window.length),
     real!(WindowRearMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.rear_margin),
     real!(WindowFrontMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.front_margin),
+    real!(SoilMaxHeight, "m", Range::open_above(0.01, true), soil_max_height),
 ];
 
 /// All Integer parameters.
