@@ -340,7 +340,16 @@ impl Mesh {
         let base_z: Vec<f64> = (0..=plate_rows)
             .map(|r| p.slab.thickness + p.base.thickness * r as f64 / plate_rows as f64)
             .collect();
-        let soil_rows = p.soil_rows();
+        let soil_rows = p.soil_rows().ok_or_else(|| {
+            ModelError::track(
+                TrackParam::SoilMaxHeight,
+                p.soil_max_height,
+                Valid::MeshTooLarge {
+                    max: crate::params::MAX_DOFS,
+                    dofs: f64::INFINITY,
+                },
+            )
+        })?;
         let mut soil_z = vec![p.slab.thickness + p.base.thickness];
         for &(h, _) in &soil_rows {
             soil_z.push(soil_z.last().copied().unwrap_or(0.0) + h);

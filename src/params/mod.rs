@@ -21,6 +21,11 @@ pub const MAX_TRACK_LENGTH: f64 = 5000.0;
 /// Longest line computed on a moving window, m.
 pub const MAX_LINE_LENGTH: f64 = 1.0e6;
 
+/// Most soil element rows counted before a grading is refused: any more
+/// give more than [`MAX_DOFS`] on the shortest track (two slab periods of
+/// at least 16 node columns, 2 dofs a node).
+pub const MAX_SOIL_ROWS: usize = 100_000;
+
 /// Default `mesh.soilMaxHeight`, m: taller than any row the default
 /// grading makes (1.8 m at most), so the default mesh is uncapped. On
 /// intact track its deep rows make the subgrade velocity 6 % high; a cap
@@ -272,8 +277,9 @@ impl TrackParams {
         local >= 0.5 * self.slab_gap && local <= period - 0.5 * self.slab_gap
     }
 
-    /// The soil's element rows, top down: (height m, layer index).
-    pub fn soil_rows(&self) -> Vec<(f64, usize)> {
+    /// The soil's element rows, top down: (height m, layer index); None
+    /// past [`MAX_SOIL_ROWS`].
+    pub fn soil_rows(&self) -> Option<Vec<(f64, usize)>> {
         graded_rows(
             &[
                 self.upper.thickness,
@@ -283,6 +289,7 @@ impl TrackParams {
             self.soil_top_height,
             self.soil_growth,
             self.soil_max_height,
+            MAX_SOIL_ROWS,
         )
     }
 
@@ -290,7 +297,9 @@ impl TrackParams {
     /// at `mesh.elementLength` plus the slab ends and gaps, times the node
     /// rows of slab, base and subgrade, plus the rail.
     pub fn estimated_dofs(&self) -> f64 {
-        let soil_rows = self.soil_rows().len();
+        let Some(soil_rows) = self.soil_rows().map(|rows| rows.len()) else {
+            return f64::INFINITY;
+        };
         let columns =
             self.track_length / self.element_length + 3.0 * self.track_length / self.slab_period();
         let rows = (soil_rows + 1 + 2 * (self.plate_rows as usize + 1)) as f64;
