@@ -250,7 +250,7 @@ pub fn generate() -> io::Result<String> {
     let track = track_table(vehicle_wheels(&vehicle));
     let links = connections(&track, &vehicle)?;
     let bound = [step_only(VEHICLE_TRACK.step), step_only(VEHICLE_TRACK.step)];
-    generate_for(&system_of(VEHICLE_TRACK), &track, &vehicle, &links, &bound)
+    generate_for(VEHICLE_TRACK.into(), &track, &vehicle, &links, &bound)
 }
 
 /// The SystemStructure.ssd of VehicleTrackContact.ssp.
@@ -261,7 +261,7 @@ pub fn generate_contact() -> io::Result<String> {
     let step = VEHICLE_TRACK_CONTACT.step;
     let bound = [step_only(step), step_only(step)];
     generate_for(
-        &system_of(VEHICLE_TRACK_CONTACT),
+        VEHICLE_TRACK_CONTACT.into(),
         &track,
         &vehicle,
         &links,
@@ -283,7 +283,8 @@ pub fn train_system_name(cars: usize) -> String {
 /// leading car's start by L, so that the last car starts where the one
 /// car does and the leading car meets the section as the one car does,
 /// and computes the line on the moving window, lengthened by L rounded
-/// up to whole slab periods (docs/performance.md measures that window).
+/// up to whole slab periods (docs/performance.md times trains on such
+/// windows).
 pub fn generate_train(cars: usize) -> io::Result<String> {
     let vehicle = train_table(cars);
     let track = track_fmu::contact_table(vehicle_wheels(&vehicle));
@@ -311,17 +312,18 @@ pub fn generate_train(cars: usize) -> io::Result<String> {
         ),
         ("train.carSpacing", Bound::Real(DEFAULT_CAR_SPACING)),
     ];
-    let system = System {
-        name: train_system_name(cars),
-        description: format!(
-            "VehicleCRH2CForceIn train of {cars} cars on the TrackSubgradeContact slab track, \
-             which solves the wheel-rail contact, coupled wheel by wheel, the line computed on \
-             a window that follows the train"
-        ),
-        step,
-    };
+    let name = train_system_name(cars);
+    let description = format!(
+        "VehicleCRH2CForceIn train of {cars} cars on the TrackSubgradeContact slab track, \
+         which solves the wheel-rail contact, coupled wheel by wheel, the line computed on \
+         a window that follows the train"
+    );
     generate_for(
-        &system,
+        System {
+            name: &name,
+            description: &description,
+            step,
+        },
         &track,
         &vehicle,
         &links,
@@ -350,17 +352,19 @@ pub enum Bound {
 }
 
 /// Name, description and step of the system being written.
-struct System {
-    name: String,
-    description: String,
+struct System<'a> {
+    name: &'a str,
+    description: &'a str,
     step: f64,
 }
 
-fn system_of(kind: SystemKind) -> System {
-    System {
-        name: kind.name.to_owned(),
-        description: kind.description.to_owned(),
-        step: kind.step,
+impl From<SystemKind> for System<'static> {
+    fn from(kind: SystemKind) -> Self {
+        System {
+            name: kind.name,
+            description: kind.description,
+            step: kind.step,
+        }
     }
 }
 
@@ -371,7 +375,7 @@ fn step_only(step: f64) -> Vec<(&'static str, Bound)> {
 
 /// `bound` holds the vehicle's parameter values, then the track's.
 fn generate_for<B>(
-    system: &System,
+    system: System,
     track: &VariableTable<TrackBinding>,
     vehicle: &VariableTable<B>,
     links: &[Connection],
@@ -387,15 +391,12 @@ fn generate_for<B>(
             ("xmlns:ssv", NS_SSV),
             ("xmlns:osp", NS_OSP),
             ("version", "1.0"),
-            ("name", system.name.as_str()),
+            ("name", system.name),
             ("generationTool", generator.as_str()),
         ])
         .write_inner_content(|w| {
             w.create_element("ssd:System")
-                .with_attributes([
-                    ("name", system.name.as_str()),
-                    ("description", system.description.as_str()),
-                ])
+                .with_attributes([("name", system.name), ("description", system.description)])
                 .write_inner_content(|w| {
                     w.create_element("ssd:Elements").write_inner_content(|w| {
                         component(w, VEHICLE, vehicle, &bound[0])?;
