@@ -218,4 +218,6 @@ def test_libcosim_runs_the_train_system_as_the_pair_connected_by_hand():
     # every wheel of both cars within 15 % of its static load after RUN_IN.
     assert from_system[-1, 16] > 0.0
     rolling = from_system[round(RUN_IN / (250 / 3.6) / H):, :8]
+    print(f"wheel loads after {RUN_IN} m: {rolling.min() / 1e3:.1f} to {rolling.max() / 1e3:.1f} kN, "
+          f"at most {np.max(np.abs(rolling - STATIC)) / STATIC:.1%} from the static load")
     assert np.all(np.abs(rolling - STATIC) < 0.15 * STATIC), (rolling.min(), rolling.max())
