@@ -55,7 +55,7 @@ impl Symbolic {
         if values > limit {
             return Err(ModelError::Solver(format!(
                 "the Cholesky factor would hold {values} values ({:.1} GB), more than the {:.1} GB \
-                 accepted: coarsen the soil rows (mesh.soilTopHeight, mesh.soilGrowth) or shorten the track",
+                 accepted: coarsen the soil rows (mesh.soilTopHeight, mesh.soilGrowth, mesh.soilMaxHeight) or shorten the track",
                 values as f64 * 8e-9,
                 limit as f64 * 8e-9
             )));
