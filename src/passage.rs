@@ -2,11 +2,31 @@
 //! static solutions with every wheel carrying the car's static wheel load,
 //! the car centre moving in 0.5 m steps from 15 m before to 15 m past the
 //! section. The calibration of `subgrade.width` against the paper's normal
-//! state and the boundary study read their peaks from it.
+//! state and the boundary study read their peaks from it. Also the case
+//! the dynamic convergence checks run: a track with its section and zone
+//! in the middle.
 
 use crate::error::ModelError;
 use crate::model::{SectionResponse, TrackModel, WheelLoad};
+use crate::params::{MudPumping, TrackParams};
 use crate::vehicle::{VehicleParams, WHEELS};
+
+/// The defaults on a fixed track of `length` m, with the monitoring
+/// section at the centre of the slab nearest its middle (slabs of the
+/// default 5.04 m period) and `mud` m of mud pumping centred on it.
+pub fn centred_case(length: f64, mud: f64) -> TrackParams {
+    let section = 5.04 * (length / 10.08).floor() + 2.52;
+    TrackParams {
+        track_length: length,
+        monitor_x: section,
+        mud_pumping: MudPumping {
+            start: section - 0.5 * mud,
+            length: mud,
+            ..TrackParams::default().mud_pumping
+        },
+        ..TrackParams::default()
+    }
+}
 
 /// Loads of `vehicle`'s wheels with the car centre at `centre` m, each
 /// carrying a quarter of the weight, N.

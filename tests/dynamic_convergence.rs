@@ -16,7 +16,7 @@
 //! accelerations' thresholds are 10 to 60 times the peaks, so 5 % moves no
 //! limit. The displacements' 1 % is `tests/convergence.rs`.
 
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case as track;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const NAMES: [&str; 4] = [
@@ -71,22 +71,6 @@ fn peaks(p: TrackParams) -> [f64; 4] {
         }
     }
     peak
-}
-
-/// The track of `length` m with its section at a slab centre near the
-/// middle and `mud` m of mud pumping centred there.
-fn track(length: f64, mud: f64) -> TrackParams {
-    let section = 5.04 * (length / 10.08).floor() + 2.52;
-    TrackParams {
-        track_length: length,
-        monitor_x: section,
-        mud_pumping: MudPumping {
-            start: section - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
-    }
 }
 
 #[test]

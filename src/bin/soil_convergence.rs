@@ -11,7 +11,7 @@
 //! Run with `cargo run --release --bin soil_convergence`.
 
 use std::time::Instant;
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::{ModelError, TrackModel, TrackParams, WheelLoad};
 
 const LOAD: f64 = 68.7e3;
@@ -63,23 +63,9 @@ fn passage(p: TrackParams) -> Result<Passage, ModelError> {
     })
 }
 
-fn track(mud: f64) -> TrackParams {
-    let section = 5.04 * (LENGTH / 10.08).floor() + 2.52;
-    TrackParams {
-        track_length: LENGTH,
-        monitor_x: section,
-        mud_pumping: MudPumping {
-            start: section - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
-    }
-}
-
 fn main() -> Result<(), ModelError> {
     for mud in [0.0, 6.3] {
-        let base = track(mud);
+        let base = centred_case(LENGTH, mud);
         let reference = passage(TrackParams {
             soil_top_height: 0.025,
             soil_growth: base.soil_growth.powf(0.125),
