@@ -150,6 +150,22 @@ def slave(model, unzipped):
     s.close()
 
 
+def contact_system_connections(wheels):
+    """The connections a system of the contact track and the force-in
+    vehicle (one car or a train) must make, as (startElement,
+    startConnector, endElement, endConnector): every wheel's position and
+    motion to the track, its force, rail displacement and irregularity
+    back, and the track's time."""
+    expected = {("track", "track.time", "vehicle", "track.time")}
+    for i in range(1, wheels + 1):
+        w = f"wheel[{i}]"
+        expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
+                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
+                     ("track", f"{w}.F", "vehicle", f"{w}.F"),
+                     ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
+    return expected
+
+
 def ssp_case_parameters(case):
     """A study/coupling.py Case as the values of an SSP's components
     ("track.<name>", "vehicle.<name>"), without solver.dt, which must come

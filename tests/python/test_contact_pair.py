@@ -29,7 +29,7 @@ from fmpy.ssp.ssd import Parameter, ParameterSet
 from libcosimpy.CosimObserver import CosimObserver
 from lxml import etree
 
-from conftest import ROOT, libcosim_execution, ssp_case_parameters
+from conftest import ROOT, contact_system_connections, libcosim_execution, ssp_case_parameters
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run, run_contact  # noqa: E402
@@ -127,15 +127,7 @@ def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
         assert float(value) == STEP
     connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
                    for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
-    expected = set()
-    for i in range(1, 5):
-        w = f"wheel[{i}]"
-        expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
-                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
-                     ("track", f"{w}.F", "vehicle", f"{w}.F"),
-                     ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
-    expected.add(("track", "track.time", "vehicle", "track.time"))
-    assert connections == expected
+    assert connections == contact_system_connections(4)
     algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"
                           "osp:FixedStepAlgorithm", NS)
     assert float(algorithm.get("baseStepSize")) == STEP

@@ -23,7 +23,7 @@ import fmpy.ssp
 from fmpy.validation import validate_fmu
 from lxml import etree
 
-from conftest import ROOT
+from conftest import ROOT, contact_system_connections
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import Slave  # noqa: E402
@@ -156,14 +156,7 @@ def test_the_train_system_is_ssp_1_0_and_connects_every_wheel():
     assert schema.validate(root), schema.error_log
     connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
                    for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
-    expected = {("track", "track.time", "vehicle", "track.time")}
-    for i in range(1, 9):
-        w = f"wheel[{i}]"
-        expected |= {("vehicle", f"{w}.x", "track", f"{w}.x"), ("vehicle", f"{w}.z", "track", f"{w}.zWheel"),
-                     ("vehicle", f"{w}.v", "track", f"{w}.vWheel"), ("vehicle", f"{w}.a", "track", f"{w}.aWheel"),
-                     ("track", f"{w}.F", "vehicle", f"{w}.F"),
-                     ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
-    assert connections == expected
+    assert connections == contact_system_connections(8)
 
 
 def libcosim_run(execution, track, vehicle, track_refs):
