@@ -18,31 +18,23 @@
 //! RMS spectrum over 2 to 200 m gives far less (docs/paper-comparison.md).
 
 use track_subgrade::coupled::Coupled;
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
 fn peaks(mud: f64) -> [f64; 3] {
-    let length = 100.8;
-    let centre = 50.4 + 2.52;
     let p = TrackParams {
-        track_length: length,
-        monitor_x: centre,
-        mud_pumping: MudPumping {
-            start: centre - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
         irregularity_enabled: true,
-        ..TrackParams::default()
+        ..centred_case(100.8, mud)
     };
     let speed = 250.0 / 3.6;
     let steps = (40.0 / speed / p.dt).round() as usize;
+    let start = p.monitor_x - 20.0;
     let mut system = Coupled::new(
         TrackModel::new(p).unwrap(),
         VehicleParams::default(),
         speed,
-        centre - 20.0,
+        start,
     )
     .unwrap();
     let mut peak = [0.0f64; 3];

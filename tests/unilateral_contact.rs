@@ -3,7 +3,7 @@
 //! deflection and lifted length are checked against an independent
 //! solution in `void_oracle.rs`.
 
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::passage::static_wheels;
 use track_subgrade::sparse::{Pattern, Values};
 use track_subgrade::vehicle::VehicleParams;
@@ -11,17 +11,12 @@ use track_subgrade::{TrackModel, TrackParams, TrackState, WheelLoad};
 
 const MONITOR: f64 = 52.92;
 
+/// The 100.8 m track with its section at [`MONITOR`] and `void` m of mud
+/// pumping centred there.
 fn track(void: f64, unilateral: bool) -> TrackParams {
     TrackParams {
-        track_length: 100.8,
-        monitor_x: MONITOR,
         contact_unilateral: unilateral,
-        mud_pumping: MudPumping {
-            start: MONITOR - 0.5 * void,
-            length: void,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
+        ..centred_case(100.8, void)
     }
 }
 

@@ -27,7 +27,7 @@
 //! and failed, 2.00 against 1.69 µm (18 %); the test prints it.
 
 use nalgebra::{DMatrix, DVector};
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::{SectionResponse, TrackModel, TrackParams, WheelLoad};
 
 const LENGTH: f64 = 40.32;
@@ -37,16 +37,8 @@ const TOLERANCE: f64 = 0.02;
 const GRAVITY: f64 = 9.81;
 
 fn params(void: f64) -> TrackParams {
-    let mut p = TrackParams {
-        track_length: LENGTH,
-        monitor_x: MONITOR,
-        mud_pumping: MudPumping {
-            start: MONITOR - 0.5 * void,
-            length: void,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
-    };
+    let mut p = centred_case(LENGTH, void);
+    assert_eq!(p.monitor_x, MONITOR, "the oracle's section");
     for layer in [&mut p.upper, &mut p.bottom, &mut p.body] {
         layer.youngs_modulus *= 1e6;
     }

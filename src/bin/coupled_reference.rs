@@ -13,7 +13,7 @@
 
 use std::time::Instant;
 use track_subgrade::coupled::Coupled;
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
@@ -35,18 +35,10 @@ fn main() {
         (arg(1, 6.3), arg(2, 250.0), arg(3, 1.0) > 0.5, arg(4, 100.8));
     let (approach, travel) = (arg(5, 30.0), arg(6, 60.0));
     let unilateral = arg(7, 0.0) > 0.5;
-    let centre = 5.04 * (length / 10.08).floor() + 2.52;
     let p = TrackParams {
-        track_length: length,
-        monitor_x: centre,
-        mud_pumping: MudPumping {
-            start: centre - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
         irregularity_enabled: irregularity,
         contact_unilateral: unilateral,
-        ..TrackParams::default()
+        ..centred_case(length, mud)
     };
     let speed = speed_kmh / 3.6;
     let run = || -> Result<(), track_subgrade::ModelError> {
@@ -56,7 +48,7 @@ fn main() {
             TrackModel::new(p.clone())?,
             vehicle,
             speed,
-            centre - approach,
+            p.monitor_x - approach,
         )?;
         let steps = (travel / speed / p.dt).round() as usize;
         let start = Instant::now();
