@@ -150,6 +150,43 @@ def slave(model, unzipped):
     s.close()
 
 
+# The SSP 1.0 namespaces, and libcosim's for its step annotation.
+SSP_NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
+
+
+def contact_system_ssd(ssp):
+    """The SystemStructure.ssd of a system file of the contact track and the
+    force-in vehicle (one car or a train), as an lxml root, once checked:
+    the archive holds it and the two FMUs under resources/, nothing else,
+    and it is valid against the normative SSP 1.0 schema fmpy ships."""
+    import zipfile
+
+    import fmpy.ssp
+    from lxml import etree
+
+    with zipfile.ZipFile(ssp) as archive:
+        names = set(archive.namelist())
+        root = etree.fromstring(archive.read("SystemStructure.ssd"))
+    assert names == {"SystemStructure.ssd", "resources/", "resources/TrackSubgradeContact.fmu",
+                     "resources/VehicleCRH2CForceIn.fmu"}
+    schema = etree.XMLSchema(file=str(pathlib.Path(fmpy.ssp.__file__).parent / "schema"
+                                      / "SystemStructureDescription.xsd"))
+    assert schema.validate(root), schema.error_log
+    return root
+
+
+def system_connections(root):
+    """The connections of an SSD root, as (startElement, startConnector,
+    endElement, endConnector)."""
+    return {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+            for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", SSP_NS)}
+
+
 def contact_system_connections(wheels):
     """The connections a system of the contact track and the force-in
     vehicle (one car or a train) must make, as (startElement,

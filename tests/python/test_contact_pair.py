@@ -21,15 +21,14 @@ import pathlib
 import sys
 import zipfile
 
-import fmpy.ssp
 import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet
 from libcosimpy.CosimObserver import CosimObserver
-from lxml import etree
 
-from conftest import ROOT, contact_system_connections, libcosim_execution, ssp_case_parameters
+from conftest import (ROOT, SSP_NS as NS, contact_system_connections, contact_system_ssd, libcosim_execution,
+                      ssp_case_parameters, system_connections)
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run, run_contact  # noqa: E402
@@ -38,13 +37,6 @@ FMU_DIR = ROOT / "target" / "fmu"
 TRACK = os.environ.get("TRACK_FMU", str(FMU_DIR / "TrackSubgrade.fmu"))
 VEHICLE = os.environ.get("VEHICLE_FMU", str(FMU_DIR / "VehicleCRH2C.fmu"))
 SSP = pathlib.Path(os.environ.get("VEHICLE_TRACK_CONTACT_SSP", FMU_DIR / "VehicleTrackContact.ssp"))
-SCHEMA = pathlib.Path(fmpy.ssp.__file__).parent / "schema" / "SystemStructureDescription.xsd"
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
-}
 STEP = 1e-4  # s: the default solver.dt, and the communication step
 STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
 
@@ -114,19 +106,12 @@ TRACK_SIGNALS = F + Z + MONITOR
 
 
 def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
-    with zipfile.ZipFile(SSP) as archive:
-        names = set(archive.namelist())
-        root = etree.fromstring(archive.read("SystemStructure.ssd"))
-    assert names == {"SystemStructure.ssd", "resources/", "resources/TrackSubgradeContact.fmu",
-                     "resources/VehicleCRH2CForceIn.fmu"}
-    schema = etree.XMLSchema(file=str(SCHEMA))
-    assert schema.validate(root), schema.error_log
+    root = contact_system_ssd(SSP)
     for component in root.iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
         value = component.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet/"
                                "ssv:Parameters/ssv:Parameter/ssv:Real", NS).get("value")
         assert float(value) == STEP
-    connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-                   for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    connections = system_connections(root)
     assert connections == contact_system_connections(4)
     algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"
                           "osp:FixedStepAlgorithm", NS)

@@ -13,17 +13,13 @@ connects every wheel; libcosim, which applies the system's parameter
 bindings, runs it as it runs the two FMUs connected by hand with the case
 that docs/fmu-vehicle-force-in.md gives for the system, bitwise."""
 
-import pathlib
 import sys
-import zipfile
 
 import numpy as np
 import pytest
-import fmpy.ssp
 from fmpy.validation import validate_fmu
-from lxml import etree
 
-from conftest import ROOT, contact_system_connections
+from conftest import ROOT, contact_system_connections, contact_system_ssd, system_connections
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import Slave  # noqa: E402
@@ -33,9 +29,6 @@ TRACK = FMU_DIR / "TrackSubgradeContact-8wheels.fmu"
 TRAIN = FMU_DIR / "VehicleCRH2CForceIn-2cars.fmu"
 CAR = FMU_DIR / "VehicleCRH2CForceIn.fmu"
 SSP = FMU_DIR / "VehicleTrackContact-2cars.ssp"
-SCHEMA = pathlib.Path(fmpy.ssp.__file__).parent / "schema" / "SystemStructureDescription.xsd"
-NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
 SPACING = 25.0
 H = 1e-4
 STEPS = 100
@@ -147,15 +140,7 @@ STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
 
 
 def test_the_train_system_is_ssp_1_0_and_connects_every_wheel():
-    with zipfile.ZipFile(SSP) as archive:
-        names_in = set(archive.namelist())
-        root = etree.fromstring(archive.read("SystemStructure.ssd"))
-    assert names_in == {"SystemStructure.ssd", "resources/", "resources/TrackSubgradeContact.fmu",
-                        "resources/VehicleCRH2CForceIn.fmu"}
-    schema = etree.XMLSchema(file=str(SCHEMA))
-    assert schema.validate(root), schema.error_log
-    connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-                   for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    connections = system_connections(contact_system_ssd(SSP))
     assert connections == contact_system_connections(8)
 
 
