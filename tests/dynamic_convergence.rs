@@ -73,6 +73,37 @@ fn peaks(p: TrackParams) -> [f64; 4] {
     peak
 }
 
+/// Prints each peak's change from `base` to `fine` in `case`, and adds to
+/// `failures` those at or above their tolerance but the `known` ones
+/// (case, peak), which are printed only.
+fn compare(
+    case: &str,
+    base: &[f64; 4],
+    fine: &[f64; 4],
+    known: &[(&str, &str)],
+    failures: &mut Vec<String>,
+) {
+    for k in 0..4 {
+        let change = (base[k] - fine[k]).abs() / fine[k];
+        println!(
+            "{case}: {} {:.4e} -> {:.4e} ({:.2} %)",
+            NAMES[k],
+            base[k],
+            fine[k],
+            100.0 * change
+        );
+        if known.contains(&(case, NAMES[k])) {
+            println!("  known departure, not asserted");
+        } else if change >= TOLERANCES[k] {
+            failures.push(format!(
+                "{case}: {} changes by {:.2} %",
+                NAMES[k],
+                100.0 * change
+            ));
+        }
+    }
+}
+
 #[test]
 fn dynamic_peaks_converge_under_refinement() {
     let mut failures = Vec::new();
@@ -112,28 +143,8 @@ fn dynamic_peaks_converge_under_refinement() {
             ("track 100.8 m", track(100.8, mud)),
         ];
         for (what, fine) in refined {
-            let fine = peaks(fine);
-            for k in 0..4 {
-                let change = (base[k] - fine[k]).abs() / fine[k];
-                println!(
-                    "{mud} m, {what}: {} {:.4e} -> {:.4e} ({:.2} %)",
-                    NAMES[k],
-                    base[k],
-                    fine[k],
-                    100.0 * change
-                );
-                let case = format!("{mud} m, {what}");
-                let known = KNOWN_DEPARTURES.contains(&(case.as_str(), NAMES[k]));
-                if known {
-                    println!("  known departure, not asserted");
-                } else if change >= TOLERANCES[k] {
-                    failures.push(format!(
-                        "{mud} m, {what}: {} changes by {:.2} %",
-                        NAMES[k],
-                        100.0 * change
-                    ));
-                }
-            }
+            let case = format!("{mud} m, {what}");
+            compare(&case, &base, &peaks(fine), &KNOWN_DEPARTURES, &mut failures);
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
@@ -151,7 +162,10 @@ const CAP: f64 = 0.3;
 /// With the cap, halving every row moves the 6.3 m case's subgrade
 /// acceleration peak by 5.55 % (docs/verification.md): the soil's peak
 /// accelerations move by a few per cent from mesh to mesh even this fine.
-const CAPPED_DEPARTURES: [(f64, &str); 1] = [(6.3, "subgrade acceleration")];
+const CAPPED_DEPARTURES: [(&str, &str); 1] = [(
+    "6.3 m, rows capped at 0.3 m, every subgrade row halved",
+    "subgrade acceleration",
+)];
 
 #[test]
 fn capped_soil_rows_converge_under_refinement_but_for_one_peak() {
@@ -167,26 +181,14 @@ fn capped_soil_rows_converge_under_refinement_but_for_one_peak() {
             soil_max_height: 0.5 * CAP,
             ..capped.clone()
         };
-        let (base, fine) = (peaks(capped), peaks(halved));
-        for k in 0..4 {
-            let change = (base[k] - fine[k]).abs() / fine[k];
-            println!(
-                "{mud} m, rows capped at {CAP} m, every subgrade row halved: {} {:.4e} -> {:.4e} ({:.2} %)",
-                NAMES[k],
-                base[k],
-                fine[k],
-                100.0 * change
-            );
-            if CAPPED_DEPARTURES.contains(&(mud, NAMES[k])) {
-                println!("  known departure, not asserted");
-            } else if change >= TOLERANCES[k] {
-                failures.push(format!(
-                    "{mud} m: {} changes by {:.2} %",
-                    NAMES[k],
-                    100.0 * change
-                ));
-            }
-        }
+        let case = format!("{mud} m, rows capped at {CAP} m, every subgrade row halved");
+        compare(
+            &case,
+            &peaks(capped),
+            &peaks(halved),
+            &CAPPED_DEPARTURES,
+            &mut failures,
+        );
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
