@@ -21,10 +21,10 @@ pub const MAX_TRACK_LENGTH: f64 = 5000.0;
 /// Longest line computed on a moving window, m.
 pub const MAX_LINE_LENGTH: f64 = 1.0e6;
 
-/// Most soil element rows counted before a grading is refused: any more
-/// give more than [`MAX_DOFS`] on the shortest track (two slab periods of
-/// at least 16 node columns, 2 dofs a node).
-pub const MAX_SOIL_ROWS: usize = 100_000;
+/// Most soil element rows counted before a grading is refused: a node row
+/// holds 2 dofs in each of at least 2 node columns, so any more rows give
+/// more than [`MAX_DOFS`] on any track.
+pub const MAX_SOIL_ROWS: usize = 500_000;
 
 /// Default `mesh.soilMaxHeight`, m: taller than any row the default
 /// grading makes (1.8 m at most), so the default mesh is uncapped. On
