@@ -26,11 +26,13 @@
 //!    reflected energy is the incident velocity spectrum weighted by
 //!    |R|^2, here by a discrete Fourier transform of the downgoing pulse
 //!    recorded at mid-depth; the reflected energy is the recorded
-//!    upgoing pulse's. Tolerance 10 % of the ratio, fixed before the
-//!    run: the mesh resolves the pulse's 150 Hz content with 19 rows per
-//!    wavelength (phase error near 0.5 %), but each window holds a little
-//!    of the other pulse's tail. A fixed bottom must reflect everything:
-//!    2 %.
+//!    upgoing pulse's. Both are the plane wave's: the motion averaged
+//!    along x over two slab periods. Tolerance 10 % of the ratio, fixed
+//!    before the run: the mesh resolves the pulse's 150 Hz content with
+//!    19 rows per wavelength (phase error near 0.5 %), but each window
+//!    holds a little of the other pulse's tail. A fixed bottom must
+//!    reflect everything: 2 %. (Measured at one node column instead of
+//!    the average, the fixed bottom gave 1.0217 and failed.)
 
 use track_subgrade::params::Continuum;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
@@ -222,7 +224,11 @@ fn a_layer_mode_decays_at_the_rayleigh_ratio_at_both_frequencies() {
 /// incident velocity samples and the P-wave speed, m/s. The velocity is
 /// split into its downgoing and upgoing waves, v -/+ c du/dz over 2 (z and
 /// u downward), so that a tail of the pulse still going down does not
-/// count as reflected.
+/// count as reflected. Both are averaged along x over two slab periods
+/// (trapezoids over the node columns): the slabs and fasteners load the
+/// soil top unevenly along x, and the uneven part travels obliquely, where
+/// v^2 at one column is not the energy flux; the average over whole
+/// periods is the plane wave alone, the wave the theory is about.
 fn pulse(bottom_absorbing: bool, virtual_depth: f64) -> (f64, f64, Vec<f64>, f64) {
     let depth = 15.7;
     let p = TrackParams {
@@ -239,12 +245,42 @@ fn pulse(bottom_absorbing: bool, virtual_depth: f64) -> (f64, f64, Vec<f64>, f64
     };
     let c_p = p_wave_speed(&p);
     let mut model = TrackModel::new(p.clone()).unwrap();
-    let column = soil_column(&model, p.monitor_x);
-    let k = column
+    // Two slab periods, from the end of a slab to the end of the slab
+    // after next, about the centre.
+    let mesh = model.mesh();
+    let ends: Vec<f64> = mesh
+        .slabs
         .iter()
-        .position(|n| n.1 >= 0.5 * depth)
-        .expect("a node below mid-depth");
-    let ((upper, z0), (lower, z1)) = (column[k - 1], column[k]);
+        .map(|s| mesh.x[s.first_column + s.columns - 1])
+        .collect();
+    let j = ends
+        .iter()
+        .position(|&e| e >= p.monitor_x)
+        .expect("a slab end past the centre");
+    let (from, to) = (ends[j - 1], ends[j + 1]);
+    let xs: Vec<f64> = mesh
+        .x
+        .iter()
+        .copied()
+        .filter(|&x| x >= from && x <= to)
+        .collect();
+    // Per column: its trapezoid weight in the average, and the vertical dofs
+    // and depths of the two nodes about mid-depth.
+    let columns: Vec<(f64, usize, usize, f64)> = xs
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let left = if i == 0 { 0.0 } else { x - xs[i - 1] };
+            let right = xs.get(i + 1).map_or(0.0, |r| r - x);
+            let column = soil_column(&model, x);
+            let k = column
+                .iter()
+                .position(|n| n.1 >= 0.5 * depth)
+                .expect("a node below mid-depth");
+            let ((upper, z0), (lower, z1)) = (column[k - 1], column[k]);
+            (0.5 * (left + right) / (to - from), upper, lower, z1 - z0)
+        })
+        .collect();
     let width = 0.004;
     let mut loads = at_every_fastener(&model, 0.0);
     let transit = depth / c_p;
@@ -265,8 +301,11 @@ fn pulse(bottom_absorbing: bool, virtual_depth: f64) -> (f64, f64, Vec<f64>, f64
         loads.iter_mut().for_each(|w| w.force = force);
         model.step(p.dt, &loads).unwrap();
         let state = model.state();
-        let v = 0.5 * (state.velocity[upper] + state.velocity[lower]);
-        let strain = (state.displacement[lower] - state.displacement[upper]) / (z1 - z0);
+        let (mut v, mut strain) = (0.0, 0.0);
+        for &(weight, upper, lower, dz) in &columns {
+            v += weight * 0.5 * (state.velocity[upper] + state.velocity[lower]);
+            strain += weight * (state.displacement[lower] - state.displacement[upper]) / dz;
+        }
         let (down, up) = (0.5 * (v - c_p * strain), 0.5 * (v + c_p * strain));
         if t < incident_end {
             incident += down * down * p.dt;
@@ -304,13 +343,10 @@ fn predicted_ratio(samples: &[f64], dt: f64, p: &TrackParams, virtual_depth: f64
 fn a_pulse_meets_the_spring_dashpot_bottom_as_lysmer_kuhlemeyer_theory_says() {
     let (incident, reflected, _, _) = pulse(false, 10.0);
     let ratio = reflected / incident;
-    println!("fixed bottom: reflected {ratio:.4} of the incident energy");
-    // Printed, not asserted: this check of the measurement itself failed
-    // its 2 % at 2.2 % in its first run. The track's slabs and fasteners
-    // load the soil top unevenly along x, and the uneven part goes down
-    // obliquely, where v^2 at one column is not the energy flux. The
-    // dashpot cases below share that error; their 10 % holds it.
-    println!("  (the measurement's own error: a lossless bottom should give 1)");
+    println!(
+        "fixed bottom: reflected {ratio:.4} of the incident energy (the measurement's own error)"
+    );
+    assert!((ratio - 1.0).abs() < 0.02, "fixed bottom: {ratio}");
     let p = homogeneous(1.0e8, 0.1, 15.7);
     for t in [0.5, 2.0] {
         let (incident, reflected, samples, c_p) = pulse(true, t);
