@@ -30,12 +30,14 @@ const TOLERANCES: [f64; 4] = [0.05, 0.05, 0.03, 0.05];
 /// Checks that fail at these tolerances, printed and not asserted: on
 /// intact track the subgrade rows' refinement moves the base acceleration
 /// by 5.9 % and the subgrade velocity by 3.2 % (docs/verification.md). The
-/// 6.3 m case, where Table 2's limits lie, converges. Against a mesh 8
-/// times finer (`cargo run --release --bin soil_convergence`) the default
-/// base acceleration is within 0.4 %, so its 5.9 % is the halved mesh's
-/// own departure, while the subgrade velocity is 6.1 % high: the deep
-/// rows'. With the soil rows capped at 0.3 m both checks pass (the last
-/// test).
+/// 6.3 m case, where Table 2's limits lie, converges. Against a mesh finer
+/// everywhere (`cargo run --release --bin soil_convergence`) the default's
+/// intact base acceleration is 6.7 % high, but within 1.1 % below 100 Hz:
+/// that departure lies in the content above, the rail's fastener passing
+/// (110 Hz) and what it sets ringing in the soil. The subgrade velocity is
+/// 5.9 % high, and 6.5 % below 100 Hz: the deep rows' error at the load's
+/// own frequencies. With the soil rows capped at 0.3 m both checks pass
+/// (the last test).
 const KNOWN_DEPARTURES: [(&str, &str); 2] = [
     ("0 m, every subgrade row halved", "base acceleration"),
     ("0 m, every subgrade row halved", "subgrade velocity"),
@@ -160,8 +162,9 @@ fn dynamic_peaks_converge_under_refinement() {
 const CAP: f64 = 0.3;
 
 /// With the cap, halving every row moves the 6.3 m case's subgrade
-/// acceleration peak by 5.55 % (docs/verification.md): the soil's peak
-/// accelerations move by a few per cent from mesh to mesh even this fine.
+/// acceleration peak by 5.55 % (docs/verification.md). Against the finer
+/// mesh of `soil_convergence` the capped peak is 4.6 % high, and 0.8 %
+/// below 100 Hz: the move lies in the content above 100 Hz.
 const CAPPED_DEPARTURES: [(&str, &str); 1] = [(
     "6.3 m, rows capped at 0.3 m, every subgrade row halved",
     "subgrade acceleration",

@@ -3,10 +3,13 @@
 //! of `tests/dynamic_convergence.rs`, intact and over 6.3 m of mud
 //! pumping, on soil meshes from the default grading to rows capped at
 //! 0.2 m (`mesh.soilMaxHeight`), against a reference with every soil row
-//! about 8 times finer and elements half as long (top row 0.025 m,
-//! growth 1.5^(1/8), 0.315 m). Prints per mesh its DOFs, the factor's
-//! stored values, the median time per step, the four peaks and their
-//! departures from the reference.
+//! 6 to 18 times finer and elements half as long (top row 0.025 m,
+//! growth 1.5^(1/8), none taller than 0.1 m, 0.315 m). Prints per mesh
+//! its DOFs, the factor's stored values, the median time per step, the
+//! four peaks and their departures from the reference; then the same for
+//! the part of each record below [`LOW_PASS`] Hz, which leaves out the
+//! rail's fastener passing (110 Hz at 0.63 m spacing) and what it sets
+//! ringing in the soil.
 //!
 //! Run with `cargo run --release --bin soil_convergence`.
 
@@ -17,6 +20,8 @@ use track_subgrade::{ModelError, TrackModel, TrackParams, WheelLoad};
 const LOAD: f64 = 68.7e3;
 const SPEED: f64 = 250.0 / 3.6;
 const LENGTH: f64 = 60.48;
+/// Upper end of the band of the second table, Hz.
+const LOW_PASS: f64 = 100.0;
 const NAMES: [&str; 4] = [
     "slab a m/s2",
     "base a m/s2",
@@ -25,12 +30,47 @@ const NAMES: [&str; 4] = [
 ];
 
 /// What one passage gives: DOFs, factor values, median ms per step and
-/// the peaks of |slab a|, |base a|, |subgrade v| (mm/s), |subgrade a|.
+/// the peaks of |slab a|, |base a|, |subgrade v| (mm/s), |subgrade a|,
+/// of the whole records and of their parts below [`LOW_PASS`] Hz.
 struct Passage {
     dofs: usize,
     factor_values: usize,
     step_ms: f64,
     peaks: [f64; 4],
+    low_passed: [f64; 4],
+}
+
+/// The largest magnitude of `record` (sampled every `dt` s) cut to its
+/// Fourier series below `cutoff` Hz. The records start and end with the
+/// load 10 m from the section, where the motion there has died down, so
+/// the series' periodic extension adds no jump.
+fn low_passed_peak(record: &[f64], dt: f64, cutoff: f64) -> f64 {
+    let n = record.len();
+    let harmonics = (cutoff * n as f64 * dt).floor() as usize;
+    let angle = |k: usize, j: usize| 2.0 * std::f64::consts::PI * ((k * j) % n) as f64 / n as f64;
+    let coefficients: Vec<(f64, f64)> = (0..=harmonics)
+        .map(|k| {
+            record
+                .iter()
+                .enumerate()
+                .fold((0.0, 0.0), |(re, im), (j, x)| {
+                    (re + x * angle(k, j).cos(), im - x * angle(k, j).sin())
+                })
+        })
+        .collect();
+    (0..n)
+        .map(|j| {
+            let sum: f64 = coefficients
+                .iter()
+                .enumerate()
+                .map(|(k, &(re, im))| {
+                    let weight = if k == 0 { 1.0 } else { 2.0 };
+                    weight * (re * angle(k, j).cos() - im * angle(k, j).sin())
+                })
+                .sum();
+            (sum / n as f64).abs()
+        })
+        .fold(0.0, f64::max)
 }
 
 fn passage(p: TrackParams) -> Result<Passage, ModelError> {
@@ -39,7 +79,7 @@ fn passage(p: TrackParams) -> Result<Passage, ModelError> {
     let x0 = section - 10.0;
     model.equilibrate(&[WheelLoad { x: x0, force: LOAD }])?;
     let steps = (20.0 / SPEED / dt).round() as usize;
-    let mut peaks = [0.0f64; 4];
+    let mut records: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(steps));
     let mut times = Vec::with_capacity(steps);
     for n in 1..=steps {
         let x = x0 + SPEED * dt * n as f64;
@@ -51,7 +91,7 @@ fn passage(p: TrackParams) -> Result<Passage, ModelError> {
             .into_iter()
             .enumerate()
         {
-            peaks[k] = peaks[k].max(v.abs());
+            records[k].push(v);
         }
     }
     times.sort_by(f64::total_cmp);
@@ -59,8 +99,47 @@ fn passage(p: TrackParams) -> Result<Passage, ModelError> {
         dofs: model.dof_count(),
         factor_values: model.factor_nnz(),
         step_ms: 1e3 * times[times.len() / 2],
-        peaks,
+        peaks: std::array::from_fn(|k| records[k].iter().fold(0.0, |m, v| v.abs().max(m))),
+        low_passed: std::array::from_fn(|k| low_passed_peak(&records[k], dt, LOW_PASS)),
     })
+}
+
+/// One table: per mesh its size and cost and the chosen peaks with their
+/// departures from the reference's, then the reference's.
+fn table(
+    title: &str,
+    runs: &[(&str, Passage)],
+    reference: &Passage,
+    peaks: fn(&Passage) -> [f64; 4],
+) {
+    println!("{title}");
+    print!(
+        "{:>18} {:>6} {:>9} {:>8}",
+        "soil rows", "DOFs", "factor", "ms/step"
+    );
+    for name in NAMES {
+        print!(" {name:>24}");
+    }
+    println!();
+    let row = |label: &str, run: &Passage| {
+        print!(
+            "{label:>18} {:>6} {:>9} {:>8.3}",
+            run.dofs, run.factor_values, run.step_ms
+        );
+    };
+    for (label, run) in runs {
+        row(label, run);
+        for (value, exact) in peaks(run).iter().zip(peaks(reference)) {
+            let departure = 100.0 * (value - exact) / exact;
+            print!(" {value:>14.4} ({departure:>+6.2} %)");
+        }
+        println!();
+    }
+    row("reference", reference);
+    for value in peaks(reference) {
+        print!(" {value:>14.4} {:>10}", "");
+    }
+    println!();
 }
 
 fn main() -> Result<(), ModelError> {
@@ -69,21 +148,10 @@ fn main() -> Result<(), ModelError> {
         let reference = passage(TrackParams {
             soil_top_height: 0.025,
             soil_growth: base.soil_growth.powf(0.125),
+            soil_max_height: 0.1,
             element_length: 0.5 * base.element_length,
             ..base.clone()
         })?;
-        println!(
-            "\n{mud} m of mud pumping; reference: {} DOFs, {:.3} ms per step",
-            reference.dofs, reference.step_ms
-        );
-        print!(
-            "{:>18} {:>6} {:>9} {:>8}",
-            "soil rows", "DOFs", "factor", "ms/step"
-        );
-        for name in NAMES {
-            print!(" {name:>24}");
-        }
-        println!();
         let meshes = [
             ("default", base.soil_max_height),
             ("capped 0.6 m", 0.6),
@@ -91,29 +159,43 @@ fn main() -> Result<(), ModelError> {
             ("capped 0.3 m", 0.3),
             ("capped 0.2 m", 0.2),
         ];
+        let mut runs = Vec::new();
         for (label, cap) in meshes {
             let run = passage(TrackParams {
                 soil_max_height: cap,
                 ..base.clone()
             })?;
-            print!(
-                "{label:>18} {:>6} {:>9} {:>8.3}",
-                run.dofs, run.factor_values, run.step_ms
-            );
-            for (value, exact) in run.peaks.iter().zip(reference.peaks) {
-                let departure = 100.0 * (value - exact) / exact;
-                print!(" {value:>14.4} ({departure:>+6.2} %)");
-            }
-            println!();
+            runs.push((label, run));
         }
-        print!(
-            "{:>18} {:>6} {:>9} {:>8.3}",
-            "reference", reference.dofs, reference.factor_values, reference.step_ms
+        println!("\n{mud} m of mud pumping");
+        table("peaks", &runs, &reference, |r| r.peaks);
+        table(
+            &format!("peaks of the records below {LOW_PASS} Hz"),
+            &runs,
+            &reference,
+            |r| r.low_passed,
         );
-        for value in reference.peaks {
-            print!(" {value:>14.4} {:>10}", "");
-        }
-        println!();
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::low_passed_peak;
+
+    /// Of 2 mm at 50 Hz and 5 mm at 200 Hz over whole periods, the part
+    /// below 100 Hz peaks at 2 mm (to round-off of the sums).
+    #[test]
+    fn the_low_pass_keeps_the_harmonics_below_the_cut_only() {
+        let dt = 1e-4;
+        let record: Vec<f64> = (0..2000)
+            .map(|j| {
+                let t = j as f64 * dt;
+                let w = 2.0 * std::f64::consts::PI * t;
+                2e-3 * (50.0 * w).cos() + 5e-3 * (200.0 * w).sin()
+            })
+            .collect();
+        let peak = low_passed_peak(&record, dt, 100.0);
+        assert!((peak - 2e-3).abs() < 1e-12, "{peak}");
+    }
 }

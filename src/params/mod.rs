@@ -27,11 +27,11 @@ pub const MAX_LINE_LENGTH: f64 = 1.0e6;
 pub const MAX_SOIL_ROWS: usize = 500_000;
 
 /// Default `mesh.soilMaxHeight`, m: taller than any row the default
-/// grading makes (1.8 m at most), so the default mesh is uncapped. On
-/// intact track its deep rows make the subgrade velocity 6 % high; a cap
-/// of 0.4 m brings it within 0.3 % of a mesh 8 times finer, at twice the
-/// cost per step (`cargo run --release --bin soil_convergence`,
-/// docs/verification.md).
+/// grading makes (1.8 m at most), so the default mesh is uncapped. Its
+/// deep rows make the intact track's subgrade velocity 6 % high against a
+/// mesh finer everywhere; a cap of 0.3 m brings every peak's part below
+/// 100 Hz within 1.1 %, at 2.5 times the cost per step (`cargo run
+/// --release --bin soil_convergence`, docs/verification.md).
 pub const DEFAULT_SOIL_MAX_HEIGHT: f64 = 100.0;
 
 pub use features::{CaLoss, Features, Knot, Located, Origin, ProfilePoint, RailDip};
