@@ -463,7 +463,7 @@
     <ScalarVariable name="window.frontMargin" valueReference="1054" description="Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows; 0.4 m brings the intact-track subgrade velocity from 6 % to 0.3 % of a mesh 8 times finer, at twice the cost per step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows, whose intact-track subgrade velocity is 6 % high against a mesh finer everywhere; 0.3 m brings every dynamic peak&apos;s part below 100 Hz within 1.1 % of it, at 2.5 times the cost per step" causality="parameter" variability="fixed" initial="exact">
       <Real start="100" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.radius" valueReference="1900" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of the contact (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">

@@ -57,7 +57,7 @@ pub fn public(key: TrackParam) -> (&'static str, &'static str) {
         ElementLength => ("mesh.elementLength", "Largest element length of slab, base and subgrade along the track"),
         SoilTopHeight => ("mesh.soilTopHeight", "Height of the top row of subgrade elements"),
         SoilGrowth => ("mesh.soilGrowth", "Growth ratio of the subgrade element heights with depth"),
-        SoilMaxHeight => ("mesh.soilMaxHeight", "Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows; 0.4 m brings the intact-track subgrade velocity from 6 % to 0.3 % of a mesh 8 times finer, at twice the cost per step"),
+        SoilMaxHeight => ("mesh.soilMaxHeight", "Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows, whose intact-track subgrade velocity is 6 % high against a mesh finer everywhere; 0.3 m brings every dynamic peak's part below 100 Hz within 1.1 % of it, at 2.5 times the cost per step"),
         DisplacementLimit => ("solver.displacementLimit", "Largest displacement accepted as a result; beyond it the static solve or the step fails as unphysical"),
         RailDivisions => ("mesh.railDivisions", "Rail beam elements per continuum element along the track"),
         PlateRows => ("mesh.plateRows", "Element rows through the thickness of the slab and of the base"),
