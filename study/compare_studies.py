@@ -1,8 +1,9 @@
 """Full studies side by side: prints, as markdown, the peaks of the
 paper's Figures 5 to 8 (with irregularity) at 0, 2.52, 4.41 and 6.3 m for
 each speed, Figure 9's index S at 6.3 m, and Table 2's limits of every
-run; plots their displacement and subgrade peaks against the mud-pumping
-length.
+run, and each run's largest departure from the last one's peaks over
+every case with irregularity; plots their displacement and subgrade peaks
+against the mud-pumping length.
 
     .venv/bin/python study/compare_studies.py [--run LABEL=PREFIX ...] [--out DIR]
 
@@ -93,6 +94,21 @@ def main():
         cells = " | ".join(f"{lim[q]['model_limit_m']} m" for lim in limits)
         print(f"| {q.replace('_', ' ')} | {first['threshold']} {first['unit']} | {first['paper_limit_m']} m "
               f"| {cells} |")
+
+    if len(peaks) > 1:
+        last = peaks[-1]
+        print(f"\nLargest departure from {labels[-1]} over the {len(last)} cases with irregularity, "
+              "% (and the case: km/h, m):\n")
+        print("| quantity | " + " | ".join(labels[:-1]) + " |")
+        print("|---|" + "---|" * (len(labels) - 1))
+        for column, label, _ in COLUMNS:
+            cells = []
+            for p in peaks[:-1]:
+                case, departure = max(((key, float(p[key][column]) / float(r[column]) - 1.0)
+                                       for key, r in last.items() if key in p and float(r[column]) != 0.0),
+                                      key=lambda kd: abs(kd[1]))
+                cells.append(f"{100 * departure:+.1f} ({case[0]:g}, {case[1]:g})")
+            print(f"| {label} | " + " | ".join(cells) + " |")
 
     import matplotlib
     matplotlib.use("Agg")
