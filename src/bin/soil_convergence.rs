@@ -11,6 +11,14 @@
 //! rail's fastener passing (110 Hz at 0.63 m spacing) and what it sets
 //! ringing in the soil.
 //!
+//! Then the depth at which the spring-dashpot bottom
+//! (`boundary.bottomAbsorbing`) cuts deeper ground: the same passages
+//! with the ground 5.7, 15.7 and 20.7 m deep over the bottom's virtual
+//! depth of the rest, the two always [`GROUND`] m together (so the
+//! static column below stays the same), against the bottom 24.7 m down;
+//! rows no taller than 0.3 m at every depth, `subgrade.width` the 20.745
+//! m calibrated for 15.7 m of ground (`bottom_calibration`).
+//!
 //! Run with `cargo run --release --bin soil_convergence`.
 
 use std::time::Instant;
@@ -20,6 +28,8 @@ use track_subgrade::{ModelError, TrackModel, TrackParams, WheelLoad};
 const LOAD: f64 = 68.7e3;
 const SPEED: f64 = 250.0 / 3.6;
 const LENGTH: f64 = 60.48;
+/// Ground depth plus the bottom's virtual depth in the bottom tables, m.
+const GROUND: f64 = 25.7;
 /// Upper end of the band of the second table, Hz.
 const LOW_PASS: f64 = 100.0;
 const NAMES: [&str; 4] = [
@@ -174,6 +184,37 @@ fn main() -> Result<(), ModelError> {
             &runs,
             &reference,
             |r| r.low_passed,
+        );
+        let cut = |depth: f64| {
+            let layers = base.upper.thickness + base.bottom.thickness;
+            passage(TrackParams {
+                bottom_absorbing: true,
+                boundary_depth: GROUND - depth,
+                subgrade_width: 20.745,
+                soil_max_height: 0.3,
+                body: track_subgrade::params::Continuum {
+                    thickness: depth - layers,
+                    ..base.body
+                },
+                ..base.clone()
+            })
+        };
+        let deepest = cut(24.7)?;
+        let mut cuts = Vec::new();
+        for (label, depth) in [
+            ("bottom 5.7 m down", 5.7),
+            ("15.7 m", 15.7),
+            ("20.7 m", 20.7),
+        ] {
+            cuts.push((label, cut(depth)?));
+        }
+        table(
+            &format!(
+                "spring-dashpot bottom, against it 24.7 m down ({GROUND} m with its virtual depth)"
+            ),
+            &cuts,
+            &deepest,
+            |r| r.peaks,
         );
     }
     Ok(())
