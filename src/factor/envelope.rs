@@ -90,6 +90,10 @@ impl EnvelopeSymbolic {
 
 /// A numeric L L^T factorization with its solve work vector.
 pub struct EnvelopeFactor {
+    /// Whether the processor has AVX2, read once when the factor is made:
+    /// the solve then runs in 4-wide registers, with the same arithmetic in
+    /// the same order as in the 2-wide ones every x86-64 has.
+    avx2: bool,
     values: Vec<f64>,
     /// 1 / L_ii: a solve multiplies, since a division's latency would sit
     /// on the chain from each row to the next.
@@ -101,6 +105,7 @@ impl EnvelopeFactor {
     /// Room for a factor of `symbolic`'s shape, not yet factorized.
     pub fn empty(symbolic: &EnvelopeSymbolic) -> EnvelopeFactor {
         EnvelopeFactor {
+            avx2: has_avx2(),
             values: vec![0.0; symbolic.factor_nnz()],
             inverse_diagonal: vec![0.0; symbolic.order.len()],
             work: vec![0.0; symbolic.order.len()],
@@ -160,6 +165,24 @@ impl EnvelopeFactor {
     /// sum of the rest, and in the backward pass the next row's value
     /// stays in a register.
     pub fn solve_in_place(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is true only where the processor reports AVX2.
+            unsafe { self.solve_avx2(symbolic, rhs) };
+            return;
+        }
+        self.solve(symbolic, rhs);
+    }
+
+    /// [`Self::solve`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn solve_avx2(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
+        self.solve(symbolic, rhs);
+    }
+
+    #[inline(always)]
+    fn solve(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
         let y = &mut self.work;
         for (y, &dof) in y.iter_mut().zip(&symbolic.order) {
             *y = rhs[dof];
@@ -200,6 +223,14 @@ impl EnvelopeFactor {
             rhs[dof] = *y;
         }
     }
+}
+
+/// Whether the processor has AVX2 (never on other architectures).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
 
 /// The previous rows whose values a forward row adds one by one after the
@@ -257,6 +288,34 @@ mod tests {
         );
         assert!(widest < 200, "widest row {widest}");
         assert!(symbolic.factor_nnz() < 200 * n);
+    }
+
+    /// The AVX2 solve does the portable one's arithmetic in the same order:
+    /// the same bits, on the stiffness of a track.
+    #[test]
+    fn the_avx2_solve_gives_the_portable_solve_bit_for_bit() {
+        if !has_avx2() {
+            println!("no AVX2 on this processor: nothing to compare");
+            return;
+        }
+        let model = TrackModel::new(crate::TrackParams::default()).expect("the default track");
+        let system = model.system();
+        let symbolic = EnvelopeSymbolic::analyse(&system.pattern);
+        let mut factor = EnvelopeFactor::empty(&symbolic);
+        factor
+            .refactor(&symbolic, &system.pattern, &system.stiffness)
+            .expect("positive definite");
+        let b: Vec<f64> = (0..system.pattern.n)
+            .map(|i| ((i * 7919) % 1000) as f64 * 1e-3 - 0.5)
+            .collect();
+        let (mut wide, mut portable) = (b.clone(), b);
+        factor.solve_in_place(&symbolic, &mut wide);
+        factor.avx2 = false;
+        factor.solve_in_place(&symbolic, &mut portable);
+        assert!(wide
+            .iter()
+            .zip(&portable)
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
     }
 
     /// An indefinite matrix is refused, naming a dof, not factorized.
