@@ -10,6 +10,7 @@
 
 pub mod assembly;
 pub mod coupled;
+pub mod cpu;
 pub mod elements;
 pub mod error;
 pub mod exchange;

@@ -58,6 +58,9 @@ impl Kinematics {
 /// The integrator: the factorized effective matrices of the last few step
 /// sizes and the step's work vectors.
 pub struct Newmark {
+    /// Whether the processor has AVX2, read once: the step's product and
+    /// updates then run in 4-wide registers, with the same arithmetic.
+    avx2: bool,
     /// (step size s, factor of M + gamma dt C + beta dt^2 K), the one in use
     /// first; never empty.
     factors: Vec<(f64, Factor)>,
@@ -95,6 +98,7 @@ impl InternalForces {
     }
 
     /// Row i of C v + K u, for `predicted` holding (v, u) per dof.
+    #[inline(always)]
     fn row(&self, i: usize, predicted: &[[f64; 2]]) -> f64 {
         let range = self.row_start[i]..self.row_start[i + 1];
         let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
@@ -128,6 +132,7 @@ impl Newmark {
         }
         let effective = Factor::new(symbolic, &system.pattern, &effective_matrix(system, dt))?;
         Ok(Newmark {
+            avx2: crate::cpu::has_avx2(),
             factors: vec![(dt, effective)],
             factorizations: 1,
             forces: InternalForces::new(system),
@@ -198,6 +203,36 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is true only where the processor reports AVX2.
+            return unsafe { self.step_avx2(symbolic, state, force, limit) };
+        }
+        self.step_portable(symbolic, state, force, limit)
+    }
+
+    /// [`Self::step_portable`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn step_avx2(
+        &mut self,
+        symbolic: &Symbolic,
+        state: &mut Kinematics,
+        force: &[f64],
+        limit: f64,
+    ) -> Result<(), Divergence> {
+        self.step_portable(symbolic, state, force, limit)
+    }
+
+    /// The step, in the registers of the function it is compiled into.
+    #[inline(always)]
+    fn step_portable(
+        &mut self,
+        symbolic: &Symbolic,
+        state: &mut Kinematics,
+        force: &[f64],
+        limit: f64,
+    ) -> Result<(), Divergence> {
         let dt = self.dt();
         let state_rows = state.u.iter().zip(&state.v).zip(&state.a);
         for (p, ((u, v), a)) in self.predicted.iter_mut().zip(state_rows) {
@@ -246,4 +281,46 @@ fn effective_matrix(system: &System, dt: f64) -> Values {
         &system.stiffness,
         BETA * dt * dt,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{TrackModel, TrackParams};
+
+    /// A step in 4-wide registers gives the portable step's bits: 50 steps
+    /// of the default track under a load at every dof, from rest.
+    #[test]
+    fn the_avx2_step_gives_the_portable_step_bit_for_bit() {
+        if !crate::cpu::has_avx2() {
+            println!("no AVX2 on this processor: nothing to compare");
+            return;
+        }
+        let model = TrackModel::new(TrackParams::default()).expect("the default track");
+        let system = model.system();
+        let symbolic = Symbolic::analyse(&system.pattern).expect("a factor layout");
+        let n = system.pattern.n;
+        let force: Vec<f64> = (0..n).map(|i| ((i * 7919) % 1000) as f64 - 500.0).collect();
+        let mut runs = [true, false].map(|avx2| {
+            let mut newmark = Newmark::new(system, &symbolic, 1e-4).expect("factorized");
+            newmark.avx2 = avx2;
+            let mut state = Kinematics::zeros(n);
+            for _ in 0..50 {
+                newmark
+                    .step(&symbolic, &mut state, &force, 1.0)
+                    .expect("a bounded step");
+            }
+            state
+        });
+        let [wide, portable] = &mut runs;
+        let bits = |k: &Kinematics| -> Vec<u64> {
+            k.u.iter()
+                .chain(&k.v)
+                .chain(&k.a)
+                .map(|x| x.to_bits())
+                .collect()
+        };
+        assert!(wide.u.iter().any(|&u| u != 0.0), "the load moved nothing");
+        assert_eq!(bits(wide), bits(portable));
+    }
 }

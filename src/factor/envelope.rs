@@ -7,6 +7,7 @@
 //! (dot products) and one pass up them (vector updates), both reading L in
 //! storage order, without per-block set-up or index indirection.
 
+use crate::cpu::has_avx2;
 use crate::error::ModelError;
 use crate::ordering::reverse_cuthill_mckee;
 use crate::sparse::{Pattern, Values};
@@ -223,14 +224,6 @@ impl EnvelopeFactor {
             rhs[dof] = *y;
         }
     }
-}
-
-/// Whether the processor has AVX2 (never on other architectures).
-fn has_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2");
-    #[cfg(not(target_arch = "x86_64"))]
-    false
 }
 
 /// The previous rows whose values a forward row adds one by one after the
