@@ -203,10 +203,12 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        #[cfg(target_arch = "x86_64")]
         if self.avx2 {
-            // SAFETY: `avx2` is true only where the processor reports AVX2.
-            return unsafe { self.step_avx2(symbolic, state, force, limit) };
+            #[cfg(target_arch = "x86_64")]
+            {
+                // SAFETY: `avx2` is true only where the processor reports AVX2.
+                return unsafe { self.step_avx2(symbolic, state, force, limit) };
+            }
         }
         self.step_portable(symbolic, state, force, limit)
     }

@@ -166,11 +166,13 @@ impl EnvelopeFactor {
     /// sum of the rest, and in the backward pass the next row's value
     /// stays in a register.
     pub fn solve_in_place(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
         if self.avx2 {
-            // SAFETY: `avx2` is true only where the processor reports AVX2.
-            unsafe { self.solve_avx2(symbolic, rhs) };
-            return;
+            #[cfg(target_arch = "x86_64")]
+            {
+                // SAFETY: `avx2` is true only where the processor reports AVX2.
+                unsafe { self.solve_avx2(symbolic, rhs) };
+                return;
+            }
         }
         self.solve(symbolic, rhs);
     }
