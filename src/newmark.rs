@@ -290,8 +290,10 @@ mod tests {
     use super::*;
     use crate::{TrackModel, TrackParams};
 
-    /// A step in 4-wide registers gives the portable step's bits: 50 steps
-    /// of the default track under a load at every dof, from rest.
+    /// The step's product and updates in 4-wide registers give the
+    /// portable ones' bits: 50 steps of the default track under a load at
+    /// every dof, from rest. (Both runs solve with the factor's own choice;
+    /// `factor::envelope` compares the two solves.)
     #[test]
     fn the_avx2_step_gives_the_portable_step_bit_for_bit() {
         if !crate::cpu::has_avx2() {
@@ -303,7 +305,7 @@ mod tests {
         let symbolic = Symbolic::analyse(&system.pattern).expect("a factor layout");
         let n = system.pattern.n;
         let force: Vec<f64> = (0..n).map(|i| ((i * 7919) % 1000) as f64 - 500.0).collect();
-        let mut runs = [true, false].map(|avx2| {
+        let runs = [true, false].map(|avx2| {
             let mut newmark = Newmark::new(system, &symbolic, 1e-4).expect("factorized");
             newmark.avx2 = avx2;
             let mut state = Kinematics::zeros(n);
@@ -314,7 +316,7 @@ mod tests {
             }
             state
         });
-        let [wide, portable] = &mut runs;
+        let [wide, portable] = &runs;
         let bits = |k: &Kinematics| -> Vec<u64> {
             k.u.iter()
                 .chain(&k.v)

@@ -31,8 +31,9 @@
 //!    before the run: the mesh resolves the pulse's 150 Hz content with
 //!    19 rows per wavelength (phase error near 0.5 %), but each window
 //!    holds a little of the other pulse's tail. A fixed bottom must
-//!    reflect everything: 2 %. (Measured at one node column instead of
-//!    the average, the fixed bottom gave 1.0217 and failed.)
+//!    reflect everything: 2 %. (At one node column instead of the
+//!    average the fixed bottom gives 1.0217, outside the 2 %: the
+//!    measurement was changed to the average after that failure.)
 
 use track_subgrade::params::Continuum;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};

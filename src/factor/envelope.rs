@@ -307,10 +307,8 @@ mod tests {
         factor.solve_in_place(&symbolic, &mut wide);
         factor.avx2 = false;
         factor.solve_in_place(&symbolic, &mut portable);
-        assert!(wide
-            .iter()
-            .zip(&portable)
-            .all(|(a, b)| a.to_bits() == b.to_bits()));
+        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&wide), bits(&portable));
     }
 
     /// An indefinite matrix is refused, naming a dof, not factorized.
