@@ -6,23 +6,14 @@
 //! above the round-off of a difference of displacements (about 1e-12
 //! relative) and far below any error of method.
 
-use track_subgrade::params::MudPumping;
-use track_subgrade::{TrackModel, TrackParams, WheelLoad};
+use track_subgrade::passage::centred_case;
+use track_subgrade::{TrackModel, WheelLoad};
 
+/// The monitoring section of `centred_case(60.48, _)`, m.
 const CENTRE: f64 = 30.24 + 2.52;
 
 fn model(mud: f64) -> TrackModel {
-    let p = TrackParams {
-        track_length: 60.48,
-        monitor_x: CENTRE,
-        mud_pumping: MudPumping {
-            start: CENTRE - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
-    };
-    TrackModel::new(p).expect("valid parameters")
+    TrackModel::new(centred_case(60.48, mud)).expect("valid parameters")
 }
 
 /// Wheels of a bogie and the next, one of them off the track.

@@ -6,9 +6,10 @@
 //! three at once changes the 6.3 m mud-pumping peaks by 1.0 %: the three
 //! errors add.)
 
-use track_subgrade::params::MudPumping;
+use track_subgrade::passage::centred_case;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
+/// The monitoring section of `centred_case(60.48, _)`, m.
 const CENTRE: f64 = 30.24 + 2.52;
 
 fn peaks(p: TrackParams) -> [f64; 3] {
@@ -36,16 +37,7 @@ fn peaks(p: TrackParams) -> [f64; 3] {
 }
 
 fn base_case(mud_length: f64) -> TrackParams {
-    TrackParams {
-        track_length: 60.48,
-        monitor_x: CENTRE,
-        mud_pumping: MudPumping {
-            start: CENTRE - 0.5 * mud_length,
-            length: mud_length,
-            ..TrackParams::default().mud_pumping
-        },
-        ..TrackParams::default()
-    }
+    centred_case(60.48, mud_length)
 }
 
 fn assert_close(label: &str, coarse: [f64; 3], fine: [f64; 3]) {
