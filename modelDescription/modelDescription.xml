@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{8a4e958a-0fdb-132c-5ed2-aa955f3a3cbb}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{5e0e9f95-3b57-043c-8d82-b7ee95430223}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -503,6 +503,9 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="window.enabled" valueReference="3003" description="Compute the track as a line on a window that follows the wheels (track.length is then the line&apos;s, up to 1e6 m), instead of as a whole" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.explicitSoil" valueReference="3004" description="Integrate the subgrade&apos;s continuum elements explicitly, on a lumped mass, and the rest of the track implicitly: a step then solves only the track above the soil and the soil&apos;s top row. Elements not stable at solver.dt stay implicit; the lumped mass changes the dynamic peaks (docs/model.md)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="line.file" valueReference="4000" description="Line file with more mud-pumping zones, support changes and lost CA mortar placed along the track (docs/line-file.md); a relative path is looked up in the FMU&apos;s resources, then the working directory; empty for none" causality="parameter" variability="fixed" initial="exact">

@@ -7,6 +7,12 @@
 //! factor); spring-dashpot boundaries (Lysmer-Kuhlemeyer dashpots rho c_p and
 //! rho c_s in parallel with springs E/t and G/t over the virtual depth t) at
 //! both ends of the base and subgrade, and at the bottom when it is not fixed.
+//!
+//! With `explicit_soil` the subgrade's continuum elements take a lumped
+//! mass and are kept out of the step's effective matrix ([`ImplicitPart`]):
+//! the implicit-explicit element partition of Hughes and Liu (J. Appl.
+//! Mech. 45, 1978), in which explicit elements see the step's predicted
+//! displacements and velocities only.
 
 use crate::elements::interface;
 use crate::elements::{beam, quad};
@@ -26,6 +32,29 @@ pub struct System {
     pub damping: Values,
     /// Stiffness, N/m.
     pub stiffness: Values,
+    /// With the explicit soil, the implicitly integrated elements alone.
+    pub implicit: Option<ImplicitPart>,
+}
+
+/// The implicitly integrated elements, for the effective matrix
+/// M + gamma dt C_I + beta dt^2 K_I of the implicit-explicit step. M is the
+/// whole mass (the explicit elements' lumped), so every dof that only
+/// explicit elements join is a diagonal row.
+#[derive(Debug, Clone)]
+pub struct ImplicitPart {
+    /// Pattern of the implicit elements, with every diagonal entry.
+    pub pattern: Pattern,
+    /// The whole mass on this pattern, kg (or kg m^2).
+    pub mass: Values,
+    /// Damping of the implicit elements, N s/m.
+    pub damping: Values,
+    /// Stiffness of the implicit elements, N/m.
+    pub stiffness: Values,
+    /// The largest step the explicit elements are stable at, s: the least
+    /// over them of 2 (sqrt(1 + xi^2) - xi) / omega, omega the highest
+    /// frequency of the element on its lumped mass (which bounds the
+    /// mesh's) and xi the Rayleigh ratio there.
+    pub stable_step: f64,
 }
 
 /// One element contribution: its dofs and row-major dense matrices.
@@ -34,6 +63,8 @@ struct Contribution<'a> {
     mass: &'a [f64],
     damping: &'a [f64],
     stiffness: &'a [f64],
+    /// Integrated explicitly, with this stable step, s.
+    explicit: Option<f64>,
 }
 
 fn quad_material(
@@ -69,6 +100,7 @@ fn for_each_element(
             mass: m.transpose().as_slice(),
             damping: &[0.0; 16],
             stiffness: k.transpose().as_slice(),
+            explicit: None,
         });
     }
     // Fasteners.
@@ -84,6 +116,7 @@ fn for_each_element(
             mass: &[0.0; 4],
             damping: &spring(p.fastener_damping),
             stiffness: &spring(p.fastener_stiffness),
+            explicit: None,
         });
     }
     // Continua.
@@ -134,12 +167,20 @@ fn for_each_element(
                     || ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"));
                 let k = quad::stiffness(&coords, material).ok_or_else(degenerate)?;
                 let m = quad::mass(&coords, material).ok_or_else(degenerate)?;
+                let lumped = is_soil && p.explicit_soil;
+                let m = if lumped { quad::lumped(&m) } else { m };
+                // Elements too small to be stable at the step (the half
+                // gaps at the track's ends) stay implicit.
+                let explicit = lumped
+                    .then(|| element_stable_step(&m, &k, &dofs, alpha, beta))
+                    .filter(|&stable| stable >= p.dt);
                 let c_mat = m * alpha + k * beta;
                 visit(Contribution {
                     dofs: &dofs,
                     mass: m.transpose().as_slice(),
                     damping: c_mat.transpose().as_slice(),
                     stiffness: k.transpose().as_slice(),
+                    explicit,
                 });
             }
         }
@@ -240,6 +281,7 @@ fn interface_pair(
             mass: &[0.0; 16],
             damping: c.transpose().as_slice(),
             stiffness: k.transpose().as_slice(),
+            explicit: None,
         });
     }
 }
@@ -269,26 +311,44 @@ fn boundary_node(
             mass: &[0.0],
             damping: &[c],
             stiffness: &[k],
+            explicit: None,
         });
     }
 }
 
 /// Assembles the system of `mesh` with parameters `p`.
 pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
+    let n = mesh.dof_count;
     let mut element_dofs: Vec<Vec<Option<usize>>> = Vec::new();
-    for_each_element(mesh, p, |e| element_dofs.push(e.dofs.to_vec()))?;
-    let pattern = Pattern::from_elements(mesh.dof_count, element_dofs.iter().map(|d| d.as_slice()));
+    // With the explicit soil, the implicit elements' dofs and every
+    // diagonal, for the effective matrix's own pattern.
+    let mut implicit_dofs: Vec<Vec<Option<usize>>> = if p.explicit_soil {
+        (0..n).map(|i| vec![Some(i)]).collect()
+    } else {
+        Vec::new()
+    };
+    for_each_element(mesh, p, |e| {
+        element_dofs.push(e.dofs.to_vec());
+        if p.explicit_soil && e.explicit.is_none() {
+            implicit_dofs.push(e.dofs.to_vec());
+        }
+    })?;
+    let pattern = Pattern::from_elements(n, element_dofs.iter().map(|d| d.as_slice()));
     drop(element_dofs);
-    let mut mass = Values::zeros(&pattern);
-    let mut damping = Values::zeros(&pattern);
-    let mut stiffness = Values::zeros(&pattern);
+    let implicit_pattern = p
+        .explicit_soil
+        .then(|| Pattern::from_elements(n, implicit_dofs.iter().map(|d| d.as_slice())));
+    drop(implicit_dofs);
+    let mut whole = Matrices::zeros(&pattern);
+    let mut implicit = implicit_pattern.as_ref().map(Matrices::zeros);
+    let mut stable_step = f64::INFINITY;
     let mut defect = None;
     for_each_element(mesh, p, |e| {
-        let n = e.dofs.len();
-        let added = mass
-            .add(&pattern, e.dofs, |i, j| e.mass[i * n + j])
-            .and_then(|()| damping.add(&pattern, e.dofs, |i, j| e.damping[i * n + j]))
-            .and_then(|()| stiffness.add(&pattern, e.dofs, |i, j| e.stiffness[i * n + j]));
+        let mut added = whole.add(&pattern, &e, false);
+        if let (Some(part), Some(part_pattern)) = (&mut implicit, &implicit_pattern) {
+            added = added.and_then(|()| part.add(part_pattern, &e, e.explicit.is_some()));
+            stable_step = e.explicit.map_or(stable_step, |s| stable_step.min(s));
+        }
         if let Err(detail) = added {
             defect.get_or_insert(detail);
         }
@@ -296,10 +356,92 @@ pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
     if let Some(detail) = defect {
         return Err(ModelError::Solver(format!("assembly: {detail}")));
     }
+    let implicit = implicit
+        .zip(implicit_pattern)
+        .map(|(part, pattern)| ImplicitPart {
+            pattern,
+            mass: part.mass,
+            damping: part.damping,
+            stiffness: part.stiffness,
+            stable_step,
+        });
     Ok(System {
         pattern,
-        mass,
-        damping,
-        stiffness,
+        mass: whole.mass,
+        damping: whole.damping,
+        stiffness: whole.stiffness,
+        implicit,
     })
+}
+
+/// Mass, damping and stiffness on one pattern, being assembled.
+struct Matrices {
+    mass: Values,
+    damping: Values,
+    stiffness: Values,
+}
+
+impl Matrices {
+    fn zeros(pattern: &Pattern) -> Matrices {
+        Matrices {
+            mass: Values::zeros(pattern),
+            damping: Values::zeros(pattern),
+            stiffness: Values::zeros(pattern),
+        }
+    }
+
+    /// Adds the element's mass, damping and stiffness, or, if
+    /// `mass_only`, its (lumped) mass's diagonal.
+    fn add(
+        &mut self,
+        pattern: &Pattern,
+        e: &Contribution<'_>,
+        mass_only: bool,
+    ) -> Result<(), String> {
+        let n = e.dofs.len();
+        if mass_only {
+            for (i, dof) in e.dofs.iter().enumerate() {
+                self.mass.add(pattern, &[*dof], |_, _| e.mass[i * n + i])?;
+            }
+            return Ok(());
+        }
+        self.mass.add(pattern, e.dofs, |i, j| e.mass[i * n + j])?;
+        self.damping
+            .add(pattern, e.dofs, |i, j| e.damping[i * n + j])?;
+        self.stiffness
+            .add(pattern, e.dofs, |i, j| e.stiffness[i * n + j])
+    }
+}
+
+/// The largest stable step of an element with the lumped (diagonal) mass
+/// `m` and stiffness `k` on `dofs` if integrated explicitly, s: 2 (sqrt(1 +
+/// xi^2) - xi) / omega for its highest frequency omega on its free dofs and
+/// the Rayleigh ratio xi = alpha / (2 omega) + beta omega / 2 there
+/// (central differences with the damping on the predicted velocity). The
+/// mesh's highest frequency is at most the highest of its elements'
+/// (Irons' bound).
+fn element_stable_step(
+    m: &quad::Matrix8,
+    k: &quad::Matrix8,
+    dofs: &[Option<usize>],
+    alpha: f64,
+    beta: f64,
+) -> f64 {
+    // The fixed dofs' rows and columns zeroed: their eigenvalues are 0,
+    // the rest those of the free block.
+    let free = |i: usize| dofs.get(i).is_some_and(|d| d.is_some());
+    let scaled = quad::Matrix8::from_fn(|a, b| {
+        if free(a) && free(b) {
+            k[(a, b)] / (m[(a, a)] * m[(b, b)]).sqrt()
+        } else {
+            0.0
+        }
+    });
+    let highest = scaled
+        .symmetric_eigenvalues()
+        .iter()
+        .fold(0.0f64, |h, &l| h.max(l));
+    let omega = highest.sqrt();
+    let xi = alpha / (2.0 * omega) + 0.5 * beta * omega;
+    2.0 * ((1.0 + xi * xi).sqrt() - xi) / omega
 }

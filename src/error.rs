@@ -134,6 +134,11 @@ pub enum InputValid {
     Finite,
     /// (0, inf).
     Positive,
+    /// (0, `limit`] s, the explicit soil's stable step.
+    ExplicitSoilStable {
+        /// The stable step, s.
+        limit: f64,
+    },
     /// On the track, [0, `length`] m, while the wheel carries a force.
     OnTrackWhileLoaded {
         /// Track length, m.
@@ -282,6 +287,11 @@ impl ModelError {
                 let range = match valid {
                     InputValid::Finite => "finite".to_owned(),
                     InputValid::Positive => "(0, inf) s".to_owned(),
+                    InputValid::ExplicitSoilStable { limit } => format!(
+                        "(0, {limit:e}] s, the stable step of the subgrade integrated explicitly \
+                         ({} = true)",
+                        names.parameter(Param::Track(TrackParam::ExplicitSoil))
+                    ),
                     InputValid::OnTrackWhileLoaded { length } => {
                         let force = match input {
                             Input::WheelPosition(i) => names.input(Input::WheelForce(*i)),

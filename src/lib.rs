@@ -26,6 +26,7 @@ pub mod ordering;
 pub mod param_keys;
 pub mod parameter;
 pub mod params;
+pub mod partition;
 pub mod passage;
 pub mod range;
 pub mod sparse;

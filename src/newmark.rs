@@ -17,11 +17,19 @@
 //! about 4e5 s. Integrating with a step 1e-6 off shifts the model's
 //! frequencies by at most 1e-6 relative, far below the scheme's own period
 //! error, (omega dt)^2 / 12.
+//!
+//! With the explicit soil ([`crate::assembly::ImplicitPart`]) the same
+//! step is the implicit-explicit one of Hughes and Liu: the right-hand side
+//! still takes every element's forces at the predictors, the effective
+//! matrix only the implicit elements' C and K ([`Partition`]). The implicit
+//! elements stay unconditionally stable; the explicit ones are stable up
+//! to their stable step, which a larger step size is refused against.
 
 use crate::assembly::System;
-use crate::error::{Divergence, ModelError};
+use crate::error::{Divergence, Input, InputValid, ModelError};
 use crate::factor::{Factor, Symbolic};
-use crate::sparse::Values;
+use crate::partition::Partition;
+use crate::sparse::{Pattern, Values};
 
 /// Newmark beta of the average-acceleration scheme.
 pub const BETA: f64 = 0.25;
@@ -62,8 +70,11 @@ pub struct Newmark {
     /// updates then run in 4-wide registers, with the same arithmetic.
     avx2: bool,
     /// (step size s, factor of M + gamma dt C + beta dt^2 K), the one in use
-    /// first; never empty.
-    factors: Vec<(f64, Factor)>,
+    /// first; never empty. With the explicit soil, the factor of the
+    /// reduced system and the inverses of the diagonal rows (else empty).
+    factors: Vec<(f64, Factor, Vec<f64>)>,
+    /// The split of the effective matrix with the explicit soil.
+    partition: Option<Partition>,
     /// Factorizations of the effective matrix so far.
     factorizations: usize,
     forces: InternalForces,
@@ -130,10 +141,15 @@ impl Newmark {
                 "{n} dofs: the product indexes dofs by 32 bits"
             )));
         }
-        let effective = Factor::new(symbolic, &system.pattern, &effective_matrix(system, dt))?;
+        let partition = system.implicit.as_ref().map(Partition::new).transpose()?;
+        check_stable(partition.as_ref(), dt)?;
+        let (layout, pattern, values, diagonal) =
+            effective(system, symbolic, partition.as_ref(), dt)?;
+        let effective = Factor::new(layout, pattern, &values)?;
         Ok(Newmark {
             avx2: crate::cpu::has_avx2(),
-            factors: vec![(dt, effective)],
+            factors: vec![(dt, effective, diagonal)],
+            partition,
             factorizations: 1,
             forces: InternalForces::new(system),
             predicted: vec![[0.0; 2]; n],
@@ -143,7 +159,25 @@ impl Newmark {
 
     /// Overwrites `rhs` with A^-1 rhs for the effective matrix A in use.
     pub fn solve(&mut self, symbolic: &Symbolic, rhs: &mut [f64]) {
-        self.factors[0].1.solve_in_place(symbolic, rhs);
+        let (_, factor, diagonal) = &mut self.factors[0];
+        match &mut self.partition {
+            None => factor.solve_in_place(symbolic, rhs),
+            Some(partition) => partition.solve(factor, diagonal, rhs),
+        }
+    }
+
+    /// The explicit soil's stable step, s (None with the soil implicit).
+    pub fn stable_step(&self) -> Option<f64> {
+        self.partition.as_ref().map(Partition::stable_step)
+    }
+
+    /// Stored values of the factor of the effective matrix: with the
+    /// explicit soil, of its reduced system's.
+    pub fn factor_nnz(&self, symbolic: &Symbolic) -> usize {
+        self.partition
+            .as_ref()
+            .map_or(symbolic, |p| p.reduced().0)
+            .factor_nnz()
     }
 
     /// Factorizations of the effective matrix since [`Newmark::new`].
@@ -158,7 +192,8 @@ impl Newmark {
 
     /// Makes the factor for step `dt` s the one in use: a kept one within
     /// [`SAME_STEP`] of it, else a new factorization, which replaces the
-    /// least recently used factor once [`CACHED_FACTORS`] are kept.
+    /// least recently used factor once [`CACHED_FACTORS`] are kept. With
+    /// the explicit soil a step above its stable step is refused.
     pub fn set_dt(
         &mut self,
         system: &System,
@@ -168,25 +203,26 @@ impl Newmark {
         if let Some(k) = self
             .factors
             .iter()
-            .position(|(d, _)| (dt - d).abs() <= SAME_STEP * dt)
+            .position(|(d, _, _)| (dt - d).abs() <= SAME_STEP * dt)
         {
             self.factors[..=k].rotate_right(1);
             return Ok(());
         }
-        let values = effective_matrix(system, dt);
+        check_stable(self.partition.as_ref(), dt)?;
+        let (layout, pattern, values, diagonal) =
+            effective(system, symbolic, self.partition.as_ref(), dt)?;
         self.factorizations += 1;
         if self.factors.len() < CACHED_FACTORS {
-            let factor = Factor::new(symbolic, &system.pattern, &values)?;
-            self.factors.insert(0, (dt, factor));
+            let factor = Factor::new(layout, pattern, &values)?;
+            self.factors.insert(0, (dt, factor, diagonal));
             return Ok(());
         }
         let last = self.factors.len() - 1;
         // A failed refactorization leaves partly overwritten values: the
         // entry is valid for no step until it is factorized again.
         self.factors[last].0 = f64::NAN;
-        self.factors[last]
-            .1
-            .refactor(symbolic, &system.pattern, &values)?;
+        self.factors[last].1.refactor(layout, pattern, &values)?;
+        self.factors[last].2 = diagonal;
         self.factors[last].0 = dt;
         self.factors.rotate_right(1);
         Ok(())
@@ -246,7 +282,11 @@ impl Newmark {
         for (i, (rhs, f)) in self.rhs.iter_mut().zip(force).enumerate() {
             *rhs = f - self.forces.row(i, &self.predicted);
         }
-        self.factors[0].1.solve_in_place(symbolic, &mut self.rhs);
+        let (_, factor, diagonal) = &mut self.factors[0];
+        match &mut self.partition {
+            None => factor.solve_in_place(symbolic, &mut self.rhs),
+            Some(partition) => partition.solve(factor, diagonal, &mut self.rhs),
+        }
         let bdt2 = BETA * dt * dt;
         let new_u = self
             .predicted
@@ -274,6 +314,50 @@ pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<Div
         .map(|value| Divergence::DisplacementBeyondLimit { value, limit })
 }
 
+/// The effective matrix for step `dt` s as its factor takes it, with the
+/// analysis and pattern to factor it on: the whole matrix, or with a
+/// partition the reduced system's values and the diagonal rows' inverses
+/// (else empty).
+fn effective<'a>(
+    system: &'a System,
+    symbolic: &'a Symbolic,
+    partition: Option<&'a Partition>,
+    dt: f64,
+) -> Result<(&'a Symbolic, &'a Pattern, Values, Vec<f64>), ModelError> {
+    match (partition, &system.implicit) {
+        (Some(partition), Some(part)) => {
+            let matrix = part.mass.combine(
+                1.0,
+                &part.damping,
+                GAMMA * dt,
+                &part.stiffness,
+                BETA * dt * dt,
+            );
+            let (values, inverse) = partition.split(&matrix)?;
+            let (layout, pattern) = partition.reduced();
+            Ok((layout, pattern, values, inverse))
+        }
+        _ => Ok((
+            symbolic,
+            &system.pattern,
+            effective_matrix(system, dt),
+            Vec::new(),
+        )),
+    }
+}
+
+/// A step size the explicit soil is not stable at is refused.
+fn check_stable(partition: Option<&Partition>, dt: f64) -> Result<(), ModelError> {
+    match partition.map(Partition::stable_step) {
+        Some(limit) if dt > limit => Err(ModelError::input(
+            Input::StepSize,
+            dt,
+            InputValid::ExplicitSoilStable { limit },
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// M + gamma dt C + beta dt^2 K.
 fn effective_matrix(system: &System, dt: f64) -> Values {
     system.mass.combine(
@@ -291,16 +375,26 @@ mod tests {
     use crate::{TrackModel, TrackParams};
 
     /// The step's product and updates in 4-wide registers give the
-    /// portable ones' bits: 50 steps of the default track under a load at
-    /// every dof, from rest. (Both runs solve with the factor's own choice;
-    /// `factor::envelope` compares the two solves.)
+    /// portable ones' bits: 50 steps of the default track, the soil
+    /// implicit and explicit, under a load at every dof, from rest. (Both
+    /// runs solve with the factor's own choice; `factor::envelope`
+    /// compares the two solves.)
     #[test]
     fn the_avx2_step_gives_the_portable_step_bit_for_bit() {
         if !crate::cpu::has_avx2() {
             println!("no AVX2 on this processor: nothing to compare");
             return;
         }
-        let model = TrackModel::new(TrackParams::default()).expect("the default track");
+        for explicit_soil in [false, true] {
+            compare_avx2_and_portable_steps(TrackParams {
+                explicit_soil,
+                ..TrackParams::default()
+            });
+        }
+    }
+
+    fn compare_avx2_and_portable_steps(p: TrackParams) {
+        let model = TrackModel::new(p).expect("the default track");
         let system = model.system();
         let symbolic = Symbolic::analyse(&system.pattern).expect("a factor layout");
         let n = system.pattern.n;

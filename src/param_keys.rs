@@ -144,6 +144,8 @@ pub enum TrackParam {
     WindowRearMargin,
     /// `TrackParams::window.front_margin`, m.
     WindowFrontMargin,
+    /// `TrackParams::explicit_soil`.
+    ExplicitSoil,
 }
 
 impl From<TrackParam> for Param {

@@ -92,6 +92,8 @@ class Case:
     absorbing_bottom: bool = False
     # The track computed on a window that follows the car (window.enabled).
     window: bool = False
+    # The subgrade integrated explicitly (solver.explicitSoil).
+    explicit_soil: bool = False
     # Other Real parameters of the track, by name, over the defaults.
     track_overrides: dict = dataclasses.field(default_factory=dict)
     # Other Integer parameters of the track, by name, over the defaults.
@@ -128,11 +130,13 @@ class Case:
 
 def initialize_track(track, case):
     """The track in initialization mode with the case's parameters,
-    irregularity, base-subgrade contact, bottom and window."""
+    irregularity, base-subgrade contact, bottom, window and soil scheme."""
     track.initialize(case.track_parameters())
-    switches = ["irregularity.enabled", "contact.unilateral", "boundary.bottomAbsorbing", "window.enabled"]
+    switches = ["irregularity.enabled", "contact.unilateral", "boundary.bottomAbsorbing", "window.enabled",
+                "solver.explicitSoil"]
     track.fmu.setBoolean(track.refs(switches),
-                         [case.irregularity, case.unilateral, case.absorbing_bottom, case.window])
+                         [case.irregularity, case.unilateral, case.absorbing_bottom, case.window,
+                          case.explicit_soil])
     integers = {"irregularity.seed": case.seed, "irregularity.spectrum": case.spectrum,
                 "irregularity.roughness": case.roughness, **case.track_integers}
     track.fmu.setInteger(track.refs(list(integers)), list(integers.values()))

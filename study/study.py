@@ -262,6 +262,8 @@ def main():
                         help="base-subgrade contact in compression only (contact.unilateral)")
     parser.add_argument("--absorbing-bottom", action="store_true",
                         help="the spring-dashpot bottom (boundary.bottomAbsorbing) instead of the fixed one")
+    parser.add_argument("--explicit-soil", action="store_true",
+                        help="the subgrade integrated explicitly (solver.explicitSoil)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="a Real parameter of the track FMU for every case, e.g. damping.ratio=0.03")
     parser.add_argument("--fmu-dir", default=str(ROOT / "target" / "fmu"))
@@ -278,7 +280,7 @@ def main():
         except ValueError:
             parser.error(f"--set {item!r}: give NAME=VALUE with a number, e.g. damping.ratio=0.03")
     common = dict(unilateral=args.unilateral, absorbing_bottom=args.absorbing_bottom,
-                  track_overrides=overrides)
+                  explicit_soil=args.explicit_soil, track_overrides=overrides)
     if args.full:
         cases = [Case(m, s, irr, args.track_length, **common)
                  for irr in (True, False) for s in SPEEDS for m in SPANS]

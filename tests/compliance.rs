@@ -7,13 +7,17 @@
 //! relative) and far below any error of method.
 
 use track_subgrade::passage::centred_case;
-use track_subgrade::{TrackModel, WheelLoad};
+use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 /// The monitoring section of `centred_case(60.48, _)`, m.
 const CENTRE: f64 = 30.24 + 2.52;
 
-fn model(mud: f64) -> TrackModel {
-    TrackModel::new(centred_case(60.48, mud)).expect("valid parameters")
+fn model(mud: f64, explicit_soil: bool) -> TrackModel {
+    TrackModel::new(TrackParams {
+        explicit_soil,
+        ..centred_case(60.48, mud)
+    })
+    .expect("valid parameters")
 }
 
 /// Wheels of a bogie and the next, one of them off the track.
@@ -39,8 +43,8 @@ fn z_after(model: &mut TrackModel, dt: f64, substeps: usize, force: [f64; 4]) ->
     z
 }
 
-fn check(mud: f64, dt: f64, substeps: usize) {
-    let mut m = model(mud);
+fn check(mud: f64, dt: f64, substeps: usize, explicit_soil: bool) {
+    let mut m = model(mud, explicit_soil);
     let base = [68.7e3, 70.1e3, 66.0e3, 0.0];
     m.equilibrate(&wheels(base)).expect("static");
     // Move off equilibrium first, so that the state is not special.
@@ -91,12 +95,20 @@ fn check(mud: f64, dt: f64, substeps: usize) {
 
 #[test]
 fn one_substep_matches_the_step() {
-    check(0.0, 1e-4, 1);
-    check(6.3, 1e-4, 1);
+    check(0.0, 1e-4, 1, false);
+    check(6.3, 1e-4, 1, false);
 }
 
 #[test]
 fn several_substeps_match_the_steps() {
-    check(6.3, 1e-4, 4);
-    check(0.0, 2.5e-5, 3);
+    check(6.3, 1e-4, 4, false);
+    check(0.0, 2.5e-5, 3, false);
+}
+
+/// With the subgrade integrated explicitly, whose forces enter a substep
+/// from its predictors only.
+#[test]
+fn substeps_with_the_explicit_soil_match_the_steps() {
+    check(6.3, 1e-4, 1, true);
+    check(0.0, 1e-4, 4, true);
 }

@@ -6,7 +6,8 @@
 //! 1e-10 of the largest force; asserted to 1e-8, and to 1e-12 of the peak
 //! displacement for the state). Both with the bilateral and with the
 //! unilateral base-subgrade contact, whose forces the track solves with
-//! the wheels' in every substep.
+//! the wheels' in every substep, and with the subgrade integrated
+//! implicitly and explicitly.
 
 use track_subgrade::model::ContactWheel;
 use track_subgrade::params::MudPumping;
@@ -15,7 +16,10 @@ use track_subgrade::{TrackModel, TrackParams, WheelLoad};
 
 const CENTRE: f64 = 30.24 + 2.52;
 
-fn model(unilateral: bool) -> TrackModel {
+/// (unilateral base-subgrade contact, explicit soil) of every case.
+const CASES: [(bool, bool); 4] = [(false, false), (true, false), (false, true), (true, true)];
+
+fn model(unilateral: bool, explicit_soil: bool) -> TrackModel {
     let p = TrackParams {
         track_length: 60.48,
         monitor_x: CENTRE,
@@ -26,6 +30,7 @@ fn model(unilateral: bool) -> TrackModel {
         },
         irregularity_enabled: true,
         contact_unilateral: unilateral,
+        explicit_soil,
         ..TrackParams::default()
     };
     TrackModel::new(p).expect("valid parameters")
@@ -61,8 +66,8 @@ fn assert_hertz(m: &TrackModel, w: &[ContactWheel], f: &[f64]) {
 
 #[test]
 fn static_contact_forces_are_hertz_of_the_static_rail() {
-    for unilateral in [false, true] {
-        let mut m = model(unilateral);
+    for (unilateral, explicit_soil) in CASES {
+        let mut m = model(unilateral, explicit_soil);
         let w = wheels(0.0);
         let mut f = vec![0.0; 4];
         m.equilibrate_with_contact(&w, hertz(), &mut f)
@@ -77,13 +82,13 @@ fn static_contact_forces_are_hertz_of_the_static_rail() {
 
 #[test]
 fn a_contact_step_is_hertz_of_its_own_rail_and_a_force_step() {
-    for unilateral in [false, true] {
-        contact_steps_are_hertz_and_force_steps(unilateral);
+    for (unilateral, explicit_soil) in CASES {
+        contact_steps_are_hertz_and_force_steps(unilateral, explicit_soil);
     }
 }
 
-fn contact_steps_are_hertz_and_force_steps(unilateral: bool) {
-    let mut m = model(unilateral);
+fn contact_steps_are_hertz_and_force_steps(unilateral: bool, explicit_soil: bool) {
+    let mut m = model(unilateral, explicit_soil);
     let mut f = vec![0.0; 4];
     m.equilibrate_with_contact(&wheels(0.0), hertz(), &mut f)
         .expect("static");

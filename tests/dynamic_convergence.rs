@@ -195,3 +195,59 @@ fn capped_soil_rows_converge_under_refinement_but_for_one_peak() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// With the subgrade integrated explicitly, halving every row moves the
+/// intact track's subgrade acceleration peak by 6.11 % (docs/verification.md).
+/// The step halved moves no peak by more than 0.18 %, and the mesh halved
+/// none of the 6.3 m case's by more than 3.2 %.
+const EXPLICIT_DEPARTURES: [(&str, &str); 1] = [(
+    "0 m, explicit soil, rows capped at 0.3 m, every subgrade row halved",
+    "subgrade acceleration",
+)];
+
+/// The subgrade integrated explicitly (`explicit_soil`, lumped soil mass)
+/// on rows capped at [`CAP`]: every subgrade row halved as above, and the
+/// step halved, on intact track and over 6.3 m of mud pumping, at the same
+/// tolerances; one check fails and is printed, not asserted
+/// ([`EXPLICIT_DEPARTURES`]).
+#[test]
+fn explicit_soil_converges_under_refinement_but_for_one_peak() {
+    let mut failures = Vec::new();
+    for mud in [0.0, 6.3] {
+        let capped = TrackParams {
+            soil_max_height: CAP,
+            explicit_soil: true,
+            ..track(60.48, mud)
+        };
+        let base = peaks(capped.clone());
+        let refined = [
+            (
+                "every subgrade row halved",
+                TrackParams {
+                    soil_top_height: 0.5 * capped.soil_top_height,
+                    soil_growth: capped.soil_growth.sqrt(),
+                    soil_max_height: 0.5 * CAP,
+                    ..capped.clone()
+                },
+            ),
+            (
+                "step halved",
+                TrackParams {
+                    dt: 0.5 * capped.dt,
+                    ..capped.clone()
+                },
+            ),
+        ];
+        for (what, fine) in refined {
+            let case = format!("{mud} m, explicit soil, rows capped at {CAP} m, {what}");
+            compare(
+                &case,
+                &base,
+                &peaks(fine),
+                &EXPLICIT_DEPARTURES,
+                &mut failures,
+            );
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}

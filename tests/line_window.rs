@@ -95,6 +95,21 @@ fn with_the_unilateral_contact_too() {
     );
 }
 
+/// With the subgrade integrated explicitly the window carries the same
+/// state across its moves: the same tolerances against the fixed track
+/// with the explicit soil.
+#[test]
+fn with_the_explicit_soil_too() {
+    passage_on_a_window_against_the_fixed_track(
+        TrackParams {
+            explicit_soil: true,
+            ..line(201.6)
+        },
+        settings(),
+        3,
+    );
+}
+
 /// The car's static loads at 250 km/h over the line `p`, whose section is
 /// at [`MONITOR`]: the peaks at the section on a moving window against
 /// the fixed track, while the car is within 30 m of it; the window moves

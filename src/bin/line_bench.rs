@@ -9,7 +9,9 @@
 //! rounds; the last table gives per line the median over the rounds of
 //! the median time per step, and its ratio to the 1 km line's.
 //!
-//! Run with `cargo run --release --bin line_bench`.
+//! Run with `cargo run --release --bin line_bench [-- --explicit-soil]
+//! [length m]`: with `--explicit-soil` the subgrade is integrated
+//! explicitly; with a length, only that line, once.
 
 use std::process::Command;
 use std::time::Instant;
@@ -32,7 +34,7 @@ fn peak_memory() -> Option<u64> {
     Some(kb * 1024)
 }
 
-fn one_line(length: f64) -> Result<(), ModelError> {
+fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
     let period = TrackParams::default().slab_period();
     let centre = period * (length / (2.0 * period)).floor() + 0.5 * period;
     let line = TrackParams {
@@ -43,6 +45,7 @@ fn one_line(length: f64) -> Result<(), ModelError> {
             length: 6.3,
             ..TrackParams::default().mud_pumping
         },
+        explicit_soil,
         ..TrackParams::default()
     };
     let dt = line.dt;
@@ -87,12 +90,15 @@ fn one_line(length: f64) -> Result<(), ModelError> {
 }
 
 fn main() {
-    if let Some(arg) = std::env::args().nth(1) {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let explicit_flag = args.iter().position(|a| a == "--explicit-soil");
+    let explicit_soil = explicit_flag.map(|i| args.remove(i)).is_some();
+    if let Some(arg) = args.first() {
         let length: f64 = arg.parse().unwrap_or_else(|_| {
             eprintln!("line length {arg:?} is not a number");
             std::process::exit(2)
         });
-        if let Err(e) = one_line(length) {
+        if let Err(e) = one_line(length, explicit_soil) {
             eprintln!("{e}");
             std::process::exit(1);
         }
@@ -114,7 +120,11 @@ fn main() {
     let mut medians = vec![Vec::new(); LENGTHS.len()];
     for _ in 0..ROUNDS {
         for (i, length) in LENGTHS.iter().enumerate() {
-            let output = Command::new(&me).arg(length.to_string()).output();
+            let mut command = Command::new(&me);
+            if explicit_soil {
+                command.arg("--explicit-soil");
+            }
+            let output = command.arg(length.to_string()).output();
             let row = match output {
                 Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
                 other => {

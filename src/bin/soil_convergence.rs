@@ -9,7 +9,9 @@
 //! four peaks and their departures from the reference; then the same for
 //! the part of each record below [`LOW_PASS`] Hz, which leaves out the
 //! rail's fastener passing (110 Hz at 0.63 m spacing) and what it sets
-//! ringing in the soil.
+//! ringing in the soil. The default, 0.3 and 0.2 m meshes and the
+//! reference's own run again with the subgrade integrated explicitly
+//! (`explicit_soil`, lumped soil mass).
 //!
 //! Then the depth at which the spring-dashpot bottom
 //! (`boundary.bottomAbsorbing`) cuts deeper ground: the same passages
@@ -124,7 +126,7 @@ fn table(
 ) {
     println!("{title}");
     print!(
-        "{:>18} {:>6} {:>9} {:>8}",
+        "{:>20} {:>6} {:>9} {:>8}",
         "soil rows", "DOFs", "factor", "ms/step"
     );
     for name in NAMES {
@@ -133,7 +135,7 @@ fn table(
     println!();
     let row = |label: &str, run: &Passage| {
         print!(
-            "{label:>18} {:>6} {:>9} {:>8.3}",
+            "{label:>20} {:>6} {:>9} {:>8.3}",
             run.dofs, run.factor_values, run.step_ms
         );
     };
@@ -155,28 +157,38 @@ fn table(
 fn main() -> Result<(), ModelError> {
     for mud in [0.0, 6.3] {
         let base = centred_case(LENGTH, mud);
-        let reference = passage(TrackParams {
+        let reference_mesh = TrackParams {
             soil_top_height: 0.025,
             soil_growth: base.soil_growth.powf(0.125),
             soil_max_height: 0.1,
             element_length: 0.5 * base.element_length,
             ..base.clone()
-        })?;
+        };
+        let reference = passage(reference_mesh.clone())?;
         let meshes = [
-            ("default", base.soil_max_height),
-            ("capped 0.6 m", 0.6),
-            ("capped 0.4 m", 0.4),
-            ("capped 0.3 m", 0.3),
-            ("capped 0.2 m", 0.2),
+            ("default", base.soil_max_height, false),
+            ("capped 0.6 m", 0.6, false),
+            ("capped 0.4 m", 0.4, false),
+            ("capped 0.3 m", 0.3, false),
+            ("capped 0.2 m", 0.2, false),
+            ("default, explicit", base.soil_max_height, true),
+            ("0.3 m, explicit", 0.3, true),
+            ("0.2 m, explicit", 0.2, true),
         ];
         let mut runs = Vec::new();
-        for (label, cap) in meshes {
+        for (label, cap, explicit_soil) in meshes {
             let run = passage(TrackParams {
                 soil_max_height: cap,
+                explicit_soil,
                 ..base.clone()
             })?;
             runs.push((label, run));
         }
+        let lumped_reference = passage(TrackParams {
+            explicit_soil: true,
+            ..reference_mesh
+        })?;
+        runs.push(("reference, explicit", lumped_reference));
         println!("\n{mud} m of mud pumping");
         table("peaks", &runs, &reference, |r| r.peaks);
         table(

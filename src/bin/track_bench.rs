@@ -5,7 +5,9 @@
 //! real-time factor (simulated seconds per wall second), peak resident
 //! memory, the machine's measured memory bandwidth and the ratio of the time
 //! per step to the time to read the factor twice (forward and backward
-//! solve) at that bandwidth. Then, for the unilateral base-subgrade
+//! solve) at that bandwidth. Then the same with the subgrade integrated
+//! explicitly (`explicit_soil`), without the memory column (the process's
+//! peak is the implicit models' by then). Then, for the unilateral base-subgrade
 //! contact, the median time per step of the car passing 6.3 m of mud
 //! pumping at 250 km/h, with the bilateral and the unilateral contact, and
 //! their ratio.
@@ -50,85 +52,18 @@ fn main() {
         "date: {}",
         std::env::var("BENCH_DATE").unwrap_or_else(|_| "(set BENCH_DATE)".into())
     );
-    let mut rows = Vec::new();
-    let speed = 250.0 / 3.6;
-    for length in [60.48f64, 100.8, 500.0] {
-        let centre = 5.04 * (length / 10.08).floor() + 2.52;
-        let p = TrackParams {
-            track_length: length,
-            monitor_x: centre,
-            mud_pumping: MudPumping {
-                start: centre,
-                ..TrackParams::default().mud_pumping
-            },
-            ..TrackParams::default()
-        };
-        let dt = p.dt;
-        let t = Instant::now();
-        let mut model = TrackModel::new(p).expect("default parameters are valid");
-        let setup = t.elapsed().as_secs_f64();
-        // The model factorized for dt when it was built: time a new
-        // factorization, for half the step, then go back to the kept one.
-        let t = Instant::now();
-        model.prepare_step(0.5 * dt).expect("factorization");
-        let factor_time = t.elapsed().as_secs_f64();
-        model.prepare_step(dt).expect("the kept factor");
-        let vehicle = VehicleParams::default();
-        let car = |time: f64| static_wheels(&vehicle, centre - 15.0 + speed * time);
-        model.equilibrate(&car(0.0)).expect("static solve");
-        let steps = 300;
-        let mut times = Vec::with_capacity(steps);
-        for n in 1..=steps {
-            let wheels = car(dt * n as f64);
-            let t = Instant::now();
-            model.step(dt, &wheels).expect("step");
-            times.push(t.elapsed().as_secs_f64());
-        }
-        let step = median(times);
-        rows.push((
-            length,
-            model.dof_count(),
-            model.factor_nnz(),
-            model.factor_layout(),
-            setup,
-            factor_time,
-            step,
-            dt,
-            peak_memory(),
-        ));
-    }
+    const LENGTHS: [f64; 3] = [60.48, 100.8, 500.0];
+    let rows: Vec<Row> = LENGTHS.iter().map(|&l| bench(l, false)).collect();
+    let explicit_rows: Vec<Row> = LENGTHS.iter().map(|&l| bench(l, true)).collect();
     // Measured after the models so that its buffer does not count in their peak memory.
     let bw = bandwidth();
     println!("memory read bandwidth: {:.2} GB/s (median of 7)", bw / 1e9);
-    println!(
-        "{:>7} {:>8} {:>10} {:>10} {:>9} {:>9} {:>10} {:>8} {:>9} {:>11}",
-        "length",
-        "DOFs",
-        "factor nz",
-        "layout",
-        "setup s",
-        "factor s",
-        "step ms",
-        "RTF",
-        "peak MB",
-        "step/read"
+    print_rows("soil integrated implicitly (the default)", &rows, bw);
+    print_rows(
+        "soil integrated explicitly (explicit_soil)",
+        &explicit_rows,
+        bw,
     );
-    for (length, dofs, nnz, layout, setup, factor_time, step, dt, peak) in rows {
-        let read_time = 2.0 * (nnz * 8) as f64 / bw;
-        println!(
-            "{:>7.1} {:>8} {:>10} {:>10} {:>9.3} {:>9.3} {:>10.3} {:>8.4} {:>9.0} {:>11.2}",
-            length,
-            dofs,
-            nnz,
-            layout,
-            setup,
-            factor_time,
-            1e3 * step,
-            dt / step,
-            peak.map_or(f64::NAN, |b| b as f64 / 1e6),
-            step / read_time
-        );
-    }
     println!();
     println!("car passing 6.3 m of mud pumping at 250 km/h, median ms per step over the passage:");
     println!(
@@ -145,6 +80,105 @@ fn main() {
             1e3 * unilateral,
             unilateral / bilateral,
             lifted
+        );
+    }
+}
+
+/// What one track's benchmark measured.
+struct Row {
+    length: f64,
+    dofs: usize,
+    nnz: usize,
+    layout: &'static str,
+    setup: f64,
+    factor_time: f64,
+    step: f64,
+    dt: f64,
+    peak: Option<u64>,
+}
+
+/// The car's four static wheel loads at 250 km/h for 300 steps on `length`
+/// m of default track, the soil explicit if `explicit_soil`.
+fn bench(length: f64, explicit_soil: bool) -> Row {
+    let speed = 250.0 / 3.6;
+    let centre = 5.04 * (length / 10.08).floor() + 2.52;
+    let p = TrackParams {
+        track_length: length,
+        monitor_x: centre,
+        mud_pumping: MudPumping {
+            start: centre,
+            ..TrackParams::default().mud_pumping
+        },
+        explicit_soil,
+        ..TrackParams::default()
+    };
+    let dt = p.dt;
+    let t = Instant::now();
+    let mut model = TrackModel::new(p).expect("default parameters are valid");
+    let setup = t.elapsed().as_secs_f64();
+    // The model factorized for dt when it was built: time a new
+    // factorization, for half the step, then go back to the kept one.
+    let t = Instant::now();
+    model.prepare_step(0.5 * dt).expect("factorization");
+    let factor_time = t.elapsed().as_secs_f64();
+    model.prepare_step(dt).expect("the kept factor");
+    let vehicle = VehicleParams::default();
+    let car = |time: f64| static_wheels(&vehicle, centre - 15.0 + speed * time);
+    model.equilibrate(&car(0.0)).expect("static solve");
+    let steps = 300;
+    let mut times = Vec::with_capacity(steps);
+    for n in 1..=steps {
+        let wheels = car(dt * n as f64);
+        let t = Instant::now();
+        model.step(dt, &wheels).expect("step");
+        times.push(t.elapsed().as_secs_f64());
+    }
+    Row {
+        length,
+        dofs: model.dof_count(),
+        nnz: model.factor_nnz(),
+        layout: model.factor_layout(),
+        setup,
+        factor_time,
+        step: median(times),
+        dt,
+        peak: (!explicit_soil).then(peak_memory).flatten(),
+    }
+}
+
+/// One table of [`Row`]s, `bw` the memory bandwidth, bytes/s.
+fn print_rows(title: &str, rows: &[Row], bw: f64) {
+    println!("{title}");
+    println!(
+        "{:>7} {:>8} {:>10} {:>10} {:>9} {:>9} {:>10} {:>8} {:>9} {:>11}",
+        "length",
+        "DOFs",
+        "factor nz",
+        "layout",
+        "setup s",
+        "factor s",
+        "step ms",
+        "RTF",
+        "peak MB",
+        "step/read"
+    );
+    for r in rows {
+        let read_time = 2.0 * (r.nnz * 8) as f64 / bw;
+        let peak = r
+            .peak
+            .map_or("-".to_owned(), |b| format!("{:.0}", b as f64 / 1e6));
+        println!(
+            "{:>7.1} {:>8} {:>10} {:>10} {:>9.3} {:>9.3} {:>10.3} {:>8.4} {:>9} {:>11.2}",
+            r.length,
+            r.dofs,
+            r.nnz,
+            r.layout,
+            r.setup,
+            r.factor_time,
+            1e3 * r.step,
+            r.dt / r.step,
+            peak,
+            r.step / read_time
         );
     }
 }

@@ -6,7 +6,7 @@
 //! displacement under the wheel, for comparison with the FMU.
 //!
 //! `track_run <track length> <monitor x> <mud start> <x0> <speed m/s>
-//! <force N> <stop s> <h s>`
+//! <force N> <stop s> <h s> [explicit soil 0 or 1]`
 
 use track_subgrade::params::MudPumping;
 use track_subgrade::{TrackModel, TrackParams, WheelLoad};
@@ -17,9 +17,9 @@ fn main() {
         .map(|s| s.parse::<f64>())
         .collect::<Result<Vec<f64>, _>>()
     {
-        Ok(v) if v.len() == 8 => v,
+        Ok(v) if v.len() == 8 || (v.len() == 9 && (v[8] == 0.0 || v[8] == 1.0)) => v,
         _ => {
-            eprintln!("usage: track_run <track length> <monitor x> <mud start> <x0> <speed> <force> <stop> <h>");
+            eprintln!("usage: track_run <track length> <monitor x> <mud start> <x0> <speed> <force> <stop> <h> [explicit soil 0 or 1]");
             std::process::exit(2);
         }
     };
@@ -33,6 +33,7 @@ fn main() {
             start: mud_start,
             ..TrackParams::default().mud_pumping
         },
+        explicit_soil: args.get(8) == Some(&1.0),
         ..TrackParams::default()
     };
     let substeps = (h / p.dt - 1e-9).ceil().max(1.0);

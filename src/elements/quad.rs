@@ -151,6 +151,12 @@ pub fn mass(coords: &[[f64; 2]; 4], material: &Material) -> Option<Matrix8> {
     Some(m)
 }
 
+/// The row-sum lumped (diagonal) form of a mass matrix: each node keeps
+/// the mass the consistent matrix gives it under a rigid translation.
+pub fn lumped(m: &Matrix8) -> Matrix8 {
+    Matrix8::from_diagonal(&m.column_sum())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -158,7 +158,7 @@ fn mismatch() -> ModelError {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::{TrackModel, TrackParams};
 
@@ -179,7 +179,7 @@ mod tests {
 
     /// Normwise backward error of x for A x = b:
     /// |b - A x| / (|A| |x| + |b|), infinity norms.
-    fn backward_error(pattern: &Pattern, a: &Values, x: &[f64], b: &[f64]) -> f64 {
+    pub(crate) fn backward_error(pattern: &Pattern, a: &Values, x: &[f64], b: &[f64]) -> f64 {
         let r: Vec<f64> = product(pattern, a, x)
             .iter()
             .zip(b)

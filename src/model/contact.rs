@@ -183,7 +183,7 @@ impl TrackModel {
             .zip(forces)
             .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
             .count();
-        let by_solve = 4 * loaded * self.mesh.dof_count > 2 * self.symbolic.factor_nnz();
+        let by_solve = 4 * loaded * self.mesh.dof_count > 2 * self.factor_nnz();
         self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
     }
 

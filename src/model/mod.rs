@@ -249,9 +249,15 @@ impl TrackModel {
         self.integrator.factorizations()
     }
 
-    /// Stored values of the Cholesky factor of the effective matrix.
+    /// Stored values of the Cholesky factor of the effective matrix (with
+    /// the explicit soil, of its reduced system).
     pub fn factor_nnz(&self) -> usize {
-        self.symbolic.factor_nnz()
+        self.integrator.factor_nnz(&self.symbolic)
+    }
+
+    /// The explicit soil's stable step, s (None with the soil implicit).
+    pub fn stable_step(&self) -> Option<f64> {
+        self.integrator.stable_step()
     }
 
     /// The factor's layout: "envelope" or "supernodal".

@@ -120,6 +120,11 @@ pub struct TrackParams {
     pub monitor_x: f64,
     /// Internal time step, s.
     pub dt: f64,
+    /// Whether the subgrade's continuum elements are integrated
+    /// explicitly (lumped mass, their forces from the step's predictor):
+    /// the step then solves only the track above and the interface rows,
+    /// and `dt` must not exceed the explicit part's stable step.
+    pub explicit_soil: bool,
     /// Largest displacement accepted as a result, m: beyond it the linear
     /// model is far outside its validity and a solve or step is a fault.
     pub displacement_limit: f64,
@@ -232,6 +237,7 @@ impl Default for TrackParams {
             },
             monitor_x: 249.48,
             dt: 1.0e-4,
+            explicit_soil: false,
             displacement_limit: 0.1,
             damping_ratio: 0.02,
             damping_f1: 5.0,

@@ -133,6 +133,7 @@ pub const BOOLEAN_PARAMETERS: &[BooleanParameter<TrackParams, TrackParam>] = &[
     boolean!(IrregularityEnabled, irregularity_enabled),
     boolean!(ContactUnilateral, contact_unilateral),
     boolean!(WindowEnabled, window_enabled),
+    boolean!(ExplicitSoil, explicit_soil),
 ];
 
 /// The track's parameter table.

@@ -72,6 +72,7 @@ pub fn public(key: TrackParam) -> (&'static str, &'static str) {
         WindowLength => ("window.length", "Length of the moving window, rounded down to whole slab periods (with window.enabled)"),
         WindowRearMargin => ("window.rearMargin", "Track the moving window keeps behind the rearmost loaded wheel (with window.enabled)"),
         WindowFrontMargin => ("window.frontMargin", "Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)"),
+        ExplicitSoil => ("solver.explicitSoil", "Integrate the subgrade's continuum elements explicitly, on a lumped mass, and the rest of the track implicitly: a step then solves only the track above the soil and the soil's top row. Elements not stable at solver.dt stay implicit; the lumped mass changes the dynamic peaks (docs/model.md)"),
     }
 }
 

@@ -1,0 +1,180 @@
+//! The effective matrix of the implicit-explicit step (explicit soil):
+//! M + gamma dt C_I + beta dt^2 K_I, where the rows of the dofs that only
+//! explicit elements join are diagonal. Those are solved by a division;
+//! the rest, the track above the soil and the soil's top row, form a
+//! reduced system with a factor of its own, far smaller than the whole
+//! matrix's.
+
+use crate::assembly::ImplicitPart;
+use crate::error::ModelError;
+use crate::factor::{Factor, Symbolic};
+use crate::sparse::{Pattern, Values};
+
+/// The split of the dofs and the reduced system's layout.
+pub struct Partition {
+    /// Dofs with a diagonal effective row.
+    diagonal: Vec<u32>,
+    /// Position of each diagonal dof's entry in the implicit pattern.
+    diagonal_source: Vec<usize>,
+    /// The reduced system's dof k is the model's `coupled[k]`.
+    coupled: Vec<u32>,
+    reduced: Pattern,
+    /// Position in the implicit pattern of each entry of `reduced`.
+    reduced_source: Vec<usize>,
+    symbolic: Symbolic,
+    /// The reduced right-hand side and solution.
+    work: Vec<f64>,
+    /// The explicit elements' stable step, s.
+    stable_step: f64,
+}
+
+impl Partition {
+    /// Splits the dofs of `part` and analyses the reduced pattern.
+    pub fn new(part: &ImplicitPart) -> Result<Partition, ModelError> {
+        let pattern = &part.pattern;
+        let n = pattern.n;
+        let column = |j: usize| pattern.col_ptr[j]..pattern.col_ptr[j + 1];
+        let is_diagonal = |j: usize| column(j).all(|p| pattern.rows[p] == j);
+        let mut index = vec![u32::MAX; n];
+        let (mut diagonal, mut diagonal_source, mut coupled) = (Vec::new(), Vec::new(), Vec::new());
+        for (j, index) in index.iter_mut().enumerate() {
+            if is_diagonal(j) {
+                diagonal.push(j as u32);
+                diagonal_source.push(pattern.col_ptr[j]);
+            } else {
+                *index = coupled.len() as u32;
+                coupled.push(j as u32);
+            }
+        }
+        let mut col_ptr = vec![0];
+        let (mut rows, mut reduced_source) = (Vec::new(), Vec::new());
+        for &j in &coupled {
+            for p in column(j as usize) {
+                // A coupled dof's column holds coupled dofs only: a dof it
+                // shares an implicit element with has an off-diagonal entry.
+                rows.push(index[pattern.rows[p]] as usize);
+                reduced_source.push(p);
+            }
+            col_ptr.push(rows.len());
+        }
+        let reduced = Pattern {
+            n: coupled.len(),
+            col_ptr,
+            rows,
+        };
+        let symbolic = Symbolic::analyse(&reduced)?;
+        Ok(Partition {
+            diagonal,
+            diagonal_source,
+            work: vec![0.0; coupled.len()],
+            coupled,
+            reduced,
+            reduced_source,
+            symbolic,
+            stable_step: part.stable_step,
+        })
+    }
+
+    /// The explicit elements' stable step, s.
+    pub fn stable_step(&self) -> f64 {
+        self.stable_step
+    }
+
+    /// Dofs solved in the reduced system.
+    pub fn coupled_dofs(&self) -> usize {
+        self.coupled.len()
+    }
+
+    /// The reduced system's analysis and pattern, for its factor.
+    pub fn reduced(&self) -> (&Symbolic, &Pattern) {
+        (&self.symbolic, &self.reduced)
+    }
+
+    /// The effective matrix `values` (on the implicit pattern) split into
+    /// the reduced system's values and the inverses of the diagonal rows.
+    pub fn split(&self, values: &Values) -> Result<(Values, Vec<f64>), ModelError> {
+        Ok((self.gather(values), self.diagonal_inverse(values)?))
+    }
+
+    /// Overwrites `rhs` with A^-1 rhs for the effective matrix A whose
+    /// reduced system `factor` factorizes and whose diagonal rows' inverses
+    /// are `diagonal_inverse`.
+    pub fn solve(&mut self, factor: &mut Factor, diagonal_inverse: &[f64], rhs: &mut [f64]) {
+        for (&i, d) in self.diagonal.iter().zip(diagonal_inverse) {
+            rhs[i as usize] *= d;
+        }
+        for (w, &i) in self.work.iter_mut().zip(&self.coupled) {
+            *w = rhs[i as usize];
+        }
+        factor.solve_in_place(&self.symbolic, &mut self.work);
+        for (&w, &i) in self.work.iter().zip(&self.coupled) {
+            rhs[i as usize] = w;
+        }
+    }
+
+    fn gather(&self, values: &Values) -> Values {
+        Values(self.reduced_source.iter().map(|&p| values.0[p]).collect())
+    }
+
+    fn diagonal_inverse(&self, values: &Values) -> Result<Vec<f64>, ModelError> {
+        self.diagonal_source
+            .iter()
+            .zip(&self.diagonal)
+            .map(|(&p, &i)| match values.0[p] {
+                d if d > 0.0 => Ok(d.recip()),
+                d => Err(ModelError::NotPositiveDefinite(format!(
+                    "the effective matrix's diagonal row {i} is {d:e}"
+                ))),
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::factor::tests::backward_error;
+    use crate::passage::centred_case;
+    use crate::{TrackModel, TrackParams};
+
+    /// The split solve solves the effective matrix itself: its residual,
+    /// with A x formed from the implicit pattern's values, is at the
+    /// round-off of a backward-stable Cholesky (1e-12 normwise, as the
+    /// whole factor's check in `factor`), on a track with mud pumping;
+    /// and the soil's interior is left to the division.
+    #[test]
+    fn the_split_solve_solves_the_effective_matrix() {
+        let model = TrackModel::new(TrackParams {
+            explicit_soil: true,
+            ..centred_case(60.48, 6.3)
+        })
+        .expect("a valid track");
+        let part = model.system().implicit.as_ref().expect("an implicit part");
+        let dt = 1e-4;
+        let a = part.mass.combine(
+            1.0,
+            &part.damping,
+            0.5 * dt,
+            &part.stiffness,
+            0.25 * dt * dt,
+        );
+        let mut partition = Partition::new(part).expect("a partition");
+        let (values, inverse) = partition.split(&a).expect("positive diagonal");
+        let (symbolic, reduced) = partition.reduced();
+        let mut factor = Factor::new(symbolic, reduced, &values).expect("positive definite");
+        let pattern = &part.pattern;
+        let b: Vec<f64> = (0..pattern.n)
+            .map(|i| ((i * 7919) % 1000) as f64 * 1e-3 - 0.5)
+            .collect();
+        let mut x = b.clone();
+        partition.solve(&mut factor, &inverse, &mut x);
+        let error = backward_error(pattern, &a, &x, &b);
+        println!(
+            "backward error {error:.2e}, {} of {} dofs coupled",
+            partition.coupled_dofs(),
+            pattern.n
+        );
+        assert!(error < 1e-12, "{error:e}");
+        assert!(partition.coupled_dofs() < pattern.n);
+    }
+}
