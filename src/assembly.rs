@@ -50,10 +50,11 @@ pub struct ImplicitPart {
     pub damping: Values,
     /// Stiffness of the implicit elements, N/m.
     pub stiffness: Values,
-    /// The largest step the explicit elements are stable at, s: the least
+    /// The step the explicit elements are shown stable up to, s: the least
     /// over them of 2 (sqrt(1 + xi^2) - xi) / omega, omega the highest
     /// frequency of the element on its lumped mass (which bounds the
-    /// mesh's) and xi the Rayleigh ratio there.
+    /// mesh's, so the bound is on the safe side) and xi the Rayleigh ratio
+    /// there; the bound falls with omega, so the highest mode sets it.
     pub stable_step: f64,
 }
 
@@ -169,11 +170,13 @@ fn for_each_element(
                 let m = quad::mass(&coords, material).ok_or_else(degenerate)?;
                 let lumped = is_soil && p.explicit_soil;
                 let m = if lumped { quad::lumped(&m) } else { m };
-                // Elements too small to be stable at the step (the half
-                // gaps at the track's ends) stay implicit.
+                // Elements too small to be stable at the step stay
+                // implicit (at the defaults, those of the half gaps at the
+                // track's ends). The margin admits the substeps a master's
+                // time grid makes a few ulp longer than `solver.dt`.
                 let explicit = lumped
                     .then(|| element_stable_step(&m, &k, &dofs, alpha, beta))
-                    .filter(|&stable| stable >= p.dt);
+                    .filter(|&stable| stable >= p.dt * (1.0 + crate::newmark::SAME_STEP));
                 let c_mat = m * alpha + k * beta;
                 visit(Contribution {
                     dofs: &dofs,

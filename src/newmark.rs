@@ -174,10 +174,18 @@ impl Newmark {
     /// Stored values of the factor of the effective matrix: with the
     /// explicit soil, of its reduced system's.
     pub fn factor_nnz(&self, symbolic: &Symbolic) -> usize {
-        self.partition
-            .as_ref()
-            .map_or(symbolic, |p| p.reduced().0)
-            .factor_nnz()
+        self.layout(symbolic).factor_nnz()
+    }
+
+    /// The layout of that factor, "envelope" or "supernodal".
+    pub fn factor_layout(&self, symbolic: &Symbolic) -> &'static str {
+        self.layout(symbolic).layout()
+    }
+
+    /// The analysis the effective matrix's factor is made on: the model's
+    /// `symbolic`, or the reduced system's.
+    fn layout<'a>(&'a self, symbolic: &'a Symbolic) -> &'a Symbolic {
+        self.partition.as_ref().map_or(symbolic, |p| p.reduced().0)
     }
 
     /// Factorizations of the effective matrix since [`Newmark::new`].
@@ -337,11 +345,14 @@ fn effective<'a>(
             let (layout, pattern) = partition.reduced();
             Ok((layout, pattern, values, inverse))
         }
-        _ => Ok((
+        (None, _) => Ok((
             symbolic,
             &system.pattern,
             effective_matrix(system, dt),
             Vec::new(),
+        )),
+        (Some(_), None) => Err(ModelError::Solver(
+            "a partition of the effective matrix without its implicit part".into(),
         )),
     }
 }
@@ -420,5 +431,71 @@ mod tests {
         };
         assert!(wide.u.iter().any(|&u| u != 0.0), "the load moved nothing");
         assert_eq!(bits(wide), bits(portable));
+    }
+
+    /// The stable step is a bound the explicit soil needs: stepped past
+    /// the mesh's true limit (twice the bound; without damping the true
+    /// limit lies about 1.4 times above the bound, the elements' own
+    /// masses being less than the nodes') with the refusal bypassed, free
+    /// vibration from a field exciting every mode grows past 1e6 times its
+    /// energy within 3000 steps, or diverges; at the bound the energy stays
+    /// below 10 times (as in `tests/explicit_soil.rs`). A first version
+    /// held the largest displacement to twice the initial; an undamped
+    /// field's modes add up to more than that (2.9 times at the bound), so
+    /// it measures energy, which a stable scheme bounds.
+    #[test]
+    fn the_explicit_soil_grows_past_its_limit_and_not_at_the_bound() {
+        let model = TrackModel::new(TrackParams {
+            explicit_soil: true,
+            damping_ratio: 0.0,
+            ..crate::passage::centred_case(60.48, 6.3)
+        })
+        .expect("an explicit-soil track");
+        let system = model.system();
+        let symbolic = Symbolic::analyse(&system.pattern).expect("a factor layout");
+        let bound = model.stable_step().expect("a stable step");
+        let n = system.pattern.n;
+        let field: Vec<f64> = (0..n)
+            .map(|i| 1e-6 * (((i * 7919) % 1000) as f64 / 500.0 - 1.0))
+            .collect();
+        let growth = |dt: f64| {
+            let mut newmark = Newmark::new(system, &symbolic, 1e-4).expect("factorized");
+            let (layout, pattern, values, diagonal) =
+                effective(system, &symbolic, newmark.partition.as_ref(), dt).expect("values");
+            let factor = Factor::new(layout, pattern, &values).expect("positive definite");
+            newmark.factors = vec![(dt, factor, diagonal)];
+            let mut state = Kinematics::zeros(n);
+            state.u.copy_from_slice(&field);
+            let initial = energy(system, &state);
+            let zero = vec![0.0; n];
+            let mut largest = initial;
+            for _ in 0..3000 {
+                if newmark.step(&symbolic, &mut state, &zero, 1.0).is_err() {
+                    return f64::INFINITY;
+                }
+                largest = largest.max(energy(system, &state));
+            }
+            largest / initial
+        };
+        let (at_bound, past) = (growth(bound), growth(2.0 * bound));
+        println!(
+            "largest energy over the initial: {at_bound:.3} at the bound, {past:e} at twice it"
+        );
+        assert!(at_bound < 10.0, "{at_bound}");
+        assert!(past > 1e6, "{past}");
+    }
+
+    /// 1/2 v^T M v + 1/2 u^T K u, J.
+    fn energy(system: &System, state: &Kinematics) -> f64 {
+        let pattern = &system.pattern;
+        let mut total = 0.0;
+        for col in 0..pattern.n {
+            for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
+                let row = pattern.rows[p];
+                total += 0.5 * system.mass.0[p] * state.v[row] * state.v[col];
+                total += 0.5 * system.stiffness.0[p] * state.u[row] * state.u[col];
+            }
+        }
+        total
     }
 }

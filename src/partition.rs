@@ -52,7 +52,9 @@ impl Partition {
             for p in column(j as usize) {
                 // A coupled dof's column holds coupled dofs only: a dof it
                 // shares an implicit element with has an off-diagonal entry.
-                rows.push(index[pattern.rows[p]] as usize);
+                let row = index[pattern.rows[p]];
+                debug_assert!(row != u32::MAX, "a diagonal dof in a coupled column");
+                rows.push(row as usize);
                 reduced_source.push(p);
             }
             col_ptr.push(rows.len());
@@ -134,6 +136,7 @@ impl Partition {
 mod tests {
     use super::*;
     use crate::factor::tests::backward_error;
+    use crate::newmark::{BETA, GAMMA};
     use crate::passage::centred_case;
     use crate::{TrackModel, TrackParams};
 
@@ -141,7 +144,9 @@ mod tests {
     /// with A x formed from the implicit pattern's values, is at the
     /// round-off of a backward-stable Cholesky (1e-12 normwise, as the
     /// whole factor's check in `factor`), on a track with mud pumping;
-    /// and the soil's interior is left to the division.
+    /// and every dof of the soil's second node row is left to the
+    /// division but in the columns next to the track's ends, whose
+    /// elements stay implicit.
     #[test]
     fn the_split_solve_solves_the_effective_matrix() {
         let model = TrackModel::new(TrackParams {
@@ -154,9 +159,9 @@ mod tests {
         let a = part.mass.combine(
             1.0,
             &part.damping,
-            0.5 * dt,
+            GAMMA * dt,
             &part.stiffness,
-            0.25 * dt * dt,
+            BETA * dt * dt,
         );
         let mut partition = Partition::new(part).expect("a partition");
         let (values, inverse) = partition.split(&a).expect("positive diagonal");
@@ -175,6 +180,14 @@ mod tests {
             pattern.n
         );
         assert!(error < 1e-12, "{error:e}");
-        assert!(partition.coupled_dofs() < pattern.n);
+        let soil = &model.mesh().soil;
+        for column in 2..soil.columns - 2 {
+            for dof in soil.node(1, column).into_iter().flatten() {
+                assert!(
+                    partition.diagonal.contains(&(dof as u32)),
+                    "soil dof {dof} in column {column} is coupled"
+                );
+            }
+        }
     }
 }

@@ -1,8 +1,7 @@
 //! The subgrade integrated explicitly (`explicit_soil`): stable at the
 //! stable step it reports, keeping implicit the elements `solver.dt` would
 //! make unstable, refusing any step above the stable step with the limit in
-//! the error, and agreeing with the implicit track where the two should
-//! agree (the static state, which no mass enters).
+//! the error, and lumping the soil's mass without changing it.
 
 use track_subgrade::error::{Input, InputValid};
 use track_subgrade::passage::centred_case;
@@ -35,10 +34,11 @@ fn energy(model: &TrackModel, state: &TrackState) -> f64 {
 /// mesh's highest, without damping (where the stable step is 2 / omega
 /// exactly) and with the default damping, a track stepping at exactly its
 /// stable step keeps its energy bounded over 3000 steps. An unstable scheme
-/// grows by a factor per step (about 1.15 at 1 % above the limit), so 10
-/// times the initial energy, the bound asserted, would be passed within a
-/// few hundred steps; a stable one stays within the few-fold ratio of its
-/// discrete energy to the physical one near the limit.
+/// grows by a factor per step, so 10 times the initial energy, the bound
+/// asserted, would be passed within a few hundred steps; a stable one stays
+/// within the few-fold ratio of its discrete energy to the physical one
+/// near the limit. (The stable step is a bound on the safe side; the unit
+/// test in `newmark` steps past the true limit and sees the growth.)
 #[test]
 fn free_vibration_at_the_stable_step_stays_bounded() {
     for damping_ratio in [0.0, 0.02] {
@@ -119,30 +119,60 @@ fn a_step_above_the_stable_step_is_refused() {
     assert_eq!(model.state(), before);
 }
 
-/// The static state has no mass in it: with the soil explicit it is the
-/// implicit track's to round-off (1e-12 of the largest displacement).
+/// Row-sum lumping keeps the soil's mass: a rigid vertical and a rigid
+/// horizontal translation of the soil carry the same kinetic energy with
+/// the soil explicit as implicit (1e-12 relative, round-off of the sums),
+/// and the soil's lumped mass has no entry off the diagonal. On the
+/// spring-dashpot bottom, where no soil dof is fixed: over a fixed bottom
+/// the consistent mass's coupling to the fixed nodes leaves the system,
+/// while lumping gives that mass to the free nodes above (3.660e6 against
+/// 3.902e6 kg for the horizontal translation over the default fixed
+/// bottom).
 #[test]
-fn the_static_state_is_the_implicit_tracks() {
-    let wheel = [WheelLoad {
-        x: 32.76,
-        force: 68.7e3,
-    }];
+fn lumping_keeps_the_soils_mass() {
     let [implicit, explicit] = [false, true].map(|explicit_soil| {
-        let mut model = TrackModel::new(TrackParams {
+        TrackModel::new(TrackParams {
             explicit_soil,
+            bottom_absorbing: true,
             ..centred_case(60.48, 6.3)
         })
-        .expect("a track");
-        model.equilibrate(&wheel).expect("static state");
-        model.state().displacement
+        .expect("a track")
     });
-    let largest = implicit.iter().fold(0.0f64, |m, u| m.max(u.abs()));
-    let difference = implicit
-        .iter()
-        .zip(&explicit)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    assert!(
-        difference <= 1e-12 * largest,
-        "{difference:e} of {largest:e}"
-    );
+    let soil = &explicit.mesh().soil;
+    for axis in 0..2 {
+        let mut moved = vec![false; explicit.dof_count()];
+        for row in 0..soil.rows() {
+            for column in 0..soil.columns {
+                if let Some(d) = soil.node(row, column)[axis] {
+                    moved[d] = true;
+                }
+            }
+        }
+        let [consistent, lumped] = [&implicit, &explicit].map(|model| {
+            let system = model.system();
+            let pattern = &system.pattern;
+            let mut total = 0.0;
+            for col in (0..pattern.n).filter(|&c| moved[c]) {
+                for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
+                    let row = pattern.rows[p];
+                    if moved[row] {
+                        assert!(
+                            !(model.params().explicit_soil
+                                && row != col
+                                && system.mass.0[p] != 0.0),
+                            "a lumped soil mass off the diagonal at ({row}, {col})"
+                        );
+                        total += system.mass.0[p];
+                    }
+                }
+            }
+            total
+        });
+        println!("axis {axis}: soil mass {consistent:.6e} consistent, {lumped:.6e} lumped");
+        assert!(consistent > 0.0);
+        assert!(
+            (lumped - consistent).abs() <= 1e-12 * consistent,
+            "{lumped} against {consistent}"
+        );
+    }
 }

@@ -262,7 +262,7 @@ impl TrackModel {
 
     /// The factor's layout: "envelope" or "supernodal".
     pub fn factor_layout(&self) -> &'static str {
-        self.symbolic.layout()
+        self.integrator.factor_layout(&self.symbolic)
     }
 
     /// The step size of the effective matrix in use, s.

@@ -122,8 +122,9 @@ pub struct TrackParams {
     pub dt: f64,
     /// Whether the subgrade's continuum elements are integrated
     /// explicitly (lumped mass, their forces from the step's predictor):
-    /// the step then solves only the track above and the interface rows,
-    /// and `dt` must not exceed the explicit part's stable step.
+    /// the step then solves only the track above and the soil's top row.
+    /// Elements not stable at `dt` stay implicit; a step longer than the
+    /// model's stable step ([`crate::TrackModel::stable_step`]) is refused.
     pub explicit_soil: bool,
     /// Largest displacement accepted as a result, m: beyond it the linear
     /// model is far outside its validity and a solve or step is a fault.
