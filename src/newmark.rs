@@ -488,14 +488,7 @@ mod tests {
     /// 1/2 v^T M v + 1/2 u^T K u, J.
     fn energy(system: &System, state: &Kinematics) -> f64 {
         let pattern = &system.pattern;
-        let mut total = 0.0;
-        for col in 0..pattern.n {
-            for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
-                let row = pattern.rows[p];
-                total += 0.5 * system.mass.0[p] * state.v[row] * state.v[col];
-                total += 0.5 * system.stiffness.0[p] * state.u[row] * state.u[col];
-            }
-        }
-        total
+        let (u, v) = (&state.u, &state.v);
+        0.5 * system.mass.form(pattern, v, v) + 0.5 * system.stiffness.form(pattern, u, u)
     }
 }

@@ -89,6 +89,19 @@ impl Values {
         Ok(())
     }
 
+    /// x^T A y for the symmetric matrix A with these values on `pattern`
+    /// (both triangles stored): with x = y = u, twice the energy of u, in
+    /// the unit of A times those of x and y.
+    pub fn form(&self, pattern: &Pattern, x: &[f64], y: &[f64]) -> f64 {
+        (0..pattern.n)
+            .map(|col| {
+                (pattern.col_ptr[col]..pattern.col_ptr[col + 1])
+                    .map(|p| x[pattern.rows[p]] * self.0[p] * y[col])
+                    .sum::<f64>()
+            })
+            .sum()
+    }
+
     /// a * self + b * other + c * third, entry by entry.
     pub fn combine(&self, a: f64, other: &Values, b: f64, third: &Values, c: f64) -> Values {
         Values(

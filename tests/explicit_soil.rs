@@ -18,16 +18,8 @@ fn explicit(mud: f64) -> TrackParams {
 fn energy(model: &TrackModel, state: &TrackState) -> f64 {
     let system = model.system();
     let pattern = &system.pattern;
-    let mut total = 0.0;
-    for col in 0..pattern.n {
-        for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
-            let row = pattern.rows[p];
-            total += 0.5 * system.mass.0[p] * state.velocity[row] * state.velocity[col];
-            total +=
-                0.5 * system.stiffness.0[p] * state.displacement[row] * state.displacement[col];
-        }
-    }
-    total
+    let (u, v) = (&state.displacement, &state.velocity);
+    0.5 * system.mass.form(pattern, v, v) + 0.5 * system.stiffness.form(pattern, u, u)
 }
 
 /// Released from a displacement field that excites every mode up to the

@@ -5,7 +5,6 @@
 
 use track_subgrade::passage::centred_case;
 use track_subgrade::passage::static_wheels;
-use track_subgrade::sparse::{Pattern, Values};
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams, TrackState, WheelLoad};
 
@@ -92,14 +91,11 @@ struct Passage {
 fn energy(m: &TrackModel) -> f64 {
     let s = m.state();
     let sys = m.system();
-    0.5 * product(&sys.pattern, &sys.mass, &s.velocity, &s.velocity)
+    0.5 * sys.mass.form(&sys.pattern, &s.velocity, &s.velocity)
         + 0.5
-            * product(
-                &sys.pattern,
-                &sys.stiffness,
-                &s.displacement,
-                &s.displacement,
-            )
+            * sys
+                .stiffness
+                .form(&sys.pattern, &s.displacement, &s.displacement)
         + m.contact_potential_excess()
 }
 
@@ -119,7 +115,7 @@ fn dissipation(m: &TrackModel, before: &TrackState, after: &TrackState) -> f64 {
         .map(|(a, b)| 0.5 * (a + b))
         .collect();
     let sys = m.system();
-    product(&sys.pattern, &sys.damping, &du, &v_mean)
+    sys.damping.form(&sys.pattern, &du, &v_mean)
 }
 
 /// A car's wheel loads passing the 6.3 m void at `speed` km/h with step
@@ -225,17 +221,6 @@ fn a_car_passing_a_void_lifts_the_base_beside_it_and_converges_in_time() {
         );
         assert!(fine.imbalance < coarse.imbalance, "{speed} km/h");
     }
-}
-
-/// x^T A y for a matrix on `pattern`.
-fn product(pattern: &Pattern, a: &Values, x: &[f64], y: &[f64]) -> f64 {
-    (0..pattern.n)
-        .map(|col| {
-            (pattern.col_ptr[col]..pattern.col_ptr[col + 1])
-                .map(|p| x[pattern.rows[p]] * a.0[p] * y[col])
-                .sum::<f64>()
-        })
-        .sum()
 }
 
 /// Largest energy imbalance, J, and the work of the load, J, of a wheel
