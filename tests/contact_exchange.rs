@@ -11,20 +11,29 @@
 use track_subgrade::exchange::{worst_error, Exchange};
 use track_subgrade::vehicle::{VehicleParams, WHEELS};
 
-#[test]
-fn contact_inside_exchange_stays_within_one_percent_of_the_reference() {
+/// Every case under `exchange`, each against its iterative reference.
+fn stays_within_one_percent_of_the_reference(exchange: Exchange) {
     let load = VehicleParams::default().weight() / WHEELS as f64;
-    for exchange in [Exchange::Jacobi, Exchange::GaussSeidel] {
-        for (mud, kmh) in [(0.0, 250.0), (6.3, 250.0), (0.0, 350.0), (6.3, 350.0)] {
-            let error = worst_error(mud, kmh, exchange, 1e-4, 1e-4).expect("runs");
-            println!(
-                "{exchange:?}, mud {mud} m, {kmh} km/h: largest force error {:.3} kN",
-                error / 1e3
-            );
-            assert!(
-                error < 0.01 * load,
-                "{exchange:?}, mud {mud} m, {kmh} km/h: {error:.0} N off the iterative reference"
-            );
-        }
+    for (mud, kmh) in [(0.0, 250.0), (6.3, 250.0), (0.0, 350.0), (6.3, 350.0)] {
+        let error = worst_error(mud, kmh, exchange, 1e-4, 1e-4).expect("runs");
+        println!(
+            "{exchange:?}, mud {mud} m, {kmh} km/h: largest force error {:.3} kN",
+            error / 1e3
+        );
+        assert!(
+            error < 0.01 * load,
+            "{exchange:?}, mud {mud} m, {kmh} km/h: {error:.0} N off the iterative reference"
+        );
     }
+}
+
+// One test per exchange, so that the test threads share the cases.
+#[test]
+fn the_jacobi_contact_inside_exchange_stays_within_one_percent_of_the_reference() {
+    stays_within_one_percent_of_the_reference(Exchange::Jacobi);
+}
+
+#[test]
+fn the_gauss_seidel_contact_inside_exchange_stays_within_one_percent_of_the_reference() {
+    stays_within_one_percent_of_the_reference(Exchange::GaussSeidel);
 }

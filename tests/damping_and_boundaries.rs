@@ -341,25 +341,39 @@ fn predicted_ratio(samples: &[f64], dt: f64, p: &TrackParams, virtual_depth: f64
 }
 
 #[test]
-fn a_pulse_meets_the_spring_dashpot_bottom_as_lysmer_kuhlemeyer_theory_says() {
+fn a_fixed_bottom_reflects_the_whole_pulse() {
     let (incident, reflected, _, _) = pulse(false, 10.0);
     let ratio = reflected / incident;
     println!(
         "fixed bottom: reflected {ratio:.4} of the incident energy (the measurement's own error)"
     );
     assert!((ratio - 1.0).abs() < 0.02, "fixed bottom: {ratio}");
+}
+
+/// The spring-dashpot bottom at virtual depth `t` m reflects the energy
+/// Lysmer-Kuhlemeyer theory gives.
+fn meets_the_spring_dashpot_bottom(t: f64) {
     let p = homogeneous(1.0e8, 0.1, 15.7);
-    for t in [0.5, 2.0] {
-        let (incident, reflected, samples, c_p) = pulse(true, t);
-        let ratio = reflected / incident;
-        let theory = predicted_ratio(&samples, p.dt, &p, t, c_p);
-        println!(
-            "virtual depth {t} m: reflected {ratio:.4} of the incident energy, theory {theory:.4} ({:+.1} %)",
-            100.0 * (ratio / theory - 1.0)
-        );
-        assert!(
-            (ratio / theory - 1.0).abs() < 0.10,
-            "t = {t}: {ratio} vs {theory}"
-        );
-    }
+    let (incident, reflected, samples, c_p) = pulse(true, t);
+    let ratio = reflected / incident;
+    let theory = predicted_ratio(&samples, p.dt, &p, t, c_p);
+    println!(
+        "virtual depth {t} m: reflected {ratio:.4} of the incident energy, theory {theory:.4} ({:+.1} %)",
+        100.0 * (ratio / theory - 1.0)
+    );
+    assert!(
+        (ratio / theory - 1.0).abs() < 0.10,
+        "t = {t}: {ratio} vs {theory}"
+    );
+}
+
+// One test per bottom, so that the test threads share the three pulses.
+#[test]
+fn a_pulse_meets_a_stiff_spring_dashpot_bottom_as_lysmer_kuhlemeyer_theory_says() {
+    meets_the_spring_dashpot_bottom(0.5);
+}
+
+#[test]
+fn a_pulse_meets_a_soft_spring_dashpot_bottom_as_lysmer_kuhlemeyer_theory_says() {
+    meets_the_spring_dashpot_bottom(2.0);
 }

@@ -8,11 +8,14 @@
 
 use std::ffi::CString;
 use std::ptr;
+use std::sync::OnceLock;
 
 use fmi2::types::fmi2Status::fmi2OK;
 use fmi2::types::*;
+use fmi2::variables::VariableTable;
 use track_fmu::contact_exports::*;
 use track_fmu::contact_table;
+use track_fmu::Binding;
 
 const WHEELS: usize = 4;
 const DT: f64 = 1e-4;
@@ -22,6 +25,20 @@ const OFFSETS: [f64; WHEELS] = [0.0, 2.5, 17.5, 20.0];
 /// compression under the static load on intact track.
 const WHEEL_Z: f64 = 0.9e-3;
 
+/// The contact track's variable table, built once: building it formats
+/// every name, which costs more than a track step.
+fn table() -> &'static VariableTable<Binding> {
+    static TABLE: OnceLock<VariableTable<Binding>> = OnceLock::new();
+    TABLE.get_or_init(|| contact_table(WHEELS))
+}
+
+fn vr(name: &str) -> u32 {
+    table()
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
 struct Slave {
     c: fmi2Component,
     _callbacks: Box<fmi2CallbackFunctions>,
@@ -29,7 +46,7 @@ struct Slave {
 
 impl Slave {
     fn set(&self, name: &str, value: f64) {
-        let r = contact_table(WHEELS).by_name(name).unwrap().vr;
+        let r = vr(name);
         // SAFETY: one reference and one value, both live.
         assert_eq!(
             unsafe { fmi2SetReal(self.c, &r, 1, &value) },
@@ -39,7 +56,7 @@ impl Slave {
     }
 
     fn get(&self, name: &str) -> f64 {
-        let r = contact_table(WHEELS).by_name(name).unwrap().vr;
+        let r = vr(name);
         let mut v = f64::NAN;
         // SAFETY: one reference and one slot, both live.
         assert_eq!(
@@ -62,7 +79,7 @@ impl Slave {
     fn started(length: f64, monitor: f64, window: bool, lead: f64) -> Self {
         let callbacks = Box::new(fmi2CallbackFunctions::silent());
         let name = CString::new("contact").unwrap();
-        let guid = CString::new(contact_table(WHEELS).guid()).unwrap();
+        let guid = CString::new(table().guid()).unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {
             fmi2Instantiate(
@@ -89,7 +106,7 @@ impl Slave {
         s.set("mudPumping.start", monitor - 3.15);
         s.set("mudPumping.length", 6.3);
         s.set("monitor.x", monitor);
-        let r = contact_table(WHEELS).by_name("window.enabled").unwrap().vr;
+        let r = vr("window.enabled");
         let on = fmi2Boolean::from(window);
         // SAFETY: one reference and one value, both live.
         assert_eq!(unsafe { fmi2SetBoolean(s.c, &r, 1, &on) }, fmi2OK);

@@ -6,12 +6,14 @@
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr;
-use std::sync::Mutex;
+use std::sync::{Mutex, OnceLock};
 
 use fmi2::state_machine::{State, ALL_CALLS};
 use fmi2::types::*;
+use fmi2::variables::VariableTable;
 use track_fmu::exports::*;
-use track_fmu::variables::{table, WHEELS};
+use track_fmu::variables::WHEELS;
+use track_fmu::Binding;
 
 extern "C" {
     fn fmi2_test_logger(
@@ -66,12 +68,19 @@ pub struct Host {
     pub c: fmi2Component,
 }
 
+/// The track's variable table, built once: building it formats every
+/// name, which costs more than a track step.
+pub fn table() -> &'static VariableTable<Binding> {
+    static TABLE: OnceLock<VariableTable<Binding>> = OnceLock::new();
+    TABLE.get_or_init(|| track_fmu::variables::table(WHEELS))
+}
+
 pub fn guid() -> CString {
-    CString::new(table(WHEELS).guid()).unwrap()
+    CString::new(table().guid()).unwrap()
 }
 
 pub fn vr(name: &str) -> fmi2ValueReference {
-    table(WHEELS)
+    table()
         .by_name(name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .vr
@@ -184,7 +193,7 @@ impl Host {
 
     /// [`Host::outputs`], or `None` where fmi2GetReal does not return fmi2OK.
     pub fn try_outputs(&self) -> Option<Vec<f64>> {
-        let t = table(WHEELS);
+        let t = table();
         let refs: Vec<u32> = t
             .variables
             .iter()
