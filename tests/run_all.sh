@@ -36,8 +36,8 @@ fi
 FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash tests/fuzz.sh
 cargo run --release -p fmu_build
 # A 64-wheel track beside them, for the test of a train's build in fmpy,
-# and the train pair of two cars (an 8-wheel contact track and a two-car
-# vehicle).
+# and the train pairs of two cars (an 8-wheel contact track and a two-car
+# force-in vehicle; an 8-wheel track and a two-car rail-in vehicle).
 cargo run --release -p fmu_build -- --wheels 64 --linux-only
 cargo run --release -p fmu_build -- --cars 2 --linux-only
 # fmu_build writes the FMUs and the SSP to <workspace>/target/fmu whatever

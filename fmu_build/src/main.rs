@@ -14,9 +14,10 @@
 //! (SSP 1.0), and the FMUs' compatibility information under
 //! `target/fmu/compatibility` (see `compatibility`).
 //!
-//! `--cars N` (2, 4, 8 or 16) builds only the train pair:
+//! `--cars N` (2, 4, 8 or 16) builds only the train pairs:
 //! `TrackSubgradeContact-<4N>wheels.fmu`, `VehicleCRH2CForceIn-<N>cars.fmu`
-//! and the system of the two, `VehicleTrackContact-<N>cars.ssp`.
+//! and the system of the two, `VehicleTrackContact-<N>cars.ssp`; and
+//! `TrackSubgrade-<4N>wheels.fmu` and `VehicleCRH2C-<N>cars.fmu`.
 //!
 //! Each FMU has an FMI 3.0 sibling of the same name under
 //! `target/fmu/fmi3/`, with the same binaries (they export both versions'
@@ -37,8 +38,8 @@ mod platform;
 use platform::Platform;
 
 const DEFAULT_WHEELS: usize = 4;
-/// The train lengths `--cars` builds (`vehicle_force_in_cdylib`'s
-/// features), each on a contact track of 4 wheels per car.
+/// The train lengths `--cars` builds (the vehicle cdylibs' features), each
+/// on a track of 4 wheels per car.
 const TRAIN_CARS: [usize; 4] = [2, 4, 8, 16];
 
 fn workspace_root() -> PathBuf {
@@ -201,8 +202,9 @@ fn write_committed(root: &Path, dir: &str, xml: &str) -> Result<(), String> {
     fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())
 }
 
-fn track(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    let wheels = options.wheels;
+/// TrackSubgrade.fmu for `wheels` wheels (`TrackSubgrade-<wheels>wheels.fmu`
+/// but for the default four).
+fn track(root: &Path, options: &Options, wheels: usize) -> Result<[PathBuf; 2], String> {
     // `wheels-4` is the default feature; other counts replace it.
     let features = (wheels != DEFAULT_WHEELS).then(|| format!("wheels-{wheels}"));
     let bins = binaries(root, "track_fmu_cdylib", features.as_deref(), options)?;
@@ -249,23 +251,26 @@ fn contact_track(root: &Path, options: &Options, wheels: usize) -> Result<[PathB
     )
 }
 
-fn vehicle(root: &Path, options: &Options) -> Result<[PathBuf; 2], String> {
-    let bins = binaries(root, "vehicle_fmu_cdylib", None, options)?;
+/// VehicleCRH2C.fmu: the half car on the rail, the companion of
+/// TrackSubgrade.fmu; for more than one car the train
+/// `VehicleCRH2C-<cars>cars.fmu`.
+fn vehicle(root: &Path, options: &Options, cars: usize) -> Result<[PathBuf; 2], String> {
+    let features = (cars > 1).then(|| format!("cars-{cars}"));
+    let bins = binaries(root, "vehicle_fmu_cdylib", features.as_deref(), options)?;
     let extras = Extras {
         html: fmu_build::vehicle_documentation::generate(),
         png: fmu_build::model_png::vehicle(false),
     };
-    let xml = Fmi::BOTH.map(md::generate_vehicle);
-    let committed = Some("modelDescription/VehicleCRH2C");
-    pack_both(
-        root,
-        "VehicleCRH2C",
-        "VehicleCRH2C.fmu",
-        &bins,
-        xml,
-        extras,
-        committed,
-    )
+    let xml = Fmi::BOTH.map(|v| md::generate_vehicle(cars, v));
+    let (file, committed) = if cars == 1 {
+        (
+            "VehicleCRH2C.fmu".to_owned(),
+            Some("modelDescription/VehicleCRH2C"),
+        )
+    } else {
+        (format!("VehicleCRH2C-{cars}cars.fmu"), None)
+    };
+    pack_both(root, "VehicleCRH2C", &file, &bins, xml, extras, committed)
 }
 
 /// VehicleCRH2CForceIn.fmu: the half car driven by wheel forces, the
@@ -330,23 +335,37 @@ fn output_dir(root: &Path) -> Result<PathBuf, String> {
     Ok(out)
 }
 
-/// The train pair for `cars` cars: `TrackSubgradeContact-<4 cars>wheels.fmu`
+/// The train pairs for `cars` cars: `TrackSubgradeContact-<4 cars>wheels.fmu`
 /// and `VehicleCRH2CForceIn-<cars>cars.fmu`, with their FMI 3.0 siblings,
-/// and the system of the two, `VehicleTrackContact-<cars>cars.ssp`.
+/// and the system of the two, `VehicleTrackContact-<cars>cars.ssp`; and
+/// `TrackSubgrade-<4 cars>wheels.fmu` and `VehicleCRH2C-<cars>cars.fmu`,
+/// with theirs.
 fn train(root: &Path, options: &Options, cars: usize) -> Result<Vec<PathBuf>, String> {
     use fmu_build::ssp;
-    let [track, track3] = contact_track(root, options, 4 * cars)?;
-    let [vehicle, vehicle3] = force_in_vehicle(root, options, cars)?;
+    let [contact, contact3] = contact_track(root, options, 4 * cars)?;
+    let [force_in, force_in3] = force_in_vehicle(root, options, cars)?;
     let pair = system(
         root,
         &ssp::train_system_name(cars),
         ssp::generate_train(cars),
         [
-            ("TrackSubgradeContact", &track),
-            ("VehicleCRH2CForceIn", &vehicle),
+            ("TrackSubgradeContact", &contact),
+            ("VehicleCRH2CForceIn", &force_in),
         ],
     )?;
-    Ok(vec![track, vehicle, track3, vehicle3, pair])
+    let [rail_in_track, rail_in_track3] = track(root, options, 4 * cars)?;
+    let [rail_in, rail_in3] = vehicle(root, options, cars)?;
+    Ok(vec![
+        contact,
+        force_in,
+        contact3,
+        force_in3,
+        pair,
+        rail_in_track,
+        rail_in,
+        rail_in_track3,
+        rail_in3,
+    ])
 }
 
 fn run() -> Result<Vec<PathBuf>, String> {
@@ -355,13 +374,13 @@ fn run() -> Result<Vec<PathBuf>, String> {
     if let Some(cars) = options.cars {
         return train(&root, &options, cars);
     }
-    let [track, track3] = track(&root, &options)?;
+    let [track, track3] = track(&root, &options, options.wheels)?;
     // The vehicles and systems have four wheels: a track of another wheel
     // count is built alone, next to them.
     if options.wheels != DEFAULT_WHEELS {
         return Ok(vec![track, track3]);
     }
-    let [vehicle, vehicle3] = vehicle(&root, &options)?;
+    let [vehicle, vehicle3] = vehicle(&root, &options, 1)?;
     use fmu_build::ssp;
     let [contact, contact3] = contact_track(&root, &options, DEFAULT_WHEELS)?;
     let [force_in, force_in3] = force_in_vehicle(&root, &options, 1)?;

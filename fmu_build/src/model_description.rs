@@ -53,8 +53,15 @@ pub fn contact_description(wheels: usize) -> String {
     )
 }
 
-/// VehicleCRH2C.fmu's description.
-pub const VEHICLE_DESCRIPTION: &str = "CRH2C car as a 10-DOF half car on one rail with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out";
+/// VehicleCRH2C.fmu's description for a train of `cars` cars.
+pub fn vehicle_description(cars: usize) -> String {
+    let contact = "with Hertzian wheel-rail contact: rail displacement and irregularity in, wheel-rail forces out";
+    if cars == 1 {
+        format!("CRH2C car as a 10-DOF half car on one rail {contact}")
+    } else {
+        format!("A train of {cars} CRH2C cars, each a 10-DOF half car on one rail {contact}")
+    }
+}
 
 /// VehicleCRH2CForceIn.fmu's description for a train of `cars` cars.
 pub fn force_in_description(cars: usize) -> String {
@@ -104,13 +111,17 @@ pub fn generate_contact(wheels: usize, version: Fmi) -> io::Result<String> {
     generate_in(version, &table, &contact_description(wheels))
 }
 
-/// The vehicle FMU's modelDescription.xml.
-pub fn generate_vehicle(version: Fmi) -> io::Result<String> {
-    generate_in(
-        version,
-        &vehicle_fmu::variables::table(),
-        VEHICLE_DESCRIPTION,
-    )
+/// The vehicle FMU's modelDescription.xml for a train of `cars` cars
+/// (one: `VehicleCRH2C`).
+pub fn generate_vehicle(cars: usize, version: Fmi) -> io::Result<String> {
+    let description = vehicle_description(cars);
+    if cars == 1 {
+        generate_in(version, &vehicle_fmu::variables::table(), &description)
+    } else {
+        use vehicle_fmu::variables::Interface;
+        let table = vehicle_fmu::train::train_table(Interface::RailIn, cars);
+        generate_in(version, &table, &description)
+    }
 }
 
 /// The force-in vehicle FMU's modelDescription.xml for a train of `cars`
@@ -123,7 +134,7 @@ pub fn generate_force_in_vehicle(cars: usize, version: Fmi) -> io::Result<String
     } else {
         generate_in(
             version,
-            &vehicle_fmu::train::train_table(cars),
+            &vehicle_fmu::train::train_table(vehicle_fmu::variables::Interface::ForceIn, cars),
             &description,
         )
     }

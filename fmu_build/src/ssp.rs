@@ -286,7 +286,7 @@ pub fn train_system_name(cars: usize) -> String {
 /// up to whole slab periods (docs/performance.md times trains on such
 /// windows).
 pub fn generate_train(cars: usize) -> io::Result<String> {
-    let vehicle = train_table(cars);
+    let vehicle = train_table(Interface::ForceIn, cars);
     let track = track_fmu::contact_table(vehicle_wheels(&vehicle));
     let links = contact_connections(&track, &vehicle)?;
     let step = VEHICLE_TRACK_CONTACT.step;
@@ -694,7 +694,7 @@ mod tests {
     /// wheel of the same number, and moves the case by the train's length.
     #[test]
     fn in_the_train_system_every_input_is_fed_by_one_output() {
-        let vehicle = train_table(2);
+        let vehicle = train_table(Interface::ForceIn, 2);
         let track = track_fmu::contact_table(8);
         let links = contact_connections(&track, &vehicle).expect("connections");
         assert_eq!(links.len(), 7 * 8 + 1);

@@ -52,7 +52,7 @@ fn committed_contact_model_description_is_current() {
 
 #[test]
 fn committed_vehicle_model_description_is_current() {
-    let fresh = fmu_build::model_description::generate_vehicle(Fmi::V2).expect("generation");
+    let fresh = fmu_build::model_description::generate_vehicle(1, Fmi::V2).expect("generation");
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../modelDescription/VehicleCRH2C/modelDescription.xml");
     let committed =
@@ -102,7 +102,7 @@ fn committed_fmi3_model_descriptions_are_current() {
     let fmus = [
         ("TrackSubgrade", md::generate(4, Fmi::V3)),
         ("TrackSubgradeContact", md::generate_contact(4, Fmi::V3)),
-        ("VehicleCRH2C", md::generate_vehicle(Fmi::V3)),
+        ("VehicleCRH2C", md::generate_vehicle(1, Fmi::V3)),
         (
             "VehicleCRH2CForceIn",
             md::generate_force_in_vehicle(1, Fmi::V3),

@@ -3,8 +3,8 @@
 //! [`VehicleFmu`] takes the rail and holds the Hertz contact (`cdylib/`
 //! makes it `VehicleCRH2C.so`); [`ForceInVehicle`] takes the wheel forces
 //! of a track that holds the contact (`force_in_cdylib/`,
-//! `VehicleCRH2CForceIn.so`); [`ForceInTrain`] is a train of those cars
-//! (`force_in_cdylib/` with a `cars-N` feature).
+//! `VehicleCRH2CForceIn.so`); [`ForceInTrain`] and [`RailInTrain`] are
+//! trains of those cars (either cdylib with a `cars-N` feature).
 
 mod force_in_model;
 mod model;
@@ -14,7 +14,7 @@ pub mod variables;
 
 pub use force_in_model::{ForceInSnapshot, ForceInVehicle};
 pub use model::VehicleFmu;
-pub use train::ForceInTrain;
+pub use train::{ForceInTrain, RailInTrain};
 
 /// The vehicle's 34 C functions with Rust-mangled names, for the tests;
 /// the cdylib exports the same functions unmangled.
@@ -35,4 +35,11 @@ pub mod force_in_exports {
 pub mod train_exports {
     #![allow(non_snake_case, clippy::missing_safety_doc)]
     fmi2::fmi2_functions!(crate::ForceInTrain<2>);
+}
+
+/// A two-car train of rail-in cars' 34 C functions with Rust-mangled
+/// names, for the tests.
+pub mod rail_in_train_exports {
+    #![allow(non_snake_case, clippy::missing_safety_doc)]
+    fmi2::fmi2_functions!(crate::RailInTrain<2>);
 }

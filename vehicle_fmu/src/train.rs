@@ -1,17 +1,20 @@
-//! `VehicleCRH2CForceIn` for a train: `CARS` of the force-in cars of
-//! [`ForceInVehicle`] one behind the other, `train.carSpacing` apart (the
-//! distance between like wheels of neighbouring cars). The cars share
-//! their parameters and are coupled only through the track: the couplers
-//! carry no vertical force, as is usual in vertical vehicle–track
-//! dynamics. Each car is the single-car model, unchanged, fed its own
-//! wheels' inputs and the common `track.time`, so a train of one car is
-//! `VehicleCRH2CForceIn` and car k of a train is that FMU started
-//! (k - 1) `train.carSpacing` behind.
+//! A train of `CARS` cars of one kind, one behind the other,
+//! `train.carSpacing` apart (the distance between like wheels of
+//! neighbouring cars): [`ForceInTrain`] of the force-in cars of
+//! [`ForceInVehicle`] (`VehicleCRH2CForceIn`), [`RailInTrain`] of the
+//! rail-in cars of [`VehicleFmu`] (`VehicleCRH2C`). The cars share their
+//! parameters and are coupled only through the track: the couplers carry
+//! no vertical force, as is usual in vertical vehicle–track dynamics. Each
+//! car is the single-car model, unchanged, fed its own wheels' inputs (and
+//! the common `track.time` of the force-in car), so a train of one car is
+//! the single-car FMU and car k of a train is that FMU started (k - 1)
+//! `train.carSpacing` behind.
 //!
 //! Variables: `wheel[i]` for i = 1..4 CARS at the single car's value
 //! references (100 + 10 (i - 1) + k), `car[c].body.z`, `.a`, `.pitch` at
-//! 3 (c - 1) + 1..3, `track.time` and the parameters as in the single
-//! car, `vehicle.startX` being car 1's, and `train.carSpacing` at 1900.
+//! 3 (c - 1) + 1..3, the parameters as in the single car, `vehicle.startX`
+//! being car 1's, `wheel[i].flat.depth` of the rail-in car for every
+//! wheel of the train (1910 + i - 1), and `train.carSpacing` at 1900.
 
 use fmi2::bytes::{Reader, Writer};
 use fmi2::error::ModelFailure;
@@ -21,13 +24,13 @@ use fmi2::variables::{parameter, Kind, Start, Variable, VariableTable};
 use track_subgrade::vehicle::WHEELS;
 use track_subgrade::vehicle_settings::{VehicleParam, VehicleSettings};
 
-use crate::force_in_model::{ForceInSnapshot, ForceInVehicle};
-use crate::variables::{real_parameter_count, real_parameter_key, table_for, Binding, Interface};
-use crate::variables::{wheel_variables, UNITS};
+use track_subgrade::wheel_flat::FlatField;
 
-/// Input slots of one car in its own table: zRail, eta and F per wheel,
-/// then `track.time`.
-const CAR_SLOTS: usize = 3 * WHEELS + 1;
+use crate::force_in_model::ForceInVehicle;
+use crate::model::VehicleFmu;
+use crate::variables::{flat_variable, real_parameter_count, real_parameter_key, table_for};
+use crate::variables::{wheel_variables, Binding, Interface, UNITS};
+
 /// Body outputs per car (z, a, pitch) at value references 1..=3 of car 1.
 const BODY_OUTPUTS: u32 = 3;
 
@@ -50,8 +53,9 @@ pub enum TrainBinding {
 
 /// The train's binding of `binding`, a single car's binding whose wheel
 /// index counts the wheels of the whole train: wheel i is wheel i mod 4 of
-/// car i / 4 (0-based); parameters and `track.time` are shared. None for
-/// the body outputs, which every car has.
+/// car i / 4 (0-based), and so is the depth of its flat; the other
+/// parameters and `track.time` are shared. None for the body outputs,
+/// which every car has.
 pub fn train_binding(binding: Binding) -> Option<TrainBinding> {
     let on_car = |i: usize, local: fn(usize) -> Binding| {
         Some(TrainBinding::Car(i / WHEELS, local(i % WHEELS)))
@@ -64,6 +68,10 @@ pub fn train_binding(binding: Binding) -> Option<TrainBinding> {
         Binding::WheelZ(i) => on_car(i, Binding::WheelZ),
         Binding::WheelV(i) => on_car(i, Binding::WheelV),
         Binding::WheelA(i) => on_car(i, Binding::WheelA),
+        Binding::Flat(FlatField::Depth(i)) => Some(TrainBinding::Car(
+            i / WHEELS,
+            Binding::Flat(FlatField::Depth(i % WHEELS)),
+        )),
         Binding::BodyZ | Binding::BodyA | Binding::BodyPitch => None,
         shared => Some(TrainBinding::Shared(shared)),
     }
@@ -76,9 +84,9 @@ fn start_x_index() -> usize {
         .unwrap_or(usize::MAX)
 }
 
-/// The variable table of a train of `cars` cars.
-pub fn train_table(cars: usize) -> VariableTable<TrainBinding> {
-    let single = table_for(Interface::ForceIn);
+/// The variable table of a train of `cars` cars with `interface`.
+pub fn train_table(interface: Interface, cars: usize) -> VariableTable<TrainBinding> {
+    let single = table_for(interface);
     let mut variables: Vec<Variable<TrainBinding>> = Vec::new();
     let relabel = |v: &Variable<Binding>, binding| Variable {
         name: v.name.clone(),
@@ -114,16 +122,27 @@ pub fn train_table(cars: usize) -> VariableTable<TrainBinding> {
             Binding::Parameter(_) | Binding::MaxSubsteps | Binding::TrackTime => {
                 variables.push(relabel(v, TrainBinding::Shared(v.binding)));
             }
-            // The wheels are made below, for the whole train.
+            Binding::Flat(FlatField::Length | FlatField::X) => {
+                variables.push(relabel(v, TrainBinding::Shared(v.binding)));
+            }
+            // The wheels and their flats' depths are made below, for the
+            // whole train.
             _ => {}
         }
     }
     for i in 0..WHEELS * cars {
         variables.extend(
-            wheel_variables(i, Interface::ForceIn)
+            wheel_variables(i, interface)
                 .iter()
                 .filter_map(|v| Some(relabel(v, train_binding(v.binding)?))),
         );
+    }
+    if interface == Interface::RailIn {
+        // Every car starts with the single car's flats.
+        let flats = VehicleSettings::default().flats;
+        let depths = (0..WHEELS * cars)
+            .map(|i| flat_variable(FlatField::Depth(i), flats.get(FlatField::Depth(i % WHEELS))));
+        variables.extend(depths.filter_map(|v| Some(relabel(&v, train_binding(v.binding)?))));
     }
     variables.push(parameter(
         "train.carSpacing",
@@ -134,29 +153,66 @@ pub fn train_table(cars: usize) -> VariableTable<TrainBinding> {
         Start::Real(DEFAULT_CAR_SPACING),
         TrainBinding::CarSpacing,
     ));
-    VariableTable::from_variables("VehicleCRH2CForceIn", UNITS, variables)
+    VariableTable::from_variables(single.model, UNITS, variables)
 }
 
-/// A train of `CARS` force-in cars.
-pub struct ForceInTrain<const CARS: usize> {
-    cars: Vec<ForceInVehicle>,
+/// A single-car model of this crate that a train is made of.
+pub trait Car: Fmu2Model<Binding = Binding> {
+    /// The car's interface, which gives its variable table.
+    const INTERFACE: Interface;
+    /// The saved-state tag of a train of these cars.
+    const TRAIN_STATE_MAGIC: &'static [u8; 8];
+    /// The car's wheel positions relative to its centre, m (wheel 1 first).
+    fn wheel_offsets(&self) -> [f64; WHEELS];
+}
+
+impl Car for ForceInVehicle {
+    const INTERFACE: Interface = Interface::ForceIn;
+    const TRAIN_STATE_MAGIC: &'static [u8; 8] = b"VTFMUST\0";
+
+    fn wheel_offsets(&self) -> [f64; WHEELS] {
+        self.vehicle.settings.vehicle.wheel_offsets()
+    }
+}
+
+impl Car for VehicleFmu {
+    const INTERFACE: Interface = Interface::RailIn;
+    const TRAIN_STATE_MAGIC: &'static [u8; 8] = b"VRFMUST\0";
+
+    fn wheel_offsets(&self) -> [f64; WHEELS] {
+        self.settings.vehicle.wheel_offsets()
+    }
+}
+
+/// A train of `CARS` force-in cars, `VehicleCRH2CForceIn` with a
+/// `cars-N` feature.
+pub type ForceInTrain<const CARS: usize> = Train<ForceInVehicle, CARS>;
+/// A train of `CARS` rail-in cars, `VehicleCRH2C` with a `cars-N`
+/// feature.
+pub type RailInTrain<const CARS: usize> = Train<VehicleFmu, CARS>;
+
+/// A train of `CARS` cars of kind `C`.
+pub struct Train<C: Car, const CARS: usize> {
+    cars: Vec<C>,
     /// Each car's inputs in its own slots, copied from the train's.
     car_inputs: Vec<Inputs>,
+    /// Per car, the train's input slot of each of the car's input slots.
+    input_slots: Vec<Vec<usize>>,
     /// `vehicle.startX` of car 1, m.
     start_x: f64,
     /// `train.carSpacing`, m.
     spacing: f64,
 }
 
-/// The train's part of a saved state.
+/// The train's part of a saved state, with cars' snapshots `S`.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TrainSnapshot {
+pub struct TrainSnapshot<S> {
     /// `vehicle.startX` of car 1, m.
     pub start_x: f64,
     /// `train.carSpacing`, m.
     pub spacing: f64,
     /// Each car's.
-    pub cars: Vec<ForceInSnapshot>,
+    pub cars: Vec<S>,
 }
 
 /// `failure` with the car it happened in.
@@ -167,7 +223,33 @@ fn in_car(car: usize, failure: ModelFailure) -> ModelFailure {
     }
 }
 
-impl<const CARS: usize> ForceInTrain<CARS> {
+/// Per car of `cars`, the input slot in `train` of each of the car's input
+/// slots in `single`: the train's input bound to that car's variable, or
+/// else the shared one.
+fn input_slots(
+    single: &VariableTable<Binding>,
+    train: &VariableTable<TrainBinding>,
+    cars: usize,
+) -> Vec<Vec<usize>> {
+    let slot_of = |binding: TrainBinding| {
+        let v = train.variables.iter().find(|v| v.binding == binding)?;
+        train.input_slot(v.vr)
+    };
+    (0..cars)
+        .map(|c| {
+            (single.variables.iter())
+                .filter(|v| single.input_slot(v.vr).is_some())
+                .map(|v| {
+                    slot_of(TrainBinding::Car(c, v.binding))
+                        .or_else(|| slot_of(TrainBinding::Shared(v.binding)))
+                        .expect("every input of a car is an input of the train")
+                })
+                .collect()
+        })
+        .collect()
+}
+
+impl<C: Car, const CARS: usize> Train<C, CARS> {
     /// Puts car c `c` spacings behind car 1.
     fn place_cars(&mut self) {
         let k = start_x_index();
@@ -182,21 +264,17 @@ impl<const CARS: usize> ForceInTrain<CARS> {
     /// Copies the train's input values (and derivatives, if given) into
     /// each car's slots.
     fn split(&mut self, values: &[f64], derivatives: Option<&[f64]>) {
-        let time = (CAR_SLOTS - 1) * CARS;
-        for (c, inputs) in self.car_inputs.iter_mut().enumerate() {
-            for s in 0..CAR_SLOTS - 1 {
-                let slot = (CAR_SLOTS - 1) * c + s;
+        for (inputs, slots) in self.car_inputs.iter_mut().zip(&self.input_slots) {
+            for (s, &slot) in slots.iter().enumerate() {
                 inputs.set(s, values[slot]);
                 inputs.set_derivative(s, derivatives.map_or(0.0, |d| d[slot]));
             }
-            inputs.set(CAR_SLOTS - 1, values[time]);
-            inputs.set_derivative(CAR_SLOTS - 1, derivatives.map_or(0.0, |d| d[time]));
         }
     }
 
     /// `train.carSpacing` refused unless the cars' wheels keep their order.
     fn check_spacing(&self) -> Result<(), ModelFailure> {
-        let offsets = self.cars[0].vehicle.settings.vehicle.wheel_offsets();
+        let offsets = self.cars[0].wheel_offsets();
         let span = offsets[0] - offsets[WHEELS - 1];
         if self.spacing.is_finite() && self.spacing > span {
             return Ok(());
@@ -209,7 +287,7 @@ impl<const CARS: usize> ForceInTrain<CARS> {
 
     fn each_car(
         &mut self,
-        mut f: impl FnMut(&mut ForceInVehicle, &Inputs) -> Result<(), ModelFailure>,
+        mut f: impl FnMut(&mut C, &Inputs) -> Result<(), ModelFailure>,
     ) -> Result<(), ModelFailure> {
         for (c, (car, inputs)) in self.cars.iter_mut().zip(&self.car_inputs).enumerate() {
             f(car, inputs).map_err(|e| in_car(c, e))?;
@@ -218,23 +296,24 @@ impl<const CARS: usize> ForceInTrain<CARS> {
     }
 }
 
-impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
+impl<C: Car, const CARS: usize> Fmu2Model for Train<C, CARS> {
     type Binding = TrainBinding;
-    type Snapshot = TrainSnapshot;
-    type Checkpoint = Vec<<ForceInVehicle as Fmu2Model>::Checkpoint>;
+    type Snapshot = TrainSnapshot<C::Snapshot>;
+    type Checkpoint = Vec<C::Checkpoint>;
 
-    const MODEL_IDENTIFIER: &'static str = "VehicleCRH2CForceIn";
-    const STATE_MAGIC: &'static [u8; 8] = b"VTFMUST\0";
+    const MODEL_IDENTIFIER: &'static str = C::MODEL_IDENTIFIER;
+    const STATE_MAGIC: &'static [u8; 8] = C::TRAIN_STATE_MAGIC;
 
     fn table() -> VariableTable<TrainBinding> {
-        train_table(CARS)
+        train_table(C::INTERFACE, CARS)
     }
 
-    fn new(_table: &VariableTable<TrainBinding>) -> Self {
-        let single = table_for(Interface::ForceIn);
+    fn new(table: &VariableTable<TrainBinding>) -> Self {
+        let single = table_for(C::INTERFACE);
         let mut train = Self {
-            cars: (0..CARS).map(|_| ForceInVehicle::new(&single)).collect(),
+            cars: (0..CARS).map(|_| C::new(&single)).collect(),
             car_inputs: (0..CARS).map(|_| Inputs::new(&single)).collect(),
+            input_slots: input_slots(&single, table, CARS),
             start_x: VehicleSettings::default().start_x,
             spacing: DEFAULT_CAR_SPACING,
         };
@@ -275,7 +354,7 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
                 self.spacing = value;
                 self.place_cars();
             }
-            TrainBinding::Car(..) => {}
+            TrainBinding::Car(c, b) => self.cars[c].set_real(b, value),
         }
     }
 
@@ -352,7 +431,7 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
         (!warnings.is_empty()).then(|| warnings.join("; "))
     }
 
-    fn snapshot(&self) -> TrainSnapshot {
+    fn snapshot(&self) -> Self::Snapshot {
         TrainSnapshot {
             start_x: self.start_x,
             spacing: self.spacing,
@@ -360,14 +439,11 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
         }
     }
 
-    fn snapshot_has_model(snapshot: &TrainSnapshot) -> bool {
-        snapshot
-            .cars
-            .first()
-            .is_some_and(ForceInVehicle::snapshot_has_model)
+    fn snapshot_has_model(snapshot: &Self::Snapshot) -> bool {
+        snapshot.cars.first().is_some_and(C::snapshot_has_model)
     }
 
-    fn restore(&mut self, saved: &TrainSnapshot) -> Result<(), ModelFailure> {
+    fn restore(&mut self, saved: &Self::Snapshot) -> Result<(), ModelFailure> {
         if saved.cars.len() != CARS {
             return Err(ModelFailure::Invalid(format!(
                 "the state holds {} cars, this FMU {CARS}",
@@ -375,9 +451,8 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
             )));
         }
         // All or nothing: into copies first.
-        let single = table_for(Interface::ForceIn);
-        let mut cars: Vec<ForceInVehicle> =
-            (0..CARS).map(|_| ForceInVehicle::new(&single)).collect();
+        let single = table_for(C::INTERFACE);
+        let mut cars: Vec<C> = (0..CARS).map(|_| C::new(&single)).collect();
         for (c, (car, snapshot)) in cars.iter_mut().zip(&saved.cars).enumerate() {
             car.restore(snapshot).map_err(|e| in_car(c, e))?;
         }
@@ -387,19 +462,19 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
         Ok(())
     }
 
-    fn write_snapshot(snapshot: &TrainSnapshot, w: &mut Writer) {
+    fn write_snapshot(snapshot: &Self::Snapshot, w: &mut Writer) {
         w.f64(snapshot.start_x);
         w.f64(snapshot.spacing);
         w.u32(snapshot.cars.len() as u32);
         for car in &snapshot.cars {
-            ForceInVehicle::write_snapshot(car, w);
+            C::write_snapshot(car, w);
         }
     }
 
     fn read_snapshot(
         r: &mut Reader<'_>,
         _table: &VariableTable<TrainBinding>,
-    ) -> Result<TrainSnapshot, String> {
+    ) -> Result<Self::Snapshot, String> {
         let start_x = r.f64("vehicle.startX")?;
         let spacing = r.f64("train.carSpacing")?;
         if !(start_x.is_finite() && spacing.is_finite()) {
@@ -408,9 +483,9 @@ impl<const CARS: usize> Fmu2Model for ForceInTrain<CARS> {
             ));
         }
         r.expect_len("cars", CARS)?;
-        let single = table_for(Interface::ForceIn);
+        let single = table_for(C::INTERFACE);
         let cars = (0..CARS)
-            .map(|_| ForceInVehicle::read_snapshot(r, &single))
+            .map(|_| C::read_snapshot(r, &single))
             .collect::<Result<_, _>>()?;
         Ok(TrainSnapshot {
             start_x,

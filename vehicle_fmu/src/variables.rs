@@ -204,6 +204,19 @@ pub(crate) fn wheel_variables(i: usize, interface: Interface) -> Vec<Variable<Bi
     }
 }
 
+/// The parameter of wheel-flat `field`, m, starting at `start` m.
+pub(crate) fn flat_variable(field: FlatField, start: f64) -> Variable<Binding> {
+    parameter(
+        &field.name(),
+        field.value_reference(),
+        Kind::Real,
+        "m",
+        &field.description(),
+        Start::Real(start),
+        Binding::Flat(field),
+    )
+}
+
 /// The table of `VehicleCRH2C`.
 pub fn table() -> VariableTable<Binding> {
     table_for(Interface::RailIn)
@@ -244,17 +257,9 @@ pub fn table_for(interface: Interface) -> VariableTable<Binding> {
         )
     }));
     if interface == Interface::RailIn {
-        variables.extend(FlatField::all(WHEELS).map(|field| {
-            parameter(
-                &field.name(),
-                field.value_reference(),
-                Kind::Real,
-                "m",
-                &field.description(),
-                Start::Real(defaults.flats.get(field)),
-                Binding::Flat(field),
-            )
-        }));
+        variables.extend(
+            FlatField::all(WHEELS).map(|field| flat_variable(field, defaults.flats.get(field))),
+        );
     }
     variables.push(parameter(
         MAX_SUBSTEPS_NAME,

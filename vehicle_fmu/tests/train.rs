@@ -1,7 +1,9 @@
-//! A train of force-in cars through its C functions against single cars:
-//! car c of a two-car train is `VehicleCRH2CForceIn` started
-//! `train.carSpacing` behind, bit for bit, under the same wheel forces;
-//! a state of the train restores; a spacing under a car's wheel span is
+//! Trains through their C functions against single cars: car c of a
+//! two-car train is `VehicleCRH2CForceIn` started `train.carSpacing`
+//! behind, bit for bit, under the same wheel forces, and car c of a
+//! two-car rail-in train is `VehicleCRH2C` so started, under the same rail
+//! and with the flat of the train's wheel 4 (c - 1) + i on its wheel i; a
+//! state of the train restores; a spacing under a car's wheel span is
 //! refused by name.
 
 use std::ffi::CString;
@@ -100,12 +102,23 @@ macro_rules! slave {
 slave!(
     Train,
     vehicle_fmu::train_exports,
-    vehicle_fmu::train::train_table(2)
+    vehicle_fmu::train::train_table(vehicle_fmu::variables::Interface::ForceIn, 2)
 );
 slave!(
     Car,
     vehicle_fmu::force_in_exports,
     vehicle_fmu::variables::table_for(vehicle_fmu::variables::Interface::ForceIn)
+);
+
+slave!(
+    RailTrain,
+    vehicle_fmu::rail_in_train_exports,
+    vehicle_fmu::train::train_table(vehicle_fmu::variables::Interface::RailIn, 2)
+);
+slave!(
+    RailCar,
+    vehicle_fmu::exports,
+    vehicle_fmu::variables::table()
 );
 
 const H: f64 = 1e-4;
@@ -184,6 +197,91 @@ fn each_car_of_a_train_is_the_single_car_placed_behind() {
     assert!(train.get("car[2].body.a").abs() > 0.0);
 }
 
+/// The rail under wheel `w` (0..8) of the train at step `n`, m: about the
+/// static deflection, with a different ripple per wheel.
+fn rail(w: usize, n: usize) -> f64 {
+    0.8e-3 * (1.0 + 0.01 * ((n as f64 * 0.29 + w as f64) * 1.1).sin())
+}
+
+/// The name in a two-car train of car `c`'s (0-based) variable `name`.
+fn in_train(c: usize, name: &str) -> String {
+    match name.strip_prefix("wheel[") {
+        Some(rest) => {
+            let (i, field) = rest.split_once(']').unwrap();
+            format!("wheel[{}]{field}", 4 * c + i.parse::<usize>().unwrap())
+        }
+        None => name.replacen("body", &format!("car[{}].body", c + 1), 1),
+    }
+}
+
+#[test]
+fn each_car_of_a_rail_in_train_is_the_single_car_placed_behind() {
+    let train = RailTrain::new();
+    let cars = [RailCar::new(), RailCar::new()];
+    let spacing = 26.5;
+    assert_eq!(train.set("train.carSpacing", spacing), fmi2OK);
+    assert_eq!(train.set("vehicle.startX", 100.0), fmi2OK);
+    // A flat on the second car's second wheel, met 0.3 m into the run.
+    let flat_x = train.get("wheel[6].x") + 0.3;
+    for (name, value) in [
+        ("wheel.flat.length", 0.1),
+        ("wheel.flat.x", flat_x),
+        ("wheel[6].flat.depth", 3e-4),
+    ] {
+        assert_eq!(train.set(name, value), fmi2OK, "{name}");
+    }
+    for (c, car) in cars.iter().enumerate() {
+        assert_eq!(
+            car.set("vehicle.startX", 100.0 - spacing * c as f64),
+            fmi2OK
+        );
+        assert_eq!(car.set("wheel.flat.length", 0.1), fmi2OK);
+        assert_eq!(car.set("wheel.flat.x", flat_x), fmi2OK);
+    }
+    assert_eq!(cars[1].set("wheel[2].flat.depth", 3e-4), fmi2OK);
+    let set_rail = |n: usize| {
+        for w in 0..8 {
+            let name = format!("wheel[{}].zRail", w + 1);
+            assert_eq!(train.set(&name, rail(w, n)), fmi2OK);
+            let single = format!("wheel[{}].zRail", w % 4 + 1);
+            assert_eq!(cars[w / 4].set(&single, rail(w, n)), fmi2OK);
+        }
+    };
+    set_rail(0);
+    assert_eq!(train.exit(), fmi2OK);
+    cars.iter().for_each(|car| assert_eq!(car.exit(), fmi2OK));
+    let single = outputs(&vehicle_fmu::variables::table());
+    let compare = |n: usize| {
+        for (c, car) in cars.iter().enumerate() {
+            for name in &single {
+                assert_eq!(
+                    train.get(&in_train(c, name)).to_bits(),
+                    car.get(name).to_bits(),
+                    "step {n}: {}",
+                    in_train(c, name)
+                );
+            }
+        }
+    };
+    compare(0);
+    let (mut least_on_flat, mut least_beside) = (f64::INFINITY, f64::INFINITY);
+    for n in 1..=200 {
+        set_rail(n);
+        train.step((n - 1) as f64 * H, H);
+        cars.iter().for_each(|car| car.step((n - 1) as f64 * H, H));
+        compare(n);
+        least_on_flat = least_on_flat.min(train.get("wheel[6].F"));
+        least_beside = least_beside.min(train.get("wheel[2].F"));
+    }
+    // The flat (0.3 mm deep, three times the wheel's Hertz compression)
+    // lifts wheel 6 off the rail; car 1's wheel stays on it.
+    println!(
+        "least force: {least_on_flat:.0} N on the flat's wheel, {least_beside:.0} N on car 1's"
+    );
+    assert_eq!(least_on_flat, 0.0);
+    assert!(least_beside > 0.0);
+}
+
 #[test]
 fn a_spacing_under_the_wheel_span_is_refused_by_name() {
     let train = Train::new();
@@ -191,7 +289,10 @@ fn a_spacing_under_the_wheel_span_is_refused_by_name() {
     assert_eq!(train.exit(), fmi2Error);
     use fmi2::model::Fmu2Model;
     use vehicle_fmu::train::{train_table, TrainBinding};
-    let mut model = vehicle_fmu::ForceInTrain::<2>::new(&train_table(2));
+    let mut model = vehicle_fmu::ForceInTrain::<2>::new(&train_table(
+        vehicle_fmu::variables::Interface::ForceIn,
+        2,
+    ));
     model.set_real(TrainBinding::CarSpacing, 19.0);
     let message = model
         .build(0.0, &[0.0; 25])
@@ -241,7 +342,10 @@ fn a_saved_train_continues_identically_in_a_new_instance() {
         assert_eq!(f::fmi2FreeFMUstate(copy.c, &mut restored), fmi2OK);
         assert_eq!(f::fmi2FreeFMUstate(train.c, &mut state), fmi2OK);
     }
-    let names = outputs(&vehicle_fmu::train::train_table(2));
+    let names = outputs(&vehicle_fmu::train::train_table(
+        vehicle_fmu::variables::Interface::ForceIn,
+        2,
+    ));
     for n in 21..=40 {
         for t in [&train, &copy] {
             set(t, n);
