@@ -78,58 +78,167 @@ pub struct Newmark {
     /// Factorizations of the effective matrix so far.
     factorizations: usize,
     forces: InternalForces,
-    /// (v*, u*) of each dof, side by side as the product reads them.
+    /// (v*, u*) of each dof, side by side as the product reads them, in
+    /// the product's slots (zeros in the slots of no dof).
     predicted: Vec<[f64; 2]>,
+    /// The right-hand side, then the new accelerations, in the same slots.
     rhs: Vec<f64>,
 }
 
-/// The rows of C and K for the product C v* + K u*: per row its columns and
-/// (C, K) values side by side, so that one pass reads each entry once.
-/// C and K are symmetric, so the pattern's column i is row i.
+/// The rows of C and K for the product C v* + K u*, two rows at a time.
+/// The dofs are paired: dof d is slot d + `offset` of the padded vectors,
+/// and slots (2r, 2r + 1) form pair r. Row pair r holds a block per
+/// column pair q that either row reaches, with the (C, K) values of its
+/// two columns side by side, zeros where an entry or a dof is absent. The
+/// dofs of a node are numbered together, so with the offset that aligns
+/// the pairs with the nodes (1 where the track's first rail node is
+/// pinned and has one dof) a block is a node's 2 x 2 coupling, and one
+/// block feeds 4-wide registers from one index and one contiguous load of
+/// (v*, u*) of the two columns. C and K are symmetric, so the pattern's
+/// column i is row i.
 struct InternalForces {
-    row_start: Vec<usize>,
+    /// Slots before dof 0: 0 or 1.
+    offset: usize,
+    /// Per row pair, where its blocks start in `columns` and `values`.
+    block_start: Vec<usize>,
+    /// Per block, its column pair q.
     columns: Vec<u32>,
-    values: Vec<[f64; 2]>,
+    /// Per block, per row of the pair: C and K of column 2q, then of
+    /// column 2q + 1.
+    values: Vec<[[f64; 4]; 2]>,
 }
 
 impl InternalForces {
+    /// With the offset that needs the fewer blocks.
     fn new(system: &System) -> InternalForces {
+        let [even, odd] = [0, 1].map(|offset| block_count(&system.pattern, offset));
+        InternalForces::with_offset(system, usize::from(odd < even))
+    }
+
+    fn with_offset(system: &System, offset: usize) -> InternalForces {
         let pattern = &system.pattern;
+        let (damping, stiffness) = (&system.damping.0, &system.stiffness.0);
+        let n = pattern.n;
+        let mut block_start = vec![0];
+        let (mut columns, mut values) = (Vec::new(), Vec::new());
+        let mut blocks = std::collections::BTreeMap::<u32, [[f64; 4]; 2]>::new();
+        for r in 0..slot_pairs(n, offset) {
+            blocks.clear();
+            for k in 0..2 {
+                let Some(row) = (2 * r + k).checked_sub(offset).filter(|&d| d < n) else {
+                    continue;
+                };
+                for p in pattern.col_ptr[row]..pattern.col_ptr[row + 1] {
+                    let slot = pattern.rows[p] + offset;
+                    let block = blocks.entry((slot / 2) as u32).or_default();
+                    block[k][2 * (slot % 2)] = damping[p];
+                    block[k][2 * (slot % 2) + 1] = stiffness[p];
+                }
+            }
+            columns.extend(blocks.keys());
+            values.extend(blocks.values());
+            block_start.push(columns.len());
+        }
         InternalForces {
-            row_start: pattern.col_ptr.clone(),
-            columns: pattern.rows.iter().map(|&r| r as u32).collect(),
-            values: system
-                .damping
-                .0
-                .iter()
-                .zip(&system.stiffness.0)
-                .map(|(&c, &k)| [c, k])
-                .collect(),
+            offset,
+            block_start,
+            columns,
+            values,
         }
     }
 
-    /// Row i of C v + K u, for `predicted` holding (v, u) per dof.
+    /// The rows of slots 2r and 2r + 1 of C v* + K u*, for `predicted`
+    /// holding (v*, u*) of slots 2q and 2q + 1 per column pair q.
     #[inline(always)]
-    fn row(&self, i: usize, predicted: &[[f64; 2]]) -> f64 {
-        let range = self.row_start[i]..self.row_start[i + 1];
+    fn pair(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
+        let range = self.block_start[r]..self.block_start[r + 1];
         let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
-        // Four partial sums, so that the additions do not wait on each other.
-        let mut sums = [[0.0; 2]; 4];
-        let (columns4, values4) = (columns.chunks_exact(4), values.chunks_exact(4));
-        for (&j, &[c, k]) in columns4.remainder().iter().zip(values4.remainder()) {
-            let [v, u] = predicted[j as usize];
-            sums[0][0] += c * v;
-            sums[0][1] += k * u;
-        }
-        for (j4, ck4) in columns4.zip(values4) {
-            for ((sum, &j), &[c, k]) in sums.iter_mut().zip(j4).zip(ck4) {
-                let [v, u] = predicted[j as usize];
-                sum[0] += c * v;
-                sum[1] += k * u;
+        // Two sums per row, alternating blocks, so that the additions do
+        // not wait on each other.
+        let mut sums = [[[0.0; 4]; 2]; 2];
+        let add = |sum: &mut [[f64; 4]; 2], q: u32, block: &[[f64; 4]; 2]| {
+            let p = &predicted[q as usize];
+            for lane in 0..4 {
+                sum[0][lane] += block[0][lane] * p[lane];
+                sum[1][lane] += block[1][lane] * p[lane];
             }
+        };
+        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
+        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
+            add(&mut sums[0], q, block);
         }
-        sums.iter().map(|[cv, ku]| cv + ku).sum()
+        for (q2, blocks2) in columns2.zip(values2) {
+            add(&mut sums[0], q2[0], &blocks2[0]);
+            add(&mut sums[1], q2[1], &blocks2[1]);
+        }
+        let row = |k: usize| {
+            let [a, b] = [sums[0][k], sums[1][k]];
+            ((a[0] + b[0]) + (a[1] + b[1])) + ((a[2] + b[2]) + (a[3] + b[3]))
+        };
+        [row(0), row(1)]
     }
+
+    /// [`Self::pair`] in 4-wide registers: the same products and sums in
+    /// the same order, so the same bits.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn pair_avx2(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
+        use std::arch::x86_64::*;
+        let range = self.block_start[r]..self.block_start[r + 1];
+        let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
+        let mut sums = [[_mm256_setzero_pd(); 2]; 2];
+        let add = |sum: &mut [__m256d; 2], q: u32, block: &[[f64; 4]; 2]| {
+            // SAFETY: each load reads the four f64 of a [f64; 4].
+            let (p, a, b) = unsafe {
+                (
+                    _mm256_loadu_pd(predicted[q as usize].as_ptr()),
+                    _mm256_loadu_pd(block[0].as_ptr()),
+                    _mm256_loadu_pd(block[1].as_ptr()),
+                )
+            };
+            sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(a, p));
+            sum[1] = _mm256_add_pd(sum[1], _mm256_mul_pd(b, p));
+        };
+        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
+        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
+            add(&mut sums[0], q, block);
+        }
+        for (q2, blocks2) in columns2.zip(values2) {
+            add(&mut sums[0], q2[0], &blocks2[0]);
+            add(&mut sums[1], q2[1], &blocks2[1]);
+        }
+        let row = |k: usize| {
+            let mut lanes = [0.0; 4];
+            // SAFETY: the store writes the four f64 of `lanes`.
+            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), _mm256_add_pd(sums[0][k], sums[1][k])) };
+            (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
+        };
+        [row(0), row(1)]
+    }
+}
+
+/// The blocks of `pattern`'s rows in slot pairs after `offset` slots.
+fn block_count(pattern: &Pattern, offset: usize) -> usize {
+    let n = pattern.n;
+    let mut pairs = Vec::new();
+    (0..slot_pairs(n, offset))
+        .map(|r| {
+            pairs.clear();
+            let rows = (2 * r).saturating_sub(offset)..(2 * r + 2 - offset).min(n);
+            for row in rows {
+                let entries = &pattern.rows[pattern.col_ptr[row]..pattern.col_ptr[row + 1]];
+                pairs.extend(entries.iter().map(|&j| (j + offset) / 2));
+            }
+            pairs.sort_unstable();
+            pairs.dedup();
+            pairs.len()
+        })
+        .sum()
+}
+
+/// Pairs of slots that hold `n` dofs after `offset` slots.
+fn slot_pairs(n: usize, offset: usize) -> usize {
+    (n + offset).div_ceil(2)
 }
 
 impl Newmark {
@@ -146,14 +255,16 @@ impl Newmark {
         let (layout, pattern, values, diagonal) =
             effective(system, symbolic, partition.as_ref(), dt)?;
         let effective = Factor::new(layout, pattern, &values)?;
+        let forces = InternalForces::new(system);
+        let slots = 2 * slot_pairs(n, forces.offset);
         Ok(Newmark {
             avx2: crate::cpu::has_avx2(),
             factors: vec![(dt, effective, diagonal)],
             partition,
             factorizations: 1,
-            forces: InternalForces::new(system),
-            predicted: vec![[0.0; 2]; n],
-            rhs: vec![0.0; n],
+            forces,
+            predicted: vec![[0.0; 2]; slots],
+            rhs: vec![0.0; slots],
         })
     }
 
@@ -254,10 +365,10 @@ impl Newmark {
                 return unsafe { self.step_avx2(symbolic, state, force, limit) };
             }
         }
-        self.step_portable(symbolic, state, force, limit)
+        self.step_in::<false>(symbolic, state, force, limit)
     }
 
-    /// [`Self::step_portable`] compiled for AVX2.
+    /// [`Self::step_in`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn step_avx2(
@@ -267,12 +378,14 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        self.step_portable(symbolic, state, force, limit)
+        self.step_in::<true>(symbolic, state, force, limit)
     }
 
-    /// The step, in the registers of the function it is compiled into.
+    /// The step, in the registers of the function it is compiled into;
+    /// with `AVX2` (only where the processor has it) the product in
+    /// [`InternalForces::pair_avx2`].
     #[inline(always)]
-    fn step_portable(
+    fn step_in<const AVX2: bool>(
         &mut self,
         symbolic: &Symbolic,
         state: &mut Kinematics,
@@ -280,33 +393,48 @@ impl Newmark {
         limit: f64,
     ) -> Result<(), Divergence> {
         let dt = self.dt();
+        let n = state.u.len();
+        let dofs = self.forces.offset..self.forces.offset + n;
         let state_rows = state.u.iter().zip(&state.v).zip(&state.a);
-        for (p, ((u, v), a)) in self.predicted.iter_mut().zip(state_rows) {
+        for (p, ((u, v), a)) in self.predicted[dofs.clone()].iter_mut().zip(state_rows) {
             *p = [
                 v + (1.0 - GAMMA) * dt * a,
                 u + dt * v + (0.5 - BETA) * dt * dt * a,
             ];
         }
-        for (i, (rhs, f)) in self.rhs.iter_mut().zip(force).enumerate() {
-            *rhs = f - self.forces.row(i, &self.predicted);
+        let (column_pairs, _) = self.predicted.as_flattened().as_chunks::<4>();
+        for (r, rhs) in self.rhs.chunks_exact_mut(2).enumerate() {
+            let product = match AVX2 {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: the step runs with AVX2 only where the processor
+                // reports it.
+                true => unsafe { self.forces.pair_avx2(r, column_pairs) },
+                _ => self.forces.pair(r, column_pairs),
+            };
+            for (k, (rhs, product)) in rhs.iter_mut().zip(product).enumerate() {
+                let dof = (2 * r + k).wrapping_sub(self.forces.offset);
+                *rhs = force.get(dof).map_or(0.0, |f| f - product);
+            }
         }
         let (_, factor, diagonal) = &mut self.factors[0];
+        let rhs = &mut self.rhs[dofs.clone()];
         match &mut self.partition {
-            None => factor.solve_in_place(symbolic, &mut self.rhs),
-            Some(partition) => partition.solve(factor, diagonal, &mut self.rhs),
+            None => factor.solve_in_place(symbolic, rhs),
+            Some(partition) => partition.solve(factor, diagonal, rhs),
         }
         let bdt2 = BETA * dt * dt;
-        let new_u = self
-            .predicted
+        let new_u = self.predicted[dofs.clone()]
             .iter()
-            .zip(&self.rhs)
+            .zip(&self.rhs[dofs.clone()])
             .map(|([_, u], a)| u + bdt2 * a);
         if let Some(fault) = out_of_bounds(new_u, limit) {
             return Err(fault);
         }
         let state_rows = state.u.iter_mut().zip(&mut state.v).zip(&mut state.a);
-        for (([v_pred, u_pred], &a_new), ((u, v), a)) in
-            self.predicted.iter().zip(&self.rhs).zip(state_rows)
+        for (([v_pred, u_pred], &a_new), ((u, v), a)) in self.predicted[dofs.clone()]
+            .iter()
+            .zip(&self.rhs[dofs])
+            .zip(state_rows)
         {
             *a = a_new;
             *u = u_pred + bdt2 * a_new;
