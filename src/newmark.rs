@@ -147,30 +147,36 @@ impl InternalForces {
         }
     }
 
+    /// Calls `add(parity, q, block)` for row pair r's blocks: the last of
+    /// an odd count first, with parity 0, then the rest in order, the
+    /// parity alternating, so that two sums per row take turns and their
+    /// additions do not wait on each other.
+    #[inline(always)]
+    fn for_blocks(&self, r: usize, mut add: impl FnMut(usize, u32, &[[f64; 4]; 2])) {
+        let range = self.block_start[r]..self.block_start[r + 1];
+        let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
+        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
+        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
+            add(0, q, block);
+        }
+        for (q2, blocks2) in columns2.zip(values2) {
+            add(0, q2[0], &blocks2[0]);
+            add(1, q2[1], &blocks2[1]);
+        }
+    }
+
     /// The rows of slots 2r and 2r + 1 of C v* + K u*, for `predicted`
     /// holding (v*, u*) of slots 2q and 2q + 1 per column pair q.
     #[inline(always)]
     fn pair(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
-        let range = self.block_start[r]..self.block_start[r + 1];
-        let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
-        // Two sums per row, alternating blocks, so that the additions do
-        // not wait on each other.
         let mut sums = [[[0.0; 4]; 2]; 2];
-        let add = |sum: &mut [[f64; 4]; 2], q: u32, block: &[[f64; 4]; 2]| {
-            let p = &predicted[q as usize];
+        self.for_blocks(r, |parity, q, block| {
+            let (p, sum) = (&predicted[q as usize], &mut sums[parity]);
             for lane in 0..4 {
                 sum[0][lane] += block[0][lane] * p[lane];
                 sum[1][lane] += block[1][lane] * p[lane];
             }
-        };
-        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
-        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
-            add(&mut sums[0], q, block);
-        }
-        for (q2, blocks2) in columns2.zip(values2) {
-            add(&mut sums[0], q2[0], &blocks2[0]);
-            add(&mut sums[1], q2[1], &blocks2[1]);
-        }
+        });
         let row = |k: usize| {
             let [a, b] = [sums[0][k], sums[1][k]];
             ((a[0] + b[0]) + (a[1] + b[1])) + ((a[2] + b[2]) + (a[3] + b[3]))
@@ -184,10 +190,8 @@ impl InternalForces {
     #[target_feature(enable = "avx2")]
     fn pair_avx2(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
         use std::arch::x86_64::*;
-        let range = self.block_start[r]..self.block_start[r + 1];
-        let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
         let mut sums = [[_mm256_setzero_pd(); 2]; 2];
-        let add = |sum: &mut [__m256d; 2], q: u32, block: &[[f64; 4]; 2]| {
+        self.for_blocks(r, |parity, q, block| {
             // SAFETY: each load reads the four f64 of a [f64; 4].
             let (p, a, b) = unsafe {
                 (
@@ -196,17 +200,10 @@ impl InternalForces {
                     _mm256_loadu_pd(block[1].as_ptr()),
                 )
             };
+            let sum = &mut sums[parity];
             sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(a, p));
             sum[1] = _mm256_add_pd(sum[1], _mm256_mul_pd(b, p));
-        };
-        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
-        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
-            add(&mut sums[0], q, block);
-        }
-        for (q2, blocks2) in columns2.zip(values2) {
-            add(&mut sums[0], q2[0], &blocks2[0]);
-            add(&mut sums[1], q2[1], &blocks2[1]);
-        }
+        });
         let row = |k: usize| {
             let mut lanes = [0.0; 4];
             // SAFETY: the store writes the four f64 of `lanes`.
