@@ -215,12 +215,35 @@ pub struct TrainSnapshot<S> {
     pub cars: Vec<S>,
 }
 
-/// `failure` with the car it happened in.
+/// `failure` of car `car` (0-based), with the car named and its wheels'
+/// variables by their names in the train.
 fn in_car(car: usize, failure: ModelFailure) -> ModelFailure {
+    let named = |m: String| format!("car {}: {}", car + 1, train_wheel_names(&m, car));
     match failure {
-        ModelFailure::Invalid(m) => ModelFailure::Invalid(format!("car {}: {m}", car + 1)),
-        ModelFailure::Diverged(m) => ModelFailure::Diverged(format!("car {}: {m}", car + 1)),
+        ModelFailure::Invalid(m) => ModelFailure::Invalid(named(m)),
+        ModelFailure::Diverged(m) => ModelFailure::Diverged(named(m)),
     }
+}
+
+/// `message` of car `car` (0-based) with each `wheel[i]` of the car
+/// renamed to the train's `wheel[4 car + i]`.
+fn train_wheel_names(message: &str, car: usize) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find("wheel[") {
+        let (before, after) = rest.split_at(at + "wheel[".len());
+        out.push_str(before);
+        let digits = after.bytes().take_while(u8::is_ascii_digit).count();
+        match after[..digits].parse::<usize>() {
+            Ok(i) if after[digits..].starts_with(']') => {
+                out.push_str(&(WHEELS * car + i).to_string());
+            }
+            _ => out.push_str(&after[..digits]),
+        }
+        rest = &after[digits..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Per car of `cars`, the input slot in `train` of each of the car's input
@@ -492,5 +515,23 @@ impl<C: Car, const CARS: usize> Fmu2Model for Train<C, CARS> {
             spacing,
             cars,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cars_wheels_take_their_numbers_in_the_train() {
+        assert_eq!(
+            train_wheel_names("wheel[2].flat.depth and wheel[4].F", 2),
+            "wheel[10].flat.depth and wheel[12].F"
+        );
+        assert_eq!(
+            train_wheel_names("wheel[x] wheel[3 wheel[", 1),
+            "wheel[x] wheel[3 wheel["
+        );
+        assert_eq!(train_wheel_names("no wheel here", 5), "no wheel here");
     }
 }

@@ -3,8 +3,8 @@
 //! behind, bit for bit, under the same wheel forces, and car c of a
 //! two-car rail-in train is `VehicleCRH2C` so started, under the same rail
 //! and with the flat of the train's wheel 4 (c - 1) + i on its wheel i; a
-//! state of the train restores; a spacing under a car's wheel span is
-//! refused by name.
+//! state of the train restores; a spacing under a car's wheel span, and a
+//! flat out of range by the train's name of its wheel, are refused.
 
 use std::ffi::CString;
 use std::ptr;
@@ -301,6 +301,31 @@ fn a_spacing_under_the_wheel_span_is_refused_by_name() {
         .to_owned();
     assert!(
         message.contains("train.carSpacing = 19 m: valid range (20, inf) m"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_flat_out_of_range_is_refused_by_its_name_in_the_train() {
+    let train = RailTrain::new();
+    assert_eq!(train.set("wheel[6].flat.depth", 0.01), fmi2OK);
+    assert_eq!(train.exit(), fmi2Error);
+    use fmi2::model::Fmu2Model;
+    use track_subgrade::wheel_flat::FlatField;
+    use vehicle_fmu::train::{train_table, TrainBinding};
+    use vehicle_fmu::variables::{Binding, Interface};
+    let mut model = vehicle_fmu::RailInTrain::<2>::new(&train_table(Interface::RailIn, 2));
+    let depth = Binding::Flat(FlatField::Depth(1));
+    model.set_real(TrainBinding::Car(1, depth), 0.01);
+    let message = model
+        .build(0.0, &[0.0; 16])
+        .unwrap_err()
+        .message()
+        .to_owned();
+    assert!(
+        message.starts_with("car 2: ")
+            && message
+                .contains("wheel[6].flat.depth = 1e-2 is outside its valid range [0, 0.005] m"),
         "{message}"
     );
 }
