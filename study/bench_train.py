@@ -6,7 +6,7 @@ the repeats), the time per step and the real-time factor (simulated over
 wall seconds). The first step, which initializes the FMUs, is not
 timed; the window's moves along the line are.
 
-    .venv/bin/python study/bench_train.py [--cars 1 8] [--seconds 0.5] [--repeats 3]
+    .venv/bin/python study/bench_train.py [--cars 1 8] [--seconds 0.5] [--repeats 3] [--explicit-soil]
 
 A train of N cars needs `cargo run --release -p fmu_build -- --cars N
 --linux-only` first (TrackSubgradeContact-<4N>wheels.fmu and
@@ -35,8 +35,9 @@ def fmus(cars, directory):
     return directory / f"TrackSubgradeContact-{4 * cars}wheels.fmu", directory / f"VehicleCRH2CForceIn-{cars}cars.fmu"
 
 
-def run(cars, seconds, directory=FMU_DIR):
-    """One run; returns its wall time, s."""
+def run(cars, seconds, directory=FMU_DIR, explicit_soil=False):
+    """One run; returns its wall time, s. With `explicit_soil` the track's
+    subgrade is integrated explicitly (`solver.explicitSoil`)."""
     track_path, vehicle_path = fmus(cars, directory)
     for path in (track_path, vehicle_path):
         if not path.is_file():
@@ -46,13 +47,11 @@ def run(cars, seconds, directory=FMU_DIR):
     vehicle = execution.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(vehicle_path), instance_name="vehicle"))
     t_refs = {v.name.decode(): v.reference for v in execution.slave_variables(track)}
     v_refs = {v.name.decode(): v.reference for v in execution.slave_variables(vehicle)}
-    for name, value in {"track.length": 10_000.0, "window.enabled": None,
-                        "window.length": 100.8 + SPACING * (cars - 1), "mudPumping.start": 5000.0,
-                        "monitor.x": 5002.52}.items():
-        if value is None:
-            execution.boolean_initial_value(slave_index=track, variable_reference=t_refs[name], value=True)
-        else:
-            execution.real_initial_value(slave_index=track, variable_reference=t_refs[name], value=value)
+    for name, value in {"track.length": 10_000.0, "window.length": 100.8 + SPACING * (cars - 1),
+                        "mudPumping.start": 5000.0, "monitor.x": 5002.52}.items():
+        execution.real_initial_value(slave_index=track, variable_reference=t_refs[name], value=value)
+    for name, value in {"window.enabled": True, "solver.explicitSoil": explicit_soil}.items():
+        execution.boolean_initial_value(slave_index=track, variable_reference=t_refs[name], value=value)
     execution.real_initial_value(slave_index=vehicle, variable_reference=v_refs["vehicle.startX"], value=300.0)
     for w in range(1, 4 * cars + 1):
         for out, into in [("x", "x"), ("z", "zWheel"), ("v", "vWheel"), ("a", "aWheel")]:
@@ -75,11 +74,12 @@ def main():
     parser.add_argument("--seconds", type=float, default=0.5, help="simulated time per run, s")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--fmu-dir", type=pathlib.Path, default=FMU_DIR)
+    parser.add_argument("--explicit-soil", action="store_true", help="the subgrade integrated explicitly")
     args = parser.parse_args()
     log_output_level(CosimLogLevel.ERROR)
     print(f"{'cars':>4} {'wheels':>6} {'runs (s)':>24} {'median':>8} {'per step':>10} {'real-time factor':>17}")
     for cars in args.cars:
-        walls = [run(cars, args.seconds, args.fmu_dir) for _ in range(args.repeats)]
+        walls = [run(cars, args.seconds, args.fmu_dir, args.explicit_soil) for _ in range(args.repeats)]
         median = statistics.median(walls)
         steps = args.seconds / H
         print(f"{cars:>4} {4 * cars:>6} {', '.join(f'{w:.2f}' for w in walls):>24} {median:>7.2f}s "

@@ -112,3 +112,31 @@ fn substeps_with_the_explicit_soil_match_the_steps() {
     check(6.3, 1e-4, 1, true);
     check(0.0, 1e-4, 4, true);
 }
+
+/// The compliance a model keeps between calls (its columns and the blocks
+/// between the wheels' dofs) is the compliance a new model computes: over
+/// wheels moving through several rail elements, one of them leaving the
+/// track on the way, and a change of step size and back with the wheels
+/// standing, each call gives the same bits as the first call of a model
+/// built for it.
+#[test]
+fn the_kept_compliance_follows_the_wheels() {
+    let mut kept = model(6.3, false);
+    let n = 4;
+    for k in 0..24 {
+        let moved = if k < 10 { k } else { 9.max(k - 3) };
+        let shift = 0.09 * moved as f64;
+        let x: Vec<f64> = [CENTRE - 1.3, CENTRE + 1.2, CENTRE + 3.9, 59.6]
+            .iter()
+            .map(|&x| x + shift)
+            .collect();
+        let dt = if (10..13).contains(&k) { 5e-5 } else { 1e-4 };
+        let mut c = vec![0.0; n * n];
+        kept.compliance(&x, dt, 1, &mut c).expect("compliance");
+        let mut fresh = vec![0.0; n * n];
+        model(6.3, false)
+            .compliance(&x, dt, 1, &mut fresh)
+            .expect("compliance");
+        assert_eq!(c, fresh, "call {k}, wheels at {x:?} m, dt {dt} s");
+    }
+}

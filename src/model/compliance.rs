@@ -6,10 +6,16 @@
 //! For one substep of dt (Newmark, see `newmark`), u' = u* + beta dt^2 a'
 //! with A a' = f' - ..., so C[i][j] = beta dt^2 N_i^T A^-1 N_j, where N_j
 //! is the rail's Hermite interpolation at x_j (four dofs) and A the
-//! effective matrix. The columns of A^-1 at rail dofs are kept until dt
-//! changes: a wheel needs new ones only when it enters a new rail element,
-//! so a step costs a few dot products and, now and then, one solve per new
-//! rail node. Over several substeps the unit responses are integrated
+//! effective matrix. Each column A^-1 e_d at a rail dof d is solved for once
+//! per step size, when a wheel first stands on d, and kept at the rail's
+//! dofs only: every later wheel on d, the train's next ones or the same
+//! wheel after a move of the window, reads it again. The entries between
+//! the dofs of two wheels are kept as one 4 x 4 block per pair of wheels
+//! until either wheel enters another element, so a step costs 16
+//! multiplications per pair, reading the blocks in order. The whole
+//! columns, which add a few wheels' response to the state
+//! (`add_wheel_response`), are kept while wheels stand on them. Over
+//! several substeps the unit responses are integrated
 //! through the scheme, one solve per substep and wheel.
 
 use std::collections::HashMap;
@@ -23,11 +29,23 @@ use crate::newmark::{Kinematics, BETA};
 #[derive(Default)]
 pub struct ComplianceCache {
     dt: f64,
-    /// A^-1 e_d by dof d.
+    /// A^-1 e_d by dof d, whole.
     pub(super) columns: HashMap<usize, Vec<f64>>,
+    /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`].
+    rail_columns: HashMap<usize, Vec<f64>>,
+    /// Per dof its place among the rail's dofs (rail node r, dof k at
+    /// 2r + k), or `u32::MAX` off the rail; empty until first used.
+    rail_slot: Vec<u32>,
     /// The rail interpolation at each wheel, kept so that a call allocates
     /// no list.
     interpolations: Vec<([Option<usize>; 4], nalgebra::SVector<f64, 4>)>,
+    /// The rail dofs of each wheel that the blocks hold (none off the track).
+    block_dofs: Vec<[Option<usize>; 4]>,
+    /// Row-major per pair of wheels (i, j): entry [b][a] is A^-1 between
+    /// dof a of wheel i and dof b of wheel j, zero where either is absent.
+    blocks: Vec<[[f64; 4]; 4]>,
+    /// Per wheel, whether its blocks are to be read again in this call.
+    stale: Vec<bool>,
 }
 
 /// Kept columns beyond which those no wheel stands on now are dropped
@@ -35,6 +53,15 @@ pub struct ComplianceCache {
 /// more when it enters the next rail element. A train of n wheels keeps
 /// up to 6 n.
 const MAX_COLUMNS: usize = 64;
+
+/// The kept columns at the rail's dofs may hold this many times the values
+/// the whole columns may (`MAX_COLUMNS.max(6 n)` of the model's size)
+/// before those no wheel stands on now are dropped: enough for the rail of
+/// a window that holds the train (eight cars: 275.8 m, 16 172 dofs, 2 310
+/// of them the rail's, so 5.3 million values against 6.2 million
+/// allowed), and no more memory on a long fixed track than twice the
+/// whole columns'.
+const RAIL_VALUES_PER_WHOLE: usize = 2;
 
 impl TrackModel {
     /// The compliance C (row-major, `x.len()` squared, m/N) of the rail
@@ -61,58 +88,135 @@ impl TrackModel {
         if self.compliance_cache.dt != dt {
             self.compliance_cache.dt = dt;
             self.compliance_cache.columns.clear();
+            self.compliance_cache.rail_columns.clear();
+            self.compliance_cache.blocks.clear();
+        }
+        if self.compliance_cache.rail_slot.is_empty() {
+            let mut slot = vec![u32::MAX; self.mesh.dof_count];
+            for (r, node) in self.mesh.rail_dofs.iter().enumerate() {
+                for (k, dof) in node.iter().enumerate() {
+                    if let Some(d) = dof {
+                        slot[*d] = (2 * r + k) as u32;
+                    }
+                }
+            }
+            self.compliance_cache.rail_slot = slot;
         }
         let mut interpolations = std::mem::take(&mut self.compliance_cache.interpolations);
         interpolations.clear();
         interpolations.extend(x.iter().map(|&xi| self.rail_interpolation(xi)));
         let length = self.params.track_length;
         let on_track = |x: f64| (0.0..=length).contains(&x);
+        let on_track_count = x.iter().filter(|&&xi| on_track(xi)).count();
+        let keep_whole = !self.responds_by_solve(on_track_count);
         for ((dofs, _), _) in interpolations.iter().zip(x).filter(|(_, &xi)| on_track(xi)) {
             for &d in dofs.iter().flatten() {
-                if !self.compliance_cache.columns.contains_key(&d) {
-                    let mut column = vec![0.0; self.mesh.dof_count];
-                    column[d] = 1.0;
-                    self.integrator.solve(&self.symbolic, &mut column);
-                    self.compliance_cache.columns.insert(d, column);
+                let cache = &self.compliance_cache;
+                let known = cache.rail_columns.contains_key(&d);
+                if known && (!keep_whole || cache.columns.contains_key(&d)) {
+                    continue;
+                }
+                let column = self.column(d);
+                let cache = &mut self.compliance_cache;
+                if !known {
+                    let mut rail = vec![0.0; 2 * self.mesh.rail_dofs.len()];
+                    for (c, &slot) in column.iter().zip(&cache.rail_slot) {
+                        if slot != u32::MAX {
+                            rail[slot as usize] = *c;
+                        }
+                    }
+                    cache.rail_columns.insert(d, rail);
+                }
+                if keep_whole {
+                    cache.columns.insert(d, column);
                 }
             }
         }
-        let columns = &self.compliance_cache.columns;
+        self.refresh_blocks(&interpolations, x);
         let scale = BETA * dt * dt;
-        for i in 0..n {
-            let (dofs_i, s_i) = &interpolations[i];
-            for j in 0..n {
-                let (dofs_j, s_j) = &interpolations[j];
+        let blocks = &self.compliance_cache.blocks;
+        for (i, (_, s_i)) in interpolations.iter().enumerate() {
+            for (j, (_, s_j)) in interpolations.iter().enumerate() {
+                let block = &blocks[i * n + j];
                 let mut c = 0.0;
-                if !(on_track(x[i]) && on_track(x[j])) {
-                    out[i * n + j] = 0.0;
-                    continue;
-                }
-                for (dj, sj) in dofs_j.iter().zip(s_j.iter()) {
-                    let Some(column) = dj.map(|d| &columns[&d]) else {
-                        continue;
-                    };
-                    for (di, si) in dofs_i.iter().zip(s_i.iter()) {
-                        if let Some(di) = di {
-                            c += si * sj * column[*di];
-                        }
+                for (row, sj) in block.iter().zip(s_j.iter()) {
+                    for (g, si) in row.iter().zip(s_i.iter()) {
+                        c += si * sj * g;
                     }
                 }
                 out[i * n + j] = scale * c;
             }
         }
-        if self.compliance_cache.columns.len() > MAX_COLUMNS.max(6 * n) {
+        let cache = &mut self.compliance_cache;
+        let rail_values = cache.rail_columns.len() * 2 * self.mesh.rail_dofs.len();
+        let whole_columns = MAX_COLUMNS.max(6 * n);
+        let whole_over = cache.columns.len() > whole_columns;
+        let rail_over = rail_values > RAIL_VALUES_PER_WHOLE * whole_columns * self.mesh.dof_count;
+        if whole_over || rail_over {
             // Dropping only what no wheel uses keeps a long train from
             // solving for all its columns again at once.
             let in_use: std::collections::HashSet<usize> = interpolations
                 .iter()
                 .flat_map(|(dofs, _)| dofs.iter().flatten().copied())
                 .collect();
-            self.compliance_cache
-                .columns
-                .retain(|d, _| in_use.contains(d));
+            if whole_over {
+                cache.columns.retain(|d, _| in_use.contains(d));
+            }
+            if rail_over {
+                cache.rail_columns.retain(|d, _| in_use.contains(d));
+            }
         }
         self.compliance_cache.interpolations = interpolations;
+    }
+
+    /// Brings the blocks up to the wheels' dofs in `interpolations`: a
+    /// pair's block is read again from the columns when either wheel's
+    /// dofs changed since the last call, or all of them for a new number
+    /// of wheels or a new step size (whose columns are new).
+    fn refresh_blocks(
+        &mut self,
+        interpolations: &[([Option<usize>; 4], nalgebra::SVector<f64, 4>)],
+        x: &[f64],
+    ) {
+        let n = x.len();
+        let length = self.params.track_length;
+        let cache = &mut self.compliance_cache;
+        let fresh = cache.block_dofs.len() != n || cache.blocks.is_empty();
+        if fresh {
+            cache.block_dofs = vec![[None; 4]; n];
+            cache.blocks = vec![[[0.0; 4]; 4]; n * n];
+        }
+        cache.stale.clear();
+        for (i, ((dofs, _), &xi)) in interpolations.iter().zip(x).enumerate() {
+            let dofs = if (0.0..=length).contains(&xi) {
+                *dofs
+            } else {
+                [None; 4]
+            };
+            cache.stale.push(fresh || cache.block_dofs[i] != dofs);
+            cache.block_dofs[i] = dofs;
+        }
+        let (columns, slot, dofs) = (&cache.rail_columns, &cache.rail_slot, &cache.block_dofs);
+        let block = |i: usize, j: usize| {
+            dofs[j].map(|dj| match dj {
+                Some(dj) => dofs[i].map(|di| di.map_or(0.0, |di| columns[&dj][slot[di] as usize])),
+                None => [0.0; 4],
+            })
+        };
+        for i in (0..n).filter(|&i| cache.stale[i]) {
+            for j in 0..n {
+                cache.blocks[i * n + j] = block(i, j);
+                cache.blocks[j * n + i] = block(j, i);
+            }
+        }
+    }
+
+    /// A^-1 e_d, whole: one solve.
+    pub(super) fn column(&mut self, d: usize) -> Vec<f64> {
+        let mut column = vec![0.0; self.mesh.dof_count];
+        column[d] = 1.0;
+        self.integrator.solve(&self.symbolic, &mut column);
+        column
     }
 
     fn through_substeps(

@@ -183,8 +183,15 @@ impl TrackModel {
             .zip(forces)
             .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
             .count();
-        let by_solve = 4 * loaded * self.mesh.dof_count > 2 * self.factor_nnz();
+        let by_solve = self.responds_by_solve(loaded);
         self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
+    }
+
+    /// Whether the response to `loaded` wheels' forces is one more solve
+    /// rather than the sum of their whole columns: where those columns
+    /// hold more values than two passes over the factor read.
+    pub(super) fn responds_by_solve(&self, loaded: usize) -> bool {
+        4 * loaded * self.mesh.dof_count > 2 * self.factor_nnz()
     }
 
     /// [`Self::add_wheel_forces`] by one solve or by the columns: either
@@ -214,6 +221,12 @@ impl TrackModel {
                 if by_solve {
                     response[*d] += f * s;
                 } else {
+                    if !self.compliance_cache.columns.contains_key(d) {
+                        // Kept by `compliance` for as many wheels on the
+                        // track; fewer loaded ones may still take this way.
+                        let column = self.column(*d);
+                        self.compliance_cache.columns.insert(*d, column);
+                    }
                     let column = &self.compliance_cache.columns[d];
                     for (r, c) in response.iter_mut().zip(column) {
                         *r += f * s * c;
