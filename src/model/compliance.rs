@@ -6,16 +6,16 @@
 //! For one substep of dt (Newmark, see `newmark`), u' = u* + beta dt^2 a'
 //! with A a' = f' - ..., so C[i][j] = beta dt^2 N_i^T A^-1 N_j, where N_j
 //! is the rail's Hermite interpolation at x_j (four dofs) and A the
-//! effective matrix. Each column A^-1 e_d at a rail dof d is solved for once
-//! per step size, when a wheel first stands on d, and kept at the rail's
-//! dofs only: every later wheel on d, the train's next ones or the same
-//! wheel after a move of the window, reads it again. The entries between
-//! the dofs of two wheels are kept as one 4 x 4 block per pair of wheels
-//! until either wheel enters another element, so a step costs 16
-//! multiplications per pair, reading the blocks in order. The whole
-//! columns, which add a few wheels' response to the state
-//! (`add_wheel_response`), are kept while wheels stand on them. Over
-//! several substeps the unit responses are integrated
+//! effective matrix. Each column A^-1 e_d at a rail dof d is solved for
+//! when a wheel first stands on d and kept, at the rail's dofs only, until
+//! dt changes or the kept columns outgrow their bound: every later wheel
+//! on d, the train's next ones or the same wheel after a move of the
+//! window, reads it again. The entries between the dofs of two wheels are
+//! kept as one 4 x 4 block per pair of wheels until either wheel enters
+//! another element, so a step costs 16 multiplications per pair, reading
+//! the blocks in order. The whole columns, which add a few wheels'
+//! response to the state (`add_wheel_response`), are kept while wheels
+//! stand on them. Over several substeps the unit responses are integrated
 //! through the scheme, one solve per substep and wheel.
 
 use std::collections::HashMap;
@@ -36,10 +36,10 @@ pub struct ComplianceCache {
     /// Per dof its place among the rail's dofs (rail node r, dof k at
     /// 2r + k), or `u32::MAX` off the rail; empty until first used.
     rail_slot: Vec<u32>,
-    /// The rail interpolation at each wheel, kept so that a call allocates
-    /// no list.
+    /// The rail interpolation at each wheel (no dofs off the track), kept
+    /// so that a call allocates no list.
     interpolations: Vec<([Option<usize>; 4], nalgebra::SVector<f64, 4>)>,
-    /// The rail dofs of each wheel that the blocks hold (none off the track).
+    /// The rail dofs of each wheel that the blocks hold.
     block_dofs: Vec<[Option<usize>; 4]>,
     /// Row-major per pair of wheels (i, j): entry [b][a] is A^-1 between
     /// dof a of wheel i and dof b of wheel j, zero where either is absent.
@@ -57,10 +57,9 @@ const MAX_COLUMNS: usize = 64;
 /// The kept columns at the rail's dofs may hold this many times the values
 /// the whole columns may (`MAX_COLUMNS.max(6 n)` of the model's size)
 /// before those no wheel stands on now are dropped: enough for the rail of
-/// a window that holds the train (eight cars: 275.8 m, 16 172 dofs, 2 310
-/// of them the rail's, so 5.3 million values against 6.2 million
-/// allowed), and no more memory on a long fixed track than twice the
-/// whole columns'.
+/// a window that holds the train (eight cars: 5.3 million values against
+/// 6.2 million allowed, by the test below), and no more memory on a long
+/// fixed track than twice the whole columns'.
 const RAIL_VALUES_PER_WHOLE: usize = 2;
 
 impl TrackModel {
@@ -104,12 +103,17 @@ impl TrackModel {
         }
         let mut interpolations = std::mem::take(&mut self.compliance_cache.interpolations);
         interpolations.clear();
-        interpolations.extend(x.iter().map(|&xi| self.rail_interpolation(xi)));
         let length = self.params.track_length;
-        let on_track = |x: f64| (0.0..=length).contains(&x);
-        let on_track_count = x.iter().filter(|&&xi| on_track(xi)).count();
-        let keep_whole = !self.responds_by_solve(on_track_count);
-        for ((dofs, _), _) in interpolations.iter().zip(x).filter(|(_, &xi)| on_track(xi)) {
+        // A wheel off the track stands on no dofs: its compliance is zero.
+        interpolations.extend(x.iter().map(|&xi| match (0.0..=length).contains(&xi) {
+            true => self.rail_interpolation(xi),
+            false => ([None; 4], nalgebra::SVector::zeros()),
+        }));
+        let on_track = interpolations
+            .iter()
+            .filter(|(dofs, _)| dofs.iter().any(Option::is_some));
+        let keep_whole = !self.responds_by_solve(on_track.count());
+        for (dofs, _) in &interpolations {
             for &d in dofs.iter().flatten() {
                 let cache = &self.compliance_cache;
                 let known = cache.rail_columns.contains_key(&d);
@@ -132,7 +136,7 @@ impl TrackModel {
                 }
             }
         }
-        self.refresh_blocks(&interpolations, x);
+        self.refresh_blocks(&interpolations);
         let scale = BETA * dt * dt;
         let blocks = &self.compliance_cache.blocks;
         for (i, (_, s_i)) in interpolations.iter().enumerate() {
@@ -176,10 +180,8 @@ impl TrackModel {
     fn refresh_blocks(
         &mut self,
         interpolations: &[([Option<usize>; 4], nalgebra::SVector<f64, 4>)],
-        x: &[f64],
     ) {
-        let n = x.len();
-        let length = self.params.track_length;
+        let n = interpolations.len();
         let cache = &mut self.compliance_cache;
         let fresh = cache.block_dofs.len() != n || cache.blocks.is_empty();
         if fresh {
@@ -187,14 +189,9 @@ impl TrackModel {
             cache.blocks = vec![[[0.0; 4]; 4]; n * n];
         }
         cache.stale.clear();
-        for (i, ((dofs, _), &xi)) in interpolations.iter().zip(x).enumerate() {
-            let dofs = if (0.0..=length).contains(&xi) {
-                *dofs
-            } else {
-                [None; 4]
-            };
-            cache.stale.push(fresh || cache.block_dofs[i] != dofs);
-            cache.block_dofs[i] = dofs;
+        for (i, (dofs, _)) in interpolations.iter().enumerate() {
+            cache.stale.push(fresh || cache.block_dofs[i] != *dofs);
+            cache.block_dofs[i] = *dofs;
         }
         let (columns, slot, dofs) = (&cache.rail_columns, &cache.rail_slot, &cache.block_dofs);
         let block = |i: usize, j: usize| {
@@ -258,5 +255,29 @@ impl TrackModel {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::passage::centred_case;
+
+    /// The rail of a window for eight cars (100.8 m and 25 m per further
+    /// car, as `study/bench_train.py` sets it) fits the kept columns'
+    /// bound whole: every rail dof's column at every rail dof, for 32
+    /// wheels, so no column of it is dropped and solved for again.
+    #[test]
+    fn the_rail_of_an_eight_car_window_fits_the_kept_columns() {
+        let model = TrackModel::new(centred_case(100.8 + 7.0 * 25.0, 0.0)).expect("a valid track");
+        let mesh = model.mesh();
+        let rail = 2 * mesh.rail_dofs.len();
+        let bound = RAIL_VALUES_PER_WHOLE * MAX_COLUMNS.max(6 * 32) * mesh.dof_count;
+        println!(
+            "{} dofs, {rail} of them the rail's: {} values against {bound} allowed",
+            mesh.dof_count,
+            rail * rail
+        );
+        assert!(rail * rail <= bound);
     }
 }
