@@ -285,6 +285,11 @@ impl Newmark {
         self.layout(symbolic).factor_nnz()
     }
 
+    /// Values a solve with that factor reads ([`Factor::solve_values`]).
+    pub fn solve_values(&self, symbolic: &Symbolic) -> usize {
+        self.factors[0].1.solve_values(self.layout(symbolic))
+    }
+
     /// The layout of that factor, "envelope" or "supernodal".
     pub fn factor_layout(&self, symbolic: &Symbolic) -> &'static str {
         self.layout(symbolic).layout()

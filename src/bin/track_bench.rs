@@ -1,11 +1,11 @@
 //! Benchmark of the track model: for 60, 100 and 500 m of track at the
 //! default mesh, prints DOFs, stored values of the Cholesky factor and its
-//! layout, set-up and factorization time, median time per step with four
+//! layout, the values its solve reads (the envelope's 4 x 4 tiles), set-up and factorization time, median time per step with four
 //! moving wheels, the
 //! real-time factor (simulated seconds per wall second), peak resident
 //! memory, the machine's measured memory bandwidth and the ratio of the time
-//! per step to the time to read the factor twice (forward and backward
-//! solve) at that bandwidth. Then the same with the subgrade integrated
+//! per step to the time to read the solve's values twice (forward and
+//! backward pass) at that bandwidth. Then the same with the subgrade integrated
 //! explicitly (`explicit_soil`), without the memory column (the process's
 //! peak is the implicit models' by then). Then, for the unilateral base-subgrade
 //! contact, the median time per step of the car passing 6.3 m of mud
@@ -89,6 +89,7 @@ struct Row {
     length: f64,
     dofs: usize,
     nnz: usize,
+    solve_values: usize,
     layout: &'static str,
     setup: f64,
     factor_time: f64,
@@ -137,6 +138,7 @@ fn bench(length: f64, explicit_soil: bool) -> Row {
         length,
         dofs: model.dof_count(),
         nnz: model.factor_nnz(),
+        solve_values: model.solve_values(),
         layout: model.factor_layout(),
         setup,
         factor_time,
@@ -150,10 +152,11 @@ fn bench(length: f64, explicit_soil: bool) -> Row {
 fn print_rows(title: &str, rows: &[Row], bw: f64) {
     println!("{title}");
     println!(
-        "{:>7} {:>8} {:>10} {:>10} {:>9} {:>9} {:>10} {:>8} {:>9} {:>11}",
+        "{:>7} {:>8} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10} {:>8} {:>9} {:>11}",
         "length",
         "DOFs",
         "factor nz",
+        "solve nz",
         "layout",
         "setup s",
         "factor s",
@@ -163,15 +166,16 @@ fn print_rows(title: &str, rows: &[Row], bw: f64) {
         "step/read"
     );
     for r in rows {
-        let read_time = 2.0 * (r.nnz * 8) as f64 / bw;
+        let read_time = 2.0 * (r.solve_values * 8) as f64 / bw;
         let peak = r
             .peak
             .map_or("-".to_owned(), |b| format!("{:.0}", b as f64 / 1e6));
         println!(
-            "{:>7.1} {:>8} {:>10} {:>10} {:>9.3} {:>9.3} {:>10.3} {:>8.4} {:>9} {:>11.2}",
+            "{:>7.1} {:>8} {:>10} {:>10} {:>10} {:>9.3} {:>9.3} {:>10.3} {:>8.4} {:>9} {:>11.2}",
             r.length,
             r.dofs,
             r.nnz,
+            r.solve_values,
             r.layout,
             r.setup,
             r.factor_time,

@@ -1,12 +1,13 @@
-//! Cholesky factor stored by envelope (profile) rows in reverse
-//! Cuthill–McKee order: the factor for the track's strip meshes.
+//! Cholesky factor by envelope (profile) rows in reverse Cuthill–McKee
+//! order: the factor for the track's strip meshes.
 //!
 //! In that order the matrix of a strip is banded, and the factor L fills
 //! exactly its envelope: row i of L holds the columns from the row's first
-//! entry in A to the diagonal, contiguous. A solve is one pass down the rows
-//! (dot products) and one pass up them (vector updates), both reading L in
-//! storage order, without per-block set-up or index indirection.
+//! entry in A to the diagonal, contiguous. The factorization works on that
+//! envelope; the solves read L from the 4 x 4 tiles of [`Tiles`], filled
+//! from it, in storage order and without index indirection.
 
+use super::tiles::Tiles;
 use crate::cpu::has_avx2;
 use crate::error::ModelError;
 use crate::ordering::reverse_cuthill_mckee;
@@ -47,15 +48,6 @@ impl EnvelopeSymbolic {
                 }
             }
         }
-        // Rows are widened by a few zeros so that the part of each row a
-        // solve sums as a block is a whole number of lanes; a row's
-        // factor is zero left of its first entry in A, so the zeros stay.
-        for (i, f) in first.iter_mut().enumerate() {
-            let width = i - *f;
-            if width > RECENT {
-                *f = i.saturating_sub(RECENT + (width - RECENT).div_ceil(LANES) * LANES);
-            }
-        }
         let mut start = Vec::with_capacity(n + 1);
         start.push(0);
         for (i, &f) in first.iter().enumerate() {
@@ -89,17 +81,13 @@ impl EnvelopeSymbolic {
     }
 }
 
-/// A numeric L L^T factorization with its solve work vector.
+/// A numeric L L^T factorization, kept in the tiles its solves read.
 pub struct EnvelopeFactor {
     /// Whether the processor has AVX2, read once when the factor is made:
     /// the solve then runs in 4-wide registers, with the same arithmetic in
     /// the same order as in the 2-wide ones every x86-64 has.
     avx2: bool,
-    values: Vec<f64>,
-    /// 1 / L_ii: a solve multiplies, since a division's latency would sit
-    /// on the chain from each row to the next.
-    inverse_diagonal: Vec<f64>,
-    work: Vec<f64>,
+    tiles: Tiles,
 }
 
 impl EnvelopeFactor {
@@ -107,15 +95,14 @@ impl EnvelopeFactor {
     pub fn empty(symbolic: &EnvelopeSymbolic) -> EnvelopeFactor {
         EnvelopeFactor {
             avx2: has_avx2(),
-            values: vec![0.0; symbolic.factor_nnz()],
-            inverse_diagonal: vec![0.0; symbolic.order.len()],
-            work: vec![0.0; symbolic.order.len()],
+            tiles: Tiles::empty(&symbolic.first),
         }
     }
 
-    /// Factorizes new values on the same pattern, keeping the allocations.
-    /// On failure the values are partly overwritten and the factor must not
-    /// be used until a factorization succeeds.
+    /// Factorizes new values on the same pattern. The envelope is
+    /// factorized in a buffer of its own, dropped once the tiles are
+    /// filled from it, so that the factor is kept once; on failure the
+    /// tiles are left as they were.
     pub fn refactor(
         &mut self,
         symbolic: &EnvelopeSymbolic,
@@ -123,8 +110,7 @@ impl EnvelopeFactor {
         values: &Values,
     ) -> Result<(), ModelError> {
         debug_assert_eq!(values.0.len(), pattern.nnz());
-        let l = &mut self.values;
-        l.fill(0.0);
+        let mut l = vec![0.0; symbolic.factor_nnz()];
         for (&slot, &value) in symbolic.slot.iter().zip(&values.0) {
             if slot != UPPER {
                 l[slot] += value;
@@ -153,18 +139,23 @@ impl EnvelopeFactor {
                 )));
             }
             lii[0] = pivot.sqrt();
-            self.inverse_diagonal[i] = 1.0 / lii[0];
         }
+        self.tiles.fill(symbolic.order.len(), |i, j| {
+            let (f, row) = symbolic.row(&l, i);
+            j.checked_sub(f)
+                .and_then(|k| row.get(k))
+                .copied()
+                .unwrap_or(0.0)
+        });
         Ok(())
     }
 
-    /// Overwrites `rhs` with the solution of A x = rhs.
-    ///
-    /// Each row of a pass needs the value of the row just before it, so a
-    /// pass is a chain of rows; what is on that chain is kept short: the
-    /// [`RECENT`] previous rows' values go in one by one after the block
-    /// sum of the rest, and in the backward pass the next row's value
-    /// stays in a register.
+    /// Values a solve reads.
+    pub fn solve_values(&self) -> usize {
+        self.tiles.stored_values()
+    }
+
+    /// Overwrites `rhs` with the solution of A x = rhs, in the tiles.
     pub fn solve_in_place(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
         if self.avx2 {
             #[cfg(target_arch = "x86_64")]
@@ -174,70 +165,21 @@ impl EnvelopeFactor {
                 return;
             }
         }
-        self.solve(symbolic, rhs);
+        self.tiles.solve::<false>(&symbolic.order, rhs);
     }
 
-    /// [`Self::solve`] compiled for AVX2.
+    /// [`Tiles::solve`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn solve_avx2(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
-        self.solve(symbolic, rhs);
-    }
-
-    #[inline(always)]
-    fn solve(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
-        let y = &mut self.work;
-        for (y, &dof) in y.iter_mut().zip(&symbolic.order) {
-            *y = rhs[dof];
-        }
-        let inverse = &self.inverse_diagonal;
-        // L y = b, row by row.
-        for i in 0..y.len() {
-            let (f, row) = symbolic.row(&self.values, i);
-            let off = &row[..row.len() - 1];
-            let (far, recent) = off.split_at(off.len().saturating_sub(RECENT));
-            let (y_far, rest) = y[f..=i].split_at_mut(far.len());
-            let (y_recent, yi) = rest.split_at_mut(recent.len());
-            let mut sum = yi[0] - dot(far, y_far);
-            for (l, x) in recent.iter().zip(y_recent.iter()) {
-                sum -= l * x;
-            }
-            yi[0] = sum * inverse[i];
-        }
-        // L^T x = y: rows taken bottom up, each row's solved value removed
-        // from the values above it; the row above's value is carried.
-        let mut carried = y.last().copied().unwrap_or(0.0);
-        for i in (0..y.len()).rev() {
-            let (f, row) = symbolic.row(&self.values, i);
-            let off = &row[..row.len() - 1];
-            let x = carried * inverse[i];
-            let (above, xi) = y[f..=i].split_at_mut(i - f);
-            xi[0] = x;
-            match (above.split_last_mut(), off.split_last()) {
-                (Some((next, above)), Some((l_next, off))) => {
-                    carried = *next - l_next * x;
-                    *next = carried;
-                    subtract_multiple(above, off, x);
-                }
-                _ => carried = if i > 0 { y[i - 1] } else { 0.0 },
-            }
-        }
-        for (y, &dof) in y.iter().zip(&symbolic.order) {
-            rhs[dof] = *y;
-        }
+        self.tiles.solve::<true>(&symbolic.order, rhs);
     }
 }
 
-/// The previous rows whose values a forward row adds one by one after the
-/// block sum of the rest, so that the chain from row to row holds few
-/// additions.
-const RECENT: usize = 2;
-
-/// The block sums' width: the number of partial sums, and the multiple
-/// that rows are widened to.
+/// The partial sums of [`dot`], so that the additions pipeline.
 const LANES: usize = 4;
 
-/// Dot product with [`LANES`] partial sums, so that the additions pipeline.
+/// Dot product with [`LANES`] partial sums.
 #[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut sums = [0.0; LANES];
@@ -254,14 +196,6 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     (sums[0] + sums[2]) + (sums[1] + sums[3]) + tail
-}
-
-/// `a -= x l`, element by element.
-#[inline(always)]
-fn subtract_multiple(a: &mut [f64], l: &[f64], x: f64) {
-    for (a, l) in a.iter_mut().zip(l) {
-        *a -= l * x;
-    }
 }
 
 #[cfg(test)]
@@ -309,6 +243,62 @@ mod tests {
         factor.solve_in_place(&symbolic, &mut portable);
         let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&wide), bits(&portable));
+    }
+
+    /// Every size of the tiles' padding (n from 1 to 13, so each group
+    /// fill and the last group's padding rows), rows of every envelope
+    /// width up to 5, and a dof coupled to nothing: the solve matches
+    /// nalgebra's dense Cholesky. The matrices are diagonally dominant
+    /// (condition number below 10), so both solutions carry an error of a
+    /// few n eps; 1e-13 relative is ten times that at n = 13.
+    #[test]
+    fn the_tiled_solve_matches_a_dense_cholesky_at_every_padding() {
+        for n in 1..=13usize {
+            let links: Vec<[Option<usize>; 2]> = (1..n)
+                .map(|i| [Some(i - 1 - (i * 7) % i.min(5)), Some(i)])
+                .filter(|link| !link.contains(&Some(n / 2)))
+                .collect();
+            let diagonal: Vec<[Option<usize>; 1]> = (0..n).map(|i| [Some(i)]).collect();
+            let elements = links.iter().map(|l| l.as_slice());
+            let pattern =
+                Pattern::from_elements(n, elements.chain(diagonal.iter().map(|d| d.as_slice())));
+            let mut a = Values::zeros(&pattern);
+            let mut dense = nalgebra::DMatrix::<f64>::zeros(n, n);
+            for (k, link) in links.iter().enumerate() {
+                let off = -0.3 - 0.05 * (k % 3) as f64;
+                a.add(&pattern, link, |i, j| if i == j { -off } else { off })
+                    .unwrap();
+                let (i, j) = (link[0].unwrap(), link[1].unwrap());
+                dense[(i, j)] += off;
+                dense[(j, i)] += off;
+                dense[(i, i)] -= off;
+                dense[(j, j)] -= off;
+            }
+            for i in 0..n {
+                let d = 2.0 + 0.1 * i as f64;
+                a.add(&pattern, &[Some(i)], |_, _| d).unwrap();
+                dense[(i, i)] += d;
+            }
+            let symbolic = EnvelopeSymbolic::analyse(&pattern);
+            let mut factor = EnvelopeFactor::empty(&symbolic);
+            factor
+                .refactor(&symbolic, &pattern, &a)
+                .expect("positive definite");
+            let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin() + 0.1).collect();
+            let mut x = b.clone();
+            factor.solve_in_place(&symbolic, &mut x);
+            let oracle = dense
+                .cholesky()
+                .expect("positive definite")
+                .solve(&nalgebra::DVector::from_vec(b));
+            let scale = oracle.amax();
+            for (i, (x, o)) in x.iter().zip(oracle.iter()).enumerate() {
+                assert!(
+                    (x - o).abs() < 1e-13 * scale,
+                    "n = {n}, row {i}: {x} against {o}"
+                );
+            }
+        }
     }
 
     /// An indefinite matrix is refused, naming a dof, not factorized.

@@ -10,6 +10,7 @@
 mod envelope;
 #[cfg(feature = "supernodal")]
 mod supernodal;
+mod tiles;
 
 use crate::error::ModelError;
 use crate::sparse::{Pattern, Values};
@@ -18,11 +19,13 @@ use envelope::{EnvelopeFactor, EnvelopeSymbolic};
 use supernodal::{SupernodalFactor, SupernodalSymbolic};
 
 /// The envelope is chosen while it stores at most this many times the
-/// supernodal factor's values: a single-right-hand-side solve costs about
-/// 0.71 ns per stored value in the envelope against 1.22 ns in the
-/// supernodal factor (6 428 dofs, `cargo run --release --bin track_bench`
-/// on the development machine), 1.7 times as much, taken down to 1.5 to
-/// leave room for the machine's spread.
+/// supernodal factor's values: a single-right-hand-side solve cost about
+/// 0.71 ns per stored value in the envelope, solved row by row, against
+/// 1.22 ns in the supernodal factor (6 428 dofs, `cargo run --release
+/// --bin track_bench` on the development machine), 1.7 times as much,
+/// taken down to 1.5 to leave room for the machine's spread. The tiled
+/// solve costs less per envelope value again, so the bound errs towards
+/// the supernodal factor.
 pub const ENVELOPE_PREFERENCE: f64 = 1.5;
 
 /// Largest factor accepted, stored values: 4 GB of them, past which a host
@@ -121,7 +124,7 @@ impl Factor {
         Ok(factor)
     }
 
-    /// Factorizes new values on the same pattern, keeping the allocations.
+    /// Factorizes new values on the same pattern.
     /// On failure the factor must not be used until a factorization
     /// succeeds.
     pub fn refactor(
@@ -136,6 +139,16 @@ impl Factor {
             (Factor::Supernodal(f), Symbolic::Supernodal(s)) => f.refactor(s, pattern, values),
             #[cfg(feature = "supernodal")]
             _ => Err(mismatch()),
+        }
+    }
+
+    /// Values a solve reads: the envelope's tiles (with their zeros and
+    /// the diagonal blocks' inverses), or the supernodal factor's values.
+    pub fn solve_values(&self, symbolic: &Symbolic) -> usize {
+        match (self, symbolic) {
+            (Factor::Envelope(f), _) => f.solve_values(),
+            #[cfg(feature = "supernodal")]
+            (Factor::Supernodal(_), s) => s.factor_nnz(),
         }
     }
 

@@ -255,6 +255,12 @@ impl TrackModel {
         self.integrator.factor_nnz(&self.symbolic)
     }
 
+    /// Values a solve with that factor reads: more than
+    /// [`TrackModel::factor_nnz`], for the tiles' zeros.
+    pub fn solve_values(&self) -> usize {
+        self.integrator.solve_values(&self.symbolic)
+    }
+
     /// The explicit soil's stable step, s (None with the soil implicit).
     pub fn stable_step(&self) -> Option<f64> {
         self.integrator.stable_step()
