@@ -360,14 +360,39 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
+        self.step_dispatch(symbolic, None, state, force, limit)
+    }
+
+    /// [`Newmark::step`] from the state `from` into `into`, whose values are
+    /// all overwritten, and only if the step succeeds: a caller that keeps
+    /// its state until it accepts the step needs no copy of it.
+    pub fn step_from(
+        &mut self,
+        symbolic: &Symbolic,
+        from: &Kinematics,
+        into: &mut Kinematics,
+        force: &[f64],
+        limit: f64,
+    ) -> Result<(), Divergence> {
+        self.step_dispatch(symbolic, Some(from), into, force, limit)
+    }
+
+    fn step_dispatch(
+        &mut self,
+        symbolic: &Symbolic,
+        from: Option<&Kinematics>,
+        into: &mut Kinematics,
+        force: &[f64],
+        limit: f64,
+    ) -> Result<(), Divergence> {
         if self.avx2 {
             #[cfg(target_arch = "x86_64")]
             {
                 // SAFETY: `avx2` is true only where the processor reports AVX2.
-                return unsafe { self.step_avx2(symbolic, state, force, limit) };
+                return unsafe { self.step_avx2(symbolic, from, into, force, limit) };
             }
         }
-        self.step_in::<false>(symbolic, state, force, limit)
+        self.step_in::<false>(symbolic, from, into, force, limit)
     }
 
     /// [`Self::step_in`] compiled for AVX2.
@@ -376,26 +401,31 @@ impl Newmark {
     fn step_avx2(
         &mut self,
         symbolic: &Symbolic,
-        state: &mut Kinematics,
+        from: Option<&Kinematics>,
+        into: &mut Kinematics,
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        self.step_in::<true>(symbolic, state, force, limit)
+        self.step_in::<true>(symbolic, from, into, force, limit)
     }
 
-    /// The step, in the registers of the function it is compiled into;
-    /// with `AVX2` (only where the processor has it) the product in
+    /// The step from `from` (else from `into` itself) into `into`, in the
+    /// registers of the function it is compiled into; with `AVX2` (only
+    /// where the processor has it) the product in
     /// [`InternalForces::pair_avx2`].
     #[inline(always)]
     fn step_in<const AVX2: bool>(
         &mut self,
         symbolic: &Symbolic,
-        state: &mut Kinematics,
+        from: Option<&Kinematics>,
+        into: &mut Kinematics,
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
         let dt = self.dt();
+        let state = from.unwrap_or(into);
         let n = state.u.len();
+        debug_assert!([&into.u, &into.v, &into.a].iter().all(|x| x.len() == n));
         let dofs = self.forces.offset..self.forces.offset + n;
         let state_rows = state.u.iter().zip(&state.v).zip(&state.a);
         for (p, ((u, v), a)) in self.predicted[dofs.clone()].iter_mut().zip(state_rows) {
@@ -432,7 +462,7 @@ impl Newmark {
         if let Some(fault) = out_of_bounds(new_u, limit) {
             return Err(fault);
         }
-        let state_rows = state.u.iter_mut().zip(&mut state.v).zip(&mut state.a);
+        let state_rows = into.u.iter_mut().zip(&mut into.v).zip(&mut into.a);
         for (([v_pred, u_pred], &a_new), ((u, v), a)) in self.predicted[dofs.clone()]
             .iter()
             .zip(&self.rhs[dofs])

@@ -85,9 +85,6 @@ impl TrackModel {
         self.integrator.set_dt(&self.system, &self.symbolic, dt)?;
         let factorized = self.integrator.dt();
         let mut trial = std::mem::replace(&mut self.trial, Kinematics::zeros(0));
-        trial.u.copy_from_slice(&self.state.u);
-        trial.v.copy_from_slice(&self.state.v);
-        trial.a.copy_from_slice(&self.state.a);
         let mut work = std::mem::take(&mut self.contact_work);
         let result = self.contact_substep(factorized, wheels, hertz, forces, &mut trial, &mut work);
         self.contact_work = work;
@@ -113,7 +110,13 @@ impl TrackModel {
             contact.add_settled_load(&mut self.force);
         }
         self.integrator
-            .step(&self.symbolic, trial, &self.force, f64::INFINITY)
+            .step_from(
+                &self.symbolic,
+                &self.state,
+                trial,
+                &self.force,
+                f64::INFINITY,
+            )
             .map_err(|cause| ModelError::Diverged {
                 time: self.time + dt,
                 cause,
@@ -166,8 +169,8 @@ impl TrackModel {
 
     /// Adds the substep's response to the wheel forces, A^-1 sum F_j N_j,
     /// to `trial`: as the sum of the kept columns A^-1 e_d, or, for a
-    /// train whose columns hold more values than two passes over the
-    /// factor read, by one more solve of their load vector (`response`
+    /// train whose columns hold more values than the two passes of a
+    /// solve read, by one more solve of their load vector (`response`
     /// holds it).
     fn add_wheel_forces(
         &mut self,
@@ -177,21 +180,35 @@ impl TrackModel {
         trial: &mut Kinematics,
         response: &mut Vec<f64>,
     ) {
-        let length = self.params.track_length;
-        let loaded = wheels
-            .iter()
-            .zip(forces)
-            .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
-            .count();
+        let loaded = self.loaded_dofs(wheels, forces).count() / 4;
         let by_solve = self.responds_by_solve(loaded);
         self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
     }
 
     /// Whether the response to `loaded` wheels' forces is one more solve
     /// rather than the sum of their whole columns: where those columns
-    /// hold more values than two passes over the factor read.
+    /// hold more values than the two passes of a solve read.
     pub(super) fn responds_by_solve(&self, loaded: usize) -> bool {
-        4 * loaded * self.mesh.dof_count > 2 * self.factor_nnz()
+        4 * loaded * self.mesh.dof_count > 2 * self.solve_values()
+    }
+
+    /// (dof, force times shape value) of each rail dof under a wheel that
+    /// carries force and stands on the track, four per wheel (a pinned
+    /// end's dof as None).
+    fn loaded_dofs<'a>(
+        &'a self,
+        wheels: &'a [ContactWheel],
+        forces: &'a [f64],
+    ) -> impl Iterator<Item = (Option<usize>, f64)> + 'a {
+        let length = self.params.track_length;
+        wheels
+            .iter()
+            .zip(forces)
+            .filter(move |(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
+            .flat_map(|(w, &f)| {
+                let (dofs, shape) = self.rail_interpolation(w.x);
+                (0..4).map(move |k| (dofs[k], f * shape[k]))
+            })
     }
 
     /// [`Self::add_wheel_forces`] by one solve or by the columns: either
@@ -207,35 +224,17 @@ impl TrackModel {
         response: &mut Vec<f64>,
         by_solve: bool,
     ) {
-        let length = self.params.track_length;
         response.clear();
         response.resize(self.mesh.dof_count, 0.0);
-        let loaded = wheels
-            .iter()
-            .zip(forces)
-            .filter(|(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x));
-        for (w, &f) in loaded {
-            let (dofs, shape) = self.rail_interpolation(w.x);
-            for (d, s) in dofs.iter().zip(shape.iter()) {
-                let Some(d) = d else { continue };
-                if by_solve {
-                    response[*d] += f * s;
-                } else {
-                    if !self.compliance_cache.columns.contains_key(d) {
-                        // Kept by `compliance` for as many wheels on the
-                        // track; fewer loaded ones may still take this way.
-                        let column = self.column(*d);
-                        self.compliance_cache.columns.insert(*d, column);
-                    }
-                    let column = &self.compliance_cache.columns[d];
-                    for (r, c) in response.iter_mut().zip(column) {
-                        *r += f * s * c;
-                    }
+        if by_solve {
+            for (d, load) in self.loaded_dofs(wheels, forces) {
+                if let Some(d) = d {
+                    response[d] += load;
                 }
             }
-        }
-        if by_solve {
             self.integrator.solve(&self.symbolic, response);
+        } else {
+            self.add_columns(wheels, forces, response);
         }
         let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
         let kinematics = (trial.a.iter_mut())
@@ -245,6 +244,35 @@ impl TrackModel {
             *a += da;
             *u += bh2 * da;
             *v += gh * da;
+        }
+    }
+
+    /// `response` += the loaded dofs' kept columns times their loads, four
+    /// columns to a pass over `response`, so that it is read and written
+    /// a quarter as often as column by column.
+    fn add_columns(&mut self, wheels: &[ContactWheel], forces: &[f64], response: &mut [f64]) {
+        // The columns are kept by `compliance` for as many wheels on the
+        // track; fewer loaded ones may still take this way.
+        loop {
+            let missing = self
+                .loaded_dofs(wheels, forces)
+                .filter_map(|(d, _)| d)
+                .find(|d| !self.compliance_cache.columns.contains_key(d));
+            let Some(d) = missing else { break };
+            let column = self.column(d);
+            self.compliance_cache.columns.insert(d, column);
+        }
+        let columns = &self.compliance_cache.columns;
+        let mut terms = self
+            .loaded_dofs(wheels, forces)
+            .filter_map(|(d, load)| d.map(|d| (load, columns[&d].as_slice())));
+        while let Some(first) = terms.next() {
+            // A missing term adds zero times the first column.
+            let rest = [(); 3].map(|()| terms.next().unwrap_or((0.0, first.1)));
+            let [(l0, c0), (l1, c1), (l2, c2), (l3, c3)] = [first, rest[0], rest[1], rest[2]];
+            for (i, r) in response.iter_mut().enumerate() {
+                *r += (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+            }
         }
     }
 

@@ -376,12 +376,15 @@ impl TrackModel {
         let time = self.time + dt;
         let diverged = |cause| ModelError::Diverged { time, cause };
         let mut trial = std::mem::replace(&mut self.trial, Kinematics::zeros(0));
-        trial.u.copy_from_slice(&self.state.u);
-        trial.v.copy_from_slice(&self.state.v);
-        trial.a.copy_from_slice(&self.state.a);
         let result = self
             .integrator
-            .step(&self.symbolic, &mut trial, &self.force, f64::INFINITY)
+            .step_from(
+                &self.symbolic,
+                &self.state,
+                &mut trial,
+                &self.force,
+                f64::INFINITY,
+            )
             .map_err(diverged)
             .and_then(|()| {
                 let Some(contact) = self.base_contact.as_mut() else {
