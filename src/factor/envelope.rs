@@ -301,6 +301,33 @@ mod tests {
         }
     }
 
+    /// A solve of a right-hand side with a NaN, as of a diverging step,
+    /// leaves the next solves as they were: five rows, so three of
+    /// padding, which the NaN reaches through zeros.
+    #[test]
+    fn a_solve_of_a_nan_does_not_reach_the_next_solves() {
+        let links: Vec<[Option<usize>; 2]> = (1..5).map(|i| [Some(i - 1), Some(i)]).collect();
+        let pattern = Pattern::from_elements(5, links.iter().map(|l| l.as_slice()));
+        let mut a = Values::zeros(&pattern);
+        for link in &links {
+            a.add(&pattern, link, |i, j| if i == j { 2.0 } else { -0.5 })
+                .unwrap();
+        }
+        let symbolic = EnvelopeSymbolic::analyse(&pattern);
+        let mut factor = EnvelopeFactor::empty(&symbolic);
+        factor
+            .refactor(&symbolic, &pattern, &a)
+            .expect("positive definite");
+        let b = [1.0, -2.0, 0.5, 3.0, -1.0];
+        let mut before = b;
+        factor.solve_in_place(&symbolic, &mut before);
+        let mut poisoned = [f64::NAN; 5];
+        factor.solve_in_place(&symbolic, &mut poisoned);
+        let mut after = b;
+        factor.solve_in_place(&symbolic, &mut after);
+        assert_eq!(before, after);
+    }
+
     /// An indefinite matrix is refused, naming a dof, not factorized.
     #[test]
     fn an_indefinite_matrix_is_refused() {

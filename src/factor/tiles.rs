@@ -99,10 +99,13 @@ impl Tiles {
     /// group in 4-wide registers, with the same arithmetic.
     #[inline(always)]
     pub fn solve<const AVX2: bool>(&mut self, order: &[usize], rhs: &mut [f64]) {
-        let y = self.work.as_flattened_mut();
+        let (y, padding) = self.work.as_flattened_mut().split_at_mut(order.len());
         for (y, &dof) in y.iter_mut().zip(order) {
             *y = rhs[dof];
         }
+        // The padding rows' values meet the others' only through zeros, but
+        // a NaN left there by a solve of a NaN would not stay out.
+        padding.fill(0.0);
         for g in 0..self.first.len() {
             let (f, tiles) = (self.first[g], &self.tiles[self.start[g]..self.start[g + 1]]);
             let (off, diagonal) = tiles.split_at(g - f);
