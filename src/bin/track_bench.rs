@@ -10,14 +10,18 @@
 //! peak is the implicit models' by then). Then, for the unilateral base-subgrade
 //! contact, the median time per step of the car passing 6.3 m of mud
 //! pumping at 250 km/h, with the bilateral and the unilateral contact, and
-//! their ratio.
+//! their ratio. Last, the median time of a step with the wheel–rail
+//! contact solved inside the track (`step_with_contact`), the car's four
+//! wheels held at their static height and moving at 250 km/h over 100.8 m
+//! of track, soil implicit and explicit.
 //!
 //! Run with `cargo run --release --bin track_bench`.
 
 use std::time::Instant;
+use track_subgrade::model::ContactWheel;
 use track_subgrade::params::MudPumping;
 use track_subgrade::passage::static_wheels;
-use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::vehicle::{hertz_compression, VehicleParams};
 use track_subgrade::{TrackModel, TrackParams};
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -82,6 +86,50 @@ fn main() {
             lifted
         );
     }
+    println!();
+    println!("car's four wheels with the contact inside the track, 100.8 m, median ms per step:");
+    println!("{:>9} {:>9}", "implicit", "explicit");
+    let [implicit, explicit] = [false, true].map(contact_step);
+    println!("{:>9.3} {:>9.3}", 1e3 * implicit, 1e3 * explicit);
+}
+
+/// Median time per step, s, of 4 000 steps with the contact inside the
+/// track: the car's wheels at 250 km/h, each held at the height that gives
+/// its static load on the equilibrated rail.
+fn contact_step(explicit_soil: bool) -> f64 {
+    let p = TrackParams {
+        explicit_soil,
+        ..track_subgrade::passage::centred_case(100.8, 6.3)
+    };
+    let (dt, centre) = (p.dt, p.monitor_x);
+    let mut model = TrackModel::new(p).expect("valid parameters");
+    let vehicle = VehicleParams::default();
+    let start = static_wheels(&vehicle, centre - 15.0);
+    model.equilibrate(&start).expect("static solve");
+    let g = vehicle.hertz_coefficient();
+    let heights: Vec<f64> = start
+        .iter()
+        .map(|w| model.rail_displacement(w.x) + hertz_compression(w.force, g))
+        .collect();
+    let mut forces: Vec<f64> = start.iter().map(|w| w.force).collect();
+    let speed = 250.0 / 3.6;
+    let mut times = Vec::with_capacity(4000);
+    for n in 1..=4000 {
+        let wheels: Vec<ContactWheel> = start
+            .iter()
+            .zip(&heights)
+            .map(|(w, &z)| ContactWheel {
+                x: w.x + speed * dt * n as f64,
+                wheel_z: z,
+            })
+            .collect();
+        let t = Instant::now();
+        model
+            .step_with_contact(dt, &wheels, g, &mut forces)
+            .expect("step");
+        times.push(t.elapsed().as_secs_f64());
+    }
+    median(times)
 }
 
 /// What one track's benchmark measured.
