@@ -186,7 +186,13 @@ fn pack(archive: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
     zip.add_directory("resources/", SimpleFileOptions::default())
         .map_err(|e| format!("resources/: {e}"))?;
     for (name, bytes) in files {
-        let options = SimpleFileOptions::default().unix_permissions(0o644);
+        // The highest deflate level: an FMU travels by mail and through
+        // upload limits (tests/python/test_fmu_size.py), and packing runs
+        // once per build.
+        let options = SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .compression_level(Some(9))
+            .unix_permissions(0o644);
         zip.start_file(name.as_str(), options)
             .map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
