@@ -180,7 +180,7 @@ impl TrackModel {
         trial: &mut Kinematics,
         response: &mut Vec<f64>,
     ) {
-        let loaded = self.loaded_dofs(wheels, forces).count() / 4;
+        let loaded = self.loaded_wheels(wheels, forces).count();
         let by_solve = self.responds_by_solve(loaded);
         self.add_wheel_response(dt, wheels, forces, trial, response, by_solve);
     }
@@ -192,23 +192,31 @@ impl TrackModel {
         4 * loaded * self.mesh.dof_count > 2 * self.solve_values()
     }
 
-    /// (dof, force times shape value) of each rail dof under a wheel that
-    /// carries force and stands on the track, four per wheel (a pinned
-    /// end's dof as None).
-    fn loaded_dofs<'a>(
-        &'a self,
+    /// (wheel, force) of the wheels that carry force and stand on the
+    /// track.
+    fn loaded_wheels<'a>(
+        &self,
         wheels: &'a [ContactWheel],
         forces: &'a [f64],
-    ) -> impl Iterator<Item = (Option<usize>, f64)> + 'a {
+    ) -> impl Iterator<Item = (&'a ContactWheel, &'a f64)> + 'a {
         let length = self.params.track_length;
         wheels
             .iter()
             .zip(forces)
             .filter(move |(w, &f)| f != 0.0 && (0.0..=length).contains(&w.x))
-            .flat_map(|(w, &f)| {
-                let (dofs, shape) = self.rail_interpolation(w.x);
-                (0..4).map(move |k| (dofs[k], f * shape[k]))
-            })
+    }
+
+    /// (dof, force times shape value) of each rail dof under a loaded
+    /// wheel, four per wheel (a pinned end's dof as None).
+    fn loaded_dofs<'a>(
+        &'a self,
+        wheels: &'a [ContactWheel],
+        forces: &'a [f64],
+    ) -> impl Iterator<Item = (Option<usize>, f64)> + 'a {
+        self.loaded_wheels(wheels, forces).flat_map(|(w, &f)| {
+            let (dofs, shape) = self.rail_interpolation(w.x);
+            (0..4).map(move |k| (dofs[k], f * shape[k]))
+        })
     }
 
     /// [`Self::add_wheel_forces`] by one solve or by the columns: either
