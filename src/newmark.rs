@@ -274,6 +274,13 @@ impl Newmark {
         }
     }
 
+    /// The dofs at which A^-1 b can be nonzero for a load b at the rail's
+    /// dofs: with the explicit soil the reduced system's
+    /// ([`Partition::coupled_dofs`]), else None, for all of them.
+    pub fn responding_dofs(&self) -> Option<&[u32]> {
+        self.partition.as_ref().map(Partition::coupled_dofs)
+    }
+
     /// The explicit soil's stable step, s (None with the soil implicit).
     pub fn stable_step(&self) -> Option<f64> {
         self.partition.as_ref().map(Partition::stable_step)

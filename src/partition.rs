@@ -82,9 +82,11 @@ impl Partition {
         self.stable_step
     }
 
-    /// Dofs solved in the reduced system.
-    pub fn coupled_dofs(&self) -> usize {
-        self.coupled.len()
+    /// The dofs solved in the reduced system, ascending: the only ones a
+    /// solve of a load at one of them can move, since the diagonal rows
+    /// join no other dof.
+    pub fn coupled_dofs(&self) -> &[u32] {
+        &self.coupled
     }
 
     /// The reduced system's analysis and pattern, for its factor.
@@ -176,7 +178,7 @@ mod tests {
         let error = backward_error(pattern, &a, &x, &b);
         println!(
             "backward error {error:.2e}, {} of {} dofs coupled",
-            partition.coupled_dofs(),
+            partition.coupled_dofs().len(),
             pattern.n
         );
         assert!(error < 1e-12, "{error:e}");

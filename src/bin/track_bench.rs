@@ -13,7 +13,8 @@
 //! their ratio. Last, the median time of a step with the wheel–rail
 //! contact solved inside the track (`step_with_contact`), the car's four
 //! wheels held at their static height and moving at 250 km/h over 100.8 m
-//! of track, soil implicit and explicit.
+//! of track, soil implicit and explicit, with the values of each column
+//! the contact keeps to add a wheel's response and of a solve.
 //!
 //! Run with `cargo run --release --bin track_bench`.
 
@@ -88,15 +89,31 @@ fn main() {
     }
     println!();
     println!("car's four wheels with the contact inside the track, 100.8 m, median ms per step:");
-    println!("{:>9} {:>9}", "implicit", "explicit");
-    let [implicit, explicit] = [false, true].map(contact_step);
-    println!("{:>9.3} {:>9.3}", 1e3 * implicit, 1e3 * explicit);
+    println!(
+        "{:>9} {:>6} {:>13} {:>12} {:>8}",
+        "soil", "DOFs", "column values", "solve values", "step"
+    );
+    for explicit_soil in [false, true] {
+        let (model, step) = contact_step(explicit_soil);
+        println!(
+            "{:>9} {:>6} {:>13} {:>12} {:>8.3}",
+            if explicit_soil {
+                "explicit"
+            } else {
+                "implicit"
+            },
+            model.mesh().dof_count,
+            model.kept_column_length(),
+            model.solve_values(),
+            1e3 * step
+        );
+    }
 }
 
-/// Median time per step, s, of 4 000 steps with the contact inside the
-/// track: the car's wheels at 250 km/h, each held at the height that gives
-/// its static load on the equilibrated rail.
-fn contact_step(explicit_soil: bool) -> f64 {
+/// The model and its median time per step, s, of 4 000 steps with the
+/// contact inside the track: the car's wheels at 250 km/h, each held at
+/// the height that gives its static load on the equilibrated rail.
+fn contact_step(explicit_soil: bool) -> (TrackModel, f64) {
     let p = TrackParams {
         explicit_soil,
         ..track_subgrade::passage::centred_case(100.8, 6.3)
@@ -129,7 +146,7 @@ fn contact_step(explicit_soil: bool) -> f64 {
             .expect("step");
         times.push(t.elapsed().as_secs_f64());
     }
-    median(times)
+    (model, median(times))
 }
 
 /// What one track's benchmark measured.

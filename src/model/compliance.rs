@@ -13,9 +13,10 @@
 //! window, reads it again. The entries between the dofs of two wheels are
 //! kept as one 4 x 4 block per pair of wheels until either wheel enters
 //! another element, so a step costs 16 multiplications per pair, reading
-//! the blocks in order. The whole columns, which add a few wheels'
-//! response to the state (`add_wheel_response`), are kept while wheels
-//! stand on them. Over several substeps the unit responses are integrated
+//! the blocks in order. The columns that add a few wheels' response to
+//! the state (`add_wheel_response`) are kept while wheels stand on them,
+//! at the dofs a rail load can move within a step: all of them, or with
+//! the explicit soil the reduced system's. Over several substeps the unit responses are integrated
 //! through the scheme, one solve per substep and wheel.
 
 use std::collections::HashMap;
@@ -29,7 +30,9 @@ use crate::newmark::{Kinematics, BETA};
 #[derive(Default)]
 pub struct ComplianceCache {
     dt: f64,
-    /// A^-1 e_d by dof d, whole.
+    /// A^-1 e_d by dof d at the dofs it can move
+    /// ([`crate::newmark::Newmark::responding_dofs`]): all of them with the
+    /// soil implicit, the reduced system's with the soil explicit.
     pub(super) columns: HashMap<usize, Vec<f64>>,
     /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`].
     rail_columns: HashMap<usize, Vec<f64>>,
@@ -132,7 +135,8 @@ impl TrackModel {
                     cache.rail_columns.insert(d, rail);
                 }
                 if keep_whole {
-                    cache.columns.insert(d, column);
+                    let column = self.responding_part(column);
+                    self.compliance_cache.columns.insert(d, column);
                 }
             }
         }
@@ -214,6 +218,15 @@ impl TrackModel {
         column[d] = 1.0;
         self.integrator.solve(&self.symbolic, &mut column);
         column
+    }
+
+    /// The values of a rail dof's `column` at the dofs it can move, as
+    /// [`ComplianceCache::columns`] keeps them (the others are zero).
+    pub(super) fn responding_part(&self, column: Vec<f64>) -> Vec<f64> {
+        match self.integrator.responding_dofs() {
+            None => column,
+            Some(dofs) => dofs.iter().map(|&i| column[i as usize]).collect(),
+        }
     }
 
     fn through_substeps(

@@ -186,10 +186,10 @@ impl TrackModel {
     }
 
     /// Whether the response to `loaded` wheels' forces is one more solve
-    /// rather than the sum of their whole columns: where those columns
+    /// rather than the sum of their kept columns: where those columns
     /// hold more values than the two passes of a solve read.
     pub(super) fn responds_by_solve(&self, loaded: usize) -> bool {
-        4 * loaded * self.mesh.dof_count > 2 * self.solve_values()
+        4 * loaded * self.kept_column_length() > 2 * self.solve_values()
     }
 
     /// (wheel, force) of the wheels that carry force and stand on the
@@ -220,9 +220,9 @@ impl TrackModel {
     }
 
     /// [`Self::add_wheel_forces`] by one solve or by the columns: either
-    /// way the response in accelerations goes into `response` first and
-    /// then, in one pass, into the accelerations, displacements and
-    /// velocities.
+    /// way the response in accelerations goes into `response` first (by
+    /// the columns, at their dofs only) and then, in one pass, into the
+    /// accelerations, displacements and velocities.
     fn add_wheel_response(
         &mut self,
         dt: f64,
@@ -233,32 +233,37 @@ impl TrackModel {
         by_solve: bool,
     ) {
         response.clear();
-        response.resize(self.mesh.dof_count, 0.0);
-        if by_solve {
+        let responding = if by_solve {
+            response.resize(self.mesh.dof_count, 0.0);
             for (d, load) in self.loaded_dofs(wheels, forces) {
                 if let Some(d) = d {
                     response[d] += load;
                 }
             }
             self.integrator.solve(&self.symbolic, response);
+            None
         } else {
             self.add_columns(wheels, forces, response);
-        }
+            self.integrator.responding_dofs()
+        };
         let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
-        let kinematics = (trial.a.iter_mut())
-            .zip(trial.u.iter_mut())
-            .zip(trial.v.iter_mut());
-        for (((a, u), v), da) in kinematics.zip(response.iter()) {
-            *a += da;
-            *u += bh2 * da;
-            *v += gh * da;
+        let mut add = |i: usize, da: f64| {
+            trial.a[i] += da;
+            trial.u[i] += bh2 * da;
+            trial.v[i] += gh * da;
+        };
+        match responding {
+            None => response.iter().enumerate().for_each(|(i, &da)| add(i, da)),
+            Some(dofs) => {
+                (dofs.iter().zip(response.iter())).for_each(|(&i, &da)| add(i as usize, da))
+            }
         }
     }
 
-    /// `response` += the loaded dofs' kept columns times their loads, four
-    /// columns to a pass over `response`, so that it is read and written
-    /// a quarter as often as column by column.
-    fn add_columns(&mut self, wheels: &[ContactWheel], forces: &[f64], response: &mut [f64]) {
+    /// `response` (empty) = the loaded dofs' kept columns times their loads,
+    /// at the columns' dofs, four columns to a pass over `response`, so
+    /// that it is read and written a quarter as often as column by column.
+    fn add_columns(&mut self, wheels: &[ContactWheel], forces: &[f64], response: &mut Vec<f64>) {
         // The columns are kept by `compliance` for as many wheels on the
         // track; fewer loaded ones may still take this way.
         loop {
@@ -268,9 +273,11 @@ impl TrackModel {
                 .find(|d| !self.compliance_cache.columns.contains_key(d));
             let Some(d) = missing else { break };
             let column = self.column(d);
+            let column = self.responding_part(column);
             self.compliance_cache.columns.insert(d, column);
         }
         let columns = &self.compliance_cache.columns;
+        response.resize(self.kept_column_length(), 0.0);
         let mut terms = self
             .loaded_dofs(wheels, forces)
             .filter_map(|(d, load)| d.map(|d| (load, columns[&d].as_slice())));
@@ -556,11 +563,20 @@ mod tests {
     /// linear map in another order: they agree to round-off, bounded here
     /// by 1e-10 of the largest value (the effective matrix's condition
     /// number at dt = 1e-4 s, well under 1e4, times the 48 summed columns
-    /// times the unit round-off is far below it).
+    /// times the unit round-off is far below it). With the explicit soil
+    /// the columns are kept at the reduced system's dofs only, and the
+    /// solve's response must be zero at the others.
     #[test]
     fn one_solve_is_the_sum_of_the_columns() {
+        for explicit_soil in [false, true] {
+            compare_solve_and_columns(explicit_soil);
+        }
+    }
+
+    fn compare_solve_and_columns(explicit_soil: bool) {
         let centre = 32.76;
         let p = TrackParams {
+            explicit_soil,
             track_length: 60.48,
             monitor_x: centre,
             mud_pumping: MudPumping {
@@ -590,6 +606,16 @@ mod tests {
         m.add_wheel_response(dt, &wheels, &forces, &mut by_solve, &mut buffer, true);
         let peak = by_solve.a.iter().fold(0.0f64, |p, a| p.max(a.abs()));
         assert!(peak > 0.0);
+        if let Some(dofs) = m.integrator.responding_dofs() {
+            assert!(dofs.len() < m.mesh.dof_count, "no dof is explicit");
+            let mut responding = vec![false; m.mesh.dof_count];
+            dofs.iter().for_each(|&d| responding[d as usize] = true);
+            let moved = (0..m.mesh.dof_count).find(|&d| !responding[d] && by_solve.a[d] != 0.0);
+            assert_eq!(
+                moved, None,
+                "the solve moved a dof outside the kept columns"
+            );
+        }
         for (name, x, y) in [
             ("a", &by_columns.a, &by_solve.a),
             ("u", &by_columns.u, &by_solve.u),

@@ -261,6 +261,13 @@ impl TrackModel {
         self.integrator.solve_values(&self.symbolic)
     }
 
+    /// Values of each column the contact keeps to add a wheel's response:
+    /// the dofs a rail load moves within a step (all of them, or with the
+    /// explicit soil the reduced system's).
+    pub fn kept_column_length(&self) -> usize {
+        (self.integrator.responding_dofs()).map_or(self.mesh.dof_count, <[u32]>::len)
+    }
+
     /// The explicit soil's stable step, s (None with the soil implicit).
     pub fn stable_step(&self) -> Option<f64> {
         self.integrator.stable_step()
