@@ -128,17 +128,27 @@ class Case:
         }
 
 
+def track_switches(case):
+    """The track's Boolean parameters of `case`: irregularity, base-subgrade
+    contact, bottom, window and soil scheme."""
+    return {"irregularity.enabled": case.irregularity, "contact.unilateral": case.unilateral,
+            "boundary.bottomAbsorbing": case.absorbing_bottom, "window.enabled": case.window,
+            "solver.explicitSoil": case.explicit_soil}
+
+
+def track_integers(case):
+    """The track's Integer parameters of `case`: the irregularity's seed,
+    spectrum and roughness, and any others."""
+    return {"irregularity.seed": case.seed, "irregularity.spectrum": case.spectrum,
+            "irregularity.roughness": case.roughness, **case.track_integers}
+
+
 def initialize_track(track, case):
-    """The track in initialization mode with the case's parameters,
-    irregularity, base-subgrade contact, bottom, window and soil scheme."""
+    """The track in initialization mode with the case's parameters."""
     track.initialize(case.track_parameters())
-    switches = ["irregularity.enabled", "contact.unilateral", "boundary.bottomAbsorbing", "window.enabled",
-                "solver.explicitSoil"]
-    track.fmu.setBoolean(track.refs(switches),
-                         [case.irregularity, case.unilateral, case.absorbing_bottom, case.window,
-                          case.explicit_soil])
-    integers = {"irregularity.seed": case.seed, "irregularity.spectrum": case.spectrum,
-                "irregularity.roughness": case.roughness, **case.track_integers}
+    switches = track_switches(case)
+    track.fmu.setBoolean(track.refs(list(switches)), list(switches.values()))
+    integers = track_integers(case)
     track.fmu.setInteger(track.refs(list(integers)), list(integers.values()))
 
 

@@ -6,6 +6,7 @@ The FMU is taken from $TRACK_FMU or target/fmu/TrackSubgrade.fmu (what
 import os
 import pathlib
 import shutil
+import sys
 import tempfile
 from ctypes import byref
 
@@ -22,6 +23,7 @@ from fmpy.fmi2 import (
 from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "study"))
 FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackSubgrade.fmu"))
 
 # 250 km/h in m/s and the static wheel load of the paper's car, N.
@@ -216,23 +218,9 @@ def ssp_case_parameters(case):
 
 def libcosim_execution(ssp, parameters):
     """libcosim's execution of the SSP file `ssp` with `parameters` (as from
-    `ssp_case_parameters`) set as initial values. Returns the execution,
-    the slave index by component name and the value references by
-    component and variable name."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    `ssp_case_parameters`) set as initial values: study/libcosim_run.py's.
+    Returns the execution, the slave index by component name and the value
+    references by component and variable name."""
+    from libcosim_run import execution
 
-    log_output_level(CosimLogLevel.WARNING)
-    execution = CosimExecution.from_ssp_file(str(ssp))
-    index = {s.name.decode(): s.index for s in execution.slave_infos()}
-    refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
-    for full_name, value in parameters.items():
-        component, name = full_name.split(".", 1)
-        args = {"slave_index": index[component], "variable_reference": refs[component][name], "value": value}
-        if isinstance(value, bool):
-            execution.boolean_initial_value(**args)
-        elif isinstance(value, int):
-            execution.integer_initial_value(**args)
-        else:
-            execution.real_initial_value(**args)
-    return execution, index, refs
+    return execution(ssp, parameters)

@@ -1,0 +1,234 @@
+"""The paper's study rolled long, through a compiled master: libcosim runs
+VehicleTrackContact.ssp (TrackSubgradeContact + VehicleCRH2CForceIn, a
+plain Jacobi exchange at h = solver.dt = 1e-4 s) for every case, on the
+long roll of study/vehicle_figures.py: a 504 m line computed on the
+moving window, the car rolling 340 m, 320 m of them after the 20 m run-in
+the peaks leave out, with the monitoring section and the mud-pumping zone
+200 m after the car centre's start; `--seeds` irregularity seeds (5) per
+irregular case, one run per smooth case.
+
+Writes, in `--out` (out/rolling), every run's peaks (runs.csv), per case
+each quantity's peak for seed 1 beside the mean, standard deviation, least
+and largest over the seeds (summary.csv), and Table 2's limiting lengths
+from the seeds' means (limits.csv); prints them and the study's wall time.
+
+    .venv/bin/python study/rolling.py [--seeds 5] [--speeds 200 250 300 350]
+        [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil]
+
+The default is the 44 irregular cases of the paper's sweep (4 speeds, 11
+lengths); `--smooth` adds the 44 on smooth rail. Needs `cargo run --release
+-p fmu_build` first (target/fmu/VehicleTrackContact.ssp).
+"""
+
+import argparse
+import csv
+import os
+import pathlib
+import statistics
+import tempfile
+import time
+import zipfile
+
+import numpy as np
+
+from coupling import Case
+from study import PAPER_LIMITS, QUANTITIES, SPANS, SPEEDS, THRESHOLDS, limiting_length, peaks
+from vehicle_figures import LONG
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SSP = ROOT / "target" / "fmu" / "VehicleTrackContact.ssp"
+H = 1e-4  # s: the SSP's solver.dt and communication step
+TRACK_OUT = ["wheel[1].F", "wheel[2].F", "wheel[3].F", "wheel[4].F",
+             "monitor.rail.z", "monitor.slab.z", "monitor.slab.a", "monitor.base.z", "monitor.base.a",
+             "monitor.subgrade.z", "monitor.subgrade.v", "monitor.subgrade.a"]
+
+
+def long_case(mud, kmh, irregular, seed, explicit_soil):
+    """One run of the sweep on the long roll."""
+    return Case(mud_length=mud, speed_kmh=kmh, irregularity=irregular, seed=seed, explicit_soil=explicit_soil,
+                **LONG)
+
+
+def static_wheel_load(ssp):
+    """A quarter of the car's weight, N, from the vehicle's default masses
+    in the SSP's vehicle FMU: a symmetric car stands on its four wheels
+    alike."""
+    from fmpy import read_model_description
+
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp) as archive:
+        name = next(n for n in archive.namelist() if n.endswith("VehicleCRH2CForceIn.fmu"))
+        md = read_model_description(archive.extract(name, tmp))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
+    return (start["vehicle.bodyMass"] + 2 * start["vehicle.bogieMass"] + 4 * start["vehicle.wheelMass"]) * 9.81 / 4
+
+
+def run_case(ssp_bytes, case, load):
+    """One run of `case` on a worker (the SSP arrives as bytes) for a car of
+    static wheel load `load` N: its peaks, SI units, and wall time, s."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    from libcosim_run import execution, ssp_values
+
+    speed = case.speed_kmh / 3.6
+    steps = int(round(case.travel / speed / H))
+    with tempfile.TemporaryDirectory() as tmp:
+        path = pathlib.Path(tmp) / "VehicleTrackContact.ssp"
+        path.write_bytes(ssp_bytes)
+        start = time.perf_counter()
+        run, index, refs = execution(path, ssp_values(case))
+        log_output_level(CosimLogLevel.ERROR)
+        series = CosimObserver.create_time_series(buffer_size=steps + 1)
+        run.add_observer(observer=series)
+        signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
+        for component, name in signals:
+            assert series.start_time_series(index[component], refs[component][name], CosimVariableType.REAL)
+        if not run.step(step_count=steps):
+            raise RuntimeError(f"{case}: the run failed")
+        wall = time.perf_counter() - start
+        history = {}
+        for component, name in signals:
+            times, _, values = series.time_series_real_samples(index[component], refs[component][name],
+                                                                from_step=1, sample_count=steps)
+            history[name] = np.array(values)
+        history["time"] = np.array(times) * 1e-9
+    if len(history["time"]) < steps - 1:
+        raise RuntimeError(f"{case}: {len(history['time'])} samples of {steps} steps")
+    return {"case": case, "wall": wall, **peaks(history, load, speed)}
+
+
+def key(case):
+    """(mud m, km/h, irregular), the case a run is a seed of."""
+    return case.mud_length, case.speed_kmh, case.irregularity
+
+
+def summarize(results):
+    """Per case (mud, km/h, irregular): per quantity, seed 1's peak and the
+    mean, standard deviation, least and largest over the seeds."""
+    groups = {}
+    for r in results:
+        groups.setdefault(key(r["case"]), {})[r["case"].seed] = r
+    summary = []
+    for case in sorted(groups, key=lambda k: (not k[2], k[1], k[0])):
+        runs = groups[case]
+        row = {"case": case, "seeds": len(runs)}
+        for q, _, _ in QUANTITIES:
+            values = [runs[s][q] for s in sorted(runs)]
+            row[q] = {"seed1": runs[min(runs)][q], "mean": statistics.fmean(values),
+                      "std": statistics.stdev(values) if len(values) > 1 else 0.0,
+                      "min": min(values), "max": max(values)}
+        summary.append(row)
+    return summary
+
+
+def limits_of(summary):
+    """Table 2 from the seeds' means of the irregular cases, over all
+    speeds: the largest mean per length against each threshold."""
+    units = {q: s for q, _, s in QUANTITIES}
+    irregular = [row for row in summary if row["case"][2]]
+    lengths = sorted({row["case"][0] for row in irregular})
+    limits = {}
+    for q, threshold in THRESHOLDS.items():
+        worst = [max(row[q]["mean"] * units[q] for row in irregular if row["case"][0] == m) for m in lengths]
+        found = limiting_length(lengths, worst, threshold) if len(lengths) > 2 else None
+        limits[q] = "n/a" if len(lengths) < 3 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
+    return limits
+
+
+def write(results, summary, limits, out):
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "runs.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["irregularity", "speed_kmh", "mud_length_m", "seed"]
+                        + [f"{q}_{u}" for q, u, _ in QUANTITIES] + ["wall_s"])
+        for r in sorted(results, key=lambda r: (not r["case"].irregularity, *key(r["case"])[1::-1], r["case"].seed)):
+            c = r["case"]
+            writer.writerow([int(c.irregularity), c.speed_kmh, c.mud_length, c.seed]
+                            + [r[q] * s for q, _, s in QUANTITIES] + [r["wall"]])
+    with open(out / "summary.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        stats = ["seed1", "mean", "std", "min", "max"]
+        writer.writerow(["irregularity", "speed_kmh", "mud_length_m", "seeds"]
+                        + [f"{q}_{u}_{s}" for q, u, _ in QUANTITIES for s in stats])
+        for row in summary:
+            mud, kmh, irregular = row["case"]
+            writer.writerow([int(irregular), kmh, mud, row["seeds"]]
+                            + [row[q][s] * scale for q, _, scale in QUANTITIES for s in stats])
+    with open(out / "limits.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["quantity", "threshold", "model_limit_m_seed_means", "paper_limit_m"])
+        for q, threshold in THRESHOLDS.items():
+            writer.writerow([q, threshold, limits[q], PAPER_LIMITS[q]])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=5, help="irregularity seeds per irregular case")
+    parser.add_argument("--speeds", type=float, nargs="+", default=SPEEDS, help="km/h")
+    parser.add_argument("--lengths", type=float, nargs="+", default=SPANS, help="mud-pumping lengths, m")
+    parser.add_argument("--smooth", action="store_true", help="also every case on smooth rail (one run each)")
+    parser.add_argument("--workers", type=int, default=os.cpu_count(), help="local cluster size")
+    parser.add_argument("--explicit-soil", action="store_true",
+                        help="the subgrade integrated explicitly (solver.explicitSoil)")
+    parser.add_argument("--ssp", type=pathlib.Path, default=SSP)
+    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "rolling")
+    args = parser.parse_args()
+    if args.seeds < 1:
+        parser.error(f"--seeds {args.seeds}: give at least one seed")
+    if not args.ssp.is_file():
+        raise SystemExit(f"{args.ssp} is missing: run `cargo run --release -p fmu_build` first")
+
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    runs = [(m, s, True, seed) for s in args.speeds for m in args.lengths for seed in range(1, args.seeds + 1)]
+    if args.smooth:
+        runs += [(m, s, False, 1) for s in args.speeds for m in args.lengths]
+    # The slowest first, so that no worker is left with a long run at the end.
+    cases = sorted((long_case(*run, args.explicit_soil) for run in runs), key=lambda c: c.speed_kmh)
+    print(f"{len(cases)} runs of {LONG['travel']:g} m, {'explicit' if args.explicit_soil else 'implicit'} soil, "
+          f"{args.workers} workers", flush=True)
+    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = Client(cluster)
+    start = time.perf_counter()
+    try:
+        # The modules a case's run needs, on every worker, local or remote.
+        for module in ["coupling.py", "study.py", "vehicle_figures.py", "libcosim_run.py"]:
+            client.upload_file(str(pathlib.Path(__file__).with_name(module)))
+        ssp = client.scatter(args.ssp.read_bytes(), broadcast=True)
+        load = static_wheel_load(args.ssp)
+        futures = [client.submit(run_case, ssp, c, load, pure=False) for c in cases]
+        results = []
+        for k, future in enumerate(as_completed(futures), 1):
+            r = future.result()
+            results.append(r)
+            c = r["case"]
+            print(f"[{k}/{len(cases)}] {c.speed_kmh:g} km/h, mud {c.mud_length:g} m, "
+                  f"{f'seed {c.seed}' if c.irregularity else 'smooth'}: {r['wall']:.1f} s "
+                  f"({time.perf_counter() - start:.0f} s elapsed)", flush=True)
+    finally:
+        client.close()
+        cluster.close()
+    elapsed = time.perf_counter() - start
+    summary = summarize(results)
+    limits = limits_of(summary)
+    write(results, summary, limits, args.out)
+    units = {q: (u, s) for q, u, s in QUANTITIES}
+    print("\nper case: seed 1's peak, and mean +- standard deviation [least, largest] over the seeds")
+    for row in summary:
+        mud, kmh, irregular = row["case"]
+        print(f"{kmh:g} km/h, mud {mud:g} m, {'irregular' if irregular else 'smooth'}, {row['seeds']} seeds:")
+        for q, (unit, scale) in units.items():
+            s = {k: v * scale for k, v in row[q].items()}
+            print(f"  {q:>22} {s['seed1']:>9.4g}   {s['mean']:>9.4g} +- {s['std']:<8.3g} "
+                  f"[{s['min']:.4g}, {s['max']:.4g}] {unit}")
+    print("\nTable 2 from the seeds' means, limiting mud-pumping length (m): quantity, threshold, model, paper")
+    for q, threshold in THRESHOLDS.items():
+        print(f"  {q:>22} {threshold:>7g} {limits[q]:>8} {PAPER_LIMITS[q]:>6}")
+    walls = [r["wall"] for r in results]
+    print(f"\n{len(results)} runs in {elapsed:.0f} s on {args.workers} workers "
+          f"(runs: median {statistics.median(walls):.1f} s, total {sum(walls):.0f} s); outputs in {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,80 @@
+"""study/rolling.py, the study rolled long through libcosim: a short run
+against the same run of study/coupling.py's fmpy master, and its
+statistics over the seeds against numpy's.
+
+libcosim passes the outputs twice before the first step and steps with h
+as a difference of nanosecond time points (1e-4 s is 100 000 ns, the
+same double), so its run is `run_contact(passes=2, place_wheels=False)`
+to round-off: 1e-9 of each peak, as for VehicleTrackContact.ssp in
+tests/python/test_contact_pair.py."""
+
+import dataclasses
+import pathlib
+import sys
+import zipfile
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "study"))
+import rolling  # noqa: E402
+from coupling import run_contact  # noqa: E402
+from study import QUANTITIES, peaks  # noqa: E402
+
+# A quarter of the half car's 28 t (the paper's CRH2C data).
+STATIC = 28_000 * 9.81 / 4
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    assert rolling.SSP.is_file(), f"{rolling.SSP} is missing: run `cargo run --release -p fmu_build` first"
+    directory = tmp_path_factory.mktemp("rolling_ssp")
+    with zipfile.ZipFile(rolling.SSP) as archive:
+        archive.extractall(directory)
+    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
+            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+
+
+def test_the_static_wheel_load_is_a_quarter_of_the_car():
+    load = rolling.static_wheel_load(rolling.SSP)
+    print(f"static wheel load {load:.1f} N against {STATIC:.1f} N")
+    assert abs(load / STATIC - 1) < 1e-12
+
+
+@pytest.mark.parametrize("explicit_soil", [False, True])
+def test_a_libcosim_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil):
+    """6.3 m of mud pumping at 250 km/h with irregularity, seed 2, on the
+    study's long line and window, the car from 25 m before the section
+    over 35 m (the first 20 m the run-in)."""
+    case = dataclasses.replace(rolling.long_case(6.3, 250.0, True, 2, explicit_soil), approach=25.0, travel=35.0)
+    got = rolling.run_case(rolling.SSP.read_bytes(), case, STATIC)
+    history = run_contact(fmus["track"], fmus["vehicle"], case, passes=2, place_wheels=False)
+    want = peaks({name: values[1:] for name, values in history.items()}, STATIC, 250.0 / 3.6)
+    errors = {q: abs(got[q] - want[q]) / abs(want[q]) for q, _, _ in QUANTITIES}
+    worst = max(errors, key=errors.get)
+    print(f"explicit soil {explicit_soil}: wheel force {got['wheel_force'] / 1e3:.3f} kN, section rail "
+          f"{got['rail_displacement'] * 1e3:.4f} mm; worst {worst} {errors[worst]:.2e}")
+    assert 60e3 < got["wheel_force"] < 120e3, "a plausible run"
+    assert got["rail_displacement"] > 1e-3, "the car passed the section"
+    assert errors[worst] < 1e-9
+
+
+def test_the_summary_is_numpy_statistics_over_the_seeds():
+    rng = np.random.default_rng(7)
+    results = []
+    for seed in range(1, 6):
+        case = rolling.long_case(6.3, 250.0, True, seed, False)
+        results.append({"case": case, **{q: rng.uniform(1, 2) for q, _, _ in QUANTITIES}})
+    smooth = rolling.long_case(6.3, 250.0, False, 1, False)
+    results.append({"case": smooth, **{q: 1.5 for q, _, _ in QUANTITIES}})
+    summary = {row["case"]: row for row in rolling.summarize(results)}
+    for q, _, _ in QUANTITIES:
+        values = np.array([r[q] for r in results[:5]])
+        row = summary[(6.3, 250.0, True)][q]
+        assert row["seed1"] == values[0]
+        assert row["mean"] == pytest.approx(values.mean(), rel=1e-15)
+        assert row["std"] == pytest.approx(values.std(ddof=1), rel=1e-12)
+        assert (row["min"], row["max"]) == (values.min(), values.max())
+        assert summary[(6.3, 250.0, False)][q]["std"] == 0.0
+    assert summary[(6.3, 250.0, True)]["seeds"] == 5
