@@ -462,12 +462,16 @@ impl Newmark {
             Some(partition) => partition.solve(factor, diagonal, rhs),
         }
         let bdt2 = BETA * dt * dt;
-        let new_u = self.predicted[dofs.clone()]
-            .iter()
-            .zip(&self.rhs[dofs.clone()])
-            .map(|([_, u], a)| u + bdt2 * a);
-        if let Some(fault) = out_of_bounds(new_u, limit) {
-            return Err(fault);
+        let new_u = |(&[_, u], &a): (&[f64; 2], &f64)| u + bdt2 * a;
+        // As in `out_of_bounds`: blocks without a branch per value.
+        let blocks =
+            (self.predicted[dofs.clone()].chunks(BLOCK)).zip(self.rhs[dofs.clone()].chunks(BLOCK));
+        for (predicted, a) in blocks {
+            let values = || predicted.iter().zip(a).map(new_u);
+            let faulty = values().fold(false, |any, u| any | beyond(u, limit));
+            if let Some(fault) = faulty.then(|| first_beyond(values(), limit)).flatten() {
+                return Err(fault);
+            }
         }
         let state_rows = into.u.iter_mut().zip(&mut into.v).zip(&mut into.a);
         for (([v_pred, u_pred], &a_new), ((u, v), a)) in self.predicted[dofs.clone()]
@@ -483,10 +487,27 @@ impl Newmark {
     }
 }
 
-/// The first displacement that is not finite or exceeds `limit` m.
-pub fn out_of_bounds(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<Divergence> {
-    u.find(|u| u.is_nan() || u.abs() > limit)
+/// The first displacement of `u` that is not a number or exceeds `limit` m.
+pub fn out_of_bounds(u: &[f64], limit: f64) -> Option<Divergence> {
+    // A block is tested without a branch per value, so that the test
+    // vectorizes; the fault is then found within its block.
+    u.chunks(BLOCK)
+        .find(|block| block.iter().fold(false, |any, &x| any | beyond(x, limit)))
+        .and_then(|block| first_beyond(block.iter().copied(), limit))
+}
+
+/// Values [`out_of_bounds`] tests at a time.
+const BLOCK: usize = 64;
+
+/// [`out_of_bounds`] of values computed one by one.
+fn first_beyond(mut u: impl Iterator<Item = f64>, limit: f64) -> Option<Divergence> {
+    u.find(|&x| beyond(x, limit))
         .map(|value| Divergence::DisplacementBeyondLimit { value, limit })
+}
+
+/// Whether `x` is not a number or exceeds `limit` in magnitude.
+fn beyond(x: f64, limit: f64) -> bool {
+    x.is_nan() | (x.abs() > limit)
 }
 
 /// The effective matrix for step `dt` s as its factor takes it, with the
@@ -551,6 +572,36 @@ fn effective_matrix(system: &System, dt: f64) -> Values {
 mod tests {
     use super::*;
     use crate::{TrackModel, TrackParams};
+
+    /// The block-wise test finds the first fault, in any block and at
+    /// any place in it, and lets a value of exactly the limit pass.
+    #[test]
+    fn out_of_bounds_finds_the_first_fault() {
+        let limit = 0.5;
+        for n in [1, 63, 64, 65, 200] {
+            let mut u: Vec<f64> = (0..n).map(|i| -0.5 + i as f64 / n as f64).collect();
+            u[0] = -limit;
+            assert_eq!(out_of_bounds(&u, limit), None, "n = {n}");
+            for first in [0, n / 2, n - 1] {
+                for fault in [f64::NAN, 0.51, -f64::INFINITY] {
+                    let mut v = u.clone();
+                    v[first] = fault;
+                    if first + 1 < n {
+                        v[n - 1] = 7.0;
+                    }
+                    let Some(Divergence::DisplacementBeyondLimit { value, .. }) =
+                        out_of_bounds(&v, limit)
+                    else {
+                        panic!("n = {n}: {fault} at {first} not found");
+                    };
+                    assert!(
+                        value.to_bits() == fault.to_bits(),
+                        "n = {n}, at {first}: {value} for {fault}"
+                    );
+                }
+            }
+        }
+    }
 
     /// The step's product and updates in 4-wide registers give the
     /// portable ones' bits: 50 steps of the default track, the soil

@@ -18,6 +18,11 @@ pub struct Partition {
     diagonal_source: Vec<usize>,
     /// The reduced system's dof k is the model's `coupled[k]`.
     coupled: Vec<u32>,
+    /// `diagonal` and `coupled` as runs of consecutive dofs (first, count):
+    /// a node column's dofs are numbered together, so a run is about a
+    /// column's track or soil, and a solve moves them slice by slice.
+    diagonal_runs: Vec<(usize, usize)>,
+    coupled_runs: Vec<(usize, usize)>,
     reduced: Pattern,
     /// Position in the implicit pattern of each entry of `reduced`.
     reduced_source: Vec<usize>,
@@ -66,6 +71,8 @@ impl Partition {
         };
         let symbolic = Symbolic::analyse(&reduced)?;
         Ok(Partition {
+            diagonal_runs: runs(&diagonal),
+            coupled_runs: runs(&coupled),
             diagonal,
             diagonal_source,
             work: vec![0.0; coupled.len()],
@@ -104,15 +111,24 @@ impl Partition {
     /// reduced system `factor` factorizes and whose diagonal rows' inverses
     /// are `diagonal_inverse`.
     pub fn solve(&mut self, factor: &mut Factor, diagonal_inverse: &[f64], rhs: &mut [f64]) {
-        for (&i, d) in self.diagonal.iter().zip(diagonal_inverse) {
-            rhs[i as usize] *= d;
+        let mut inverses = diagonal_inverse.iter();
+        for &(first, count) in &self.diagonal_runs {
+            for (r, d) in rhs[first..first + count].iter_mut().zip(&mut inverses) {
+                *r *= d;
+            }
         }
-        for (w, &i) in self.work.iter_mut().zip(&self.coupled) {
-            *w = rhs[i as usize];
+        let mut work = self.work.as_mut_slice();
+        for &(first, count) in &self.coupled_runs {
+            let (run, rest) = work.split_at_mut(count);
+            run.copy_from_slice(&rhs[first..first + count]);
+            work = rest;
         }
         factor.solve_in_place(&self.symbolic, &mut self.work);
-        for (&w, &i) in self.work.iter().zip(&self.coupled) {
-            rhs[i as usize] = w;
+        let mut work = self.work.as_slice();
+        for &(first, count) in &self.coupled_runs {
+            let (run, rest) = work.split_at(count);
+            rhs[first..first + count].copy_from_slice(run);
+            work = rest;
         }
     }
 
@@ -132,6 +148,18 @@ impl Partition {
             })
             .collect()
     }
+}
+
+/// Ascending `dofs` as runs of consecutive dofs: (first, count).
+fn runs(dofs: &[u32]) -> Vec<(usize, usize)> {
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for &d in dofs {
+        match runs.last_mut() {
+            Some((first, count)) if *first + *count == d as usize => *count += 1,
+            _ => runs.push((d as usize, 1)),
+        }
+    }
+    runs
 }
 
 #[cfg(test)]
@@ -177,9 +205,11 @@ mod tests {
         partition.solve(&mut factor, &inverse, &mut x);
         let error = backward_error(pattern, &a, &x, &b);
         println!(
-            "backward error {error:.2e}, {} of {} dofs coupled",
+            "backward error {error:.2e}, {} of {} dofs coupled, in {} runs ({} of the others)",
             partition.coupled_dofs().len(),
-            pattern.n
+            pattern.n,
+            partition.coupled_runs.len(),
+            partition.diagonal_runs.len()
         );
         assert!(error < 1e-12, "{error:e}");
         let soil = &model.mesh().soil;

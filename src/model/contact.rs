@@ -156,8 +156,7 @@ impl TrackModel {
             )?;
             self.add_wheel_forces(dt, wheels, forces, trial, &mut work.response);
         }
-        if let Some(cause) =
-            crate::newmark::out_of_bounds(trial.u.iter().copied(), self.params.displacement_limit)
+        if let Some(cause) = crate::newmark::out_of_bounds(&trial.u, self.params.displacement_limit)
         {
             return Err(ModelError::Diverged {
                 time: self.time + dt,
@@ -285,8 +284,12 @@ impl TrackModel {
             // A missing term adds zero times the first column.
             let rest = [(); 3].map(|()| terms.next().unwrap_or((0.0, first.1)));
             let [(l0, c0), (l1, c1), (l2, c2), (l3, c3)] = [first, rest[0], rest[1], rest[2]];
-            for (i, r) in response.iter_mut().enumerate() {
-                *r += (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+            let (loads, columns) = ([l0, l1, l2, l3], [c0, c1, c2, c3]);
+            match crate::cpu::has_avx2() {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: taken only where the processor reports AVX2.
+                true => unsafe { add_four_avx2(response, loads, columns) },
+                _ => add_four(response, loads, columns),
             }
         }
     }
@@ -553,11 +556,58 @@ fn check(wheels: &[ContactWheel]) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// `response[i] += (l[0] c[0][i] + l[1] c[1][i]) + (l[2] c[2][i] + l[3]
+/// c[3][i])`, in the registers of the function it is compiled into.
+#[inline(always)]
+fn add_four(response: &mut [f64], l: [f64; 4], c: [&[f64]; 4]) {
+    let columns = c[0].iter().zip(c[1]).zip(c[2]).zip(c[3]);
+    for (r, (((c0, c1), c2), c3)) in response.iter_mut().zip(columns) {
+        *r += (l[0] * c0 + l[1] * c1) + (l[2] * c2 + l[3] * c3);
+    }
+}
+
+/// [`add_four`] compiled for AVX2: the same operations on each value, four
+/// at a time, so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_four_avx2(response: &mut [f64], l: [f64; 4], c: [&[f64]; 4]) {
+    add_four(response, l, c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::params::MudPumping;
     use crate::TrackParams;
+
+    /// The column sum gives the same bits with and without AVX2, at every
+    /// length's tail.
+    #[test]
+    fn the_avx2_column_sum_gives_the_portable_bits() {
+        if !crate::cpu::has_avx2() {
+            println!("no AVX2 on this processor: nothing to compare");
+            return;
+        }
+        let value = |k: usize| ((k * 7919) % 1009) as f64 / 1009.0 - 0.4;
+        for n in [1, 3, 4, 5, 17, 1000] {
+            let columns: Vec<Vec<f64>> = (0..4)
+                .map(|j| (0..n).map(|i| value(4 * i + j)).collect())
+                .collect();
+            let c = [0, 1, 2, 3].map(|j| columns[j].as_slice());
+            let loads = [6.1e4, -3.3e3, 7.7e4, 1.0e-3];
+            let initial: Vec<f64> = (0..n).map(|i| value(i + 5)).collect();
+            let (mut portable, mut avx2) = (initial.clone(), initial.clone());
+            add_four(&mut portable, loads, c);
+            // SAFETY: the processor reports AVX2 (checked above).
+            #[cfg(target_arch = "x86_64")]
+            unsafe {
+                add_four_avx2(&mut avx2, loads, c)
+            };
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&portable), bits(&avx2), "n = {n}");
+            assert_ne!(bits(&portable), bits(&initial), "n = {n}: the sum ran");
+        }
+    }
 
     /// The two ways of adding the wheels' response compute the same
     /// linear map in another order: they agree to round-off, bounded here

@@ -338,9 +338,7 @@ impl TrackModel {
         if let Some(contact) = &mut self.base_contact {
             settle_static(contact, &self.symbolic, &mut stiffness, &mut u)?;
         }
-        if let Some(cause) =
-            newmark::out_of_bounds(u.iter().copied(), self.params.displacement_limit)
-        {
+        if let Some(cause) = newmark::out_of_bounds(&u, self.params.displacement_limit) {
             return Err(ModelError::Unsupported { cause });
         }
         self.state.u = u;
@@ -413,10 +411,7 @@ impl TrackModel {
                 }
                 contact.put_columns(columns);
                 settled.map_err(diverged)?;
-                match newmark::out_of_bounds(
-                    trial.u.iter().copied(),
-                    self.params.displacement_limit,
-                ) {
+                match newmark::out_of_bounds(&trial.u, self.params.displacement_limit) {
                     Some(cause) => Err(diverged(cause)),
                     None => Ok(()),
                 }
@@ -591,7 +586,7 @@ fn settle_self_weight(
     let mut u = BaseContact::self_weight(mesh, &system.mass, &system.pattern);
     stiffness.solve_in_place(symbolic, &mut u);
     settle_static(&mut contact, symbolic, &mut stiffness, &mut u)?;
-    if let Some(cause) = newmark::out_of_bounds(u.iter().copied(), params.displacement_limit) {
+    if let Some(cause) = newmark::out_of_bounds(&u, params.displacement_limit) {
         return Err(ModelError::Unsupported { cause });
     }
     contact.take_reference(&u, params.mud_pumping.void_depth);
