@@ -10,10 +10,13 @@ irregular case, one run per smooth case.
 Writes, in `--out` (out/rolling), every run's peaks (runs.csv), per case
 each quantity's peak for seed 1 beside the mean, standard deviation, least
 and largest over the seeds (summary.csv), and Table 2's limiting lengths
-from the seeds' means (limits.csv); prints them and the study's wall time.
+from the seeds' means (limits.csv); prints them, Table 2's least and
+largest limits over the seeds, and the study's wall time. `--report
+RUNS_CSV` prints and writes the same from a runs.csv, without running.
 
     .venv/bin/python study/rolling.py [--seeds 5] [--speeds 200 250 300 350]
         [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil]
+    .venv/bin/python study/rolling.py --report study/results/rolling_runs.csv
 
 The default is the 44 irregular cases of the paper's sweep (4 speeds, 11
 lengths); `--smooth` adds the 44 on smooth rail. Needs `cargo run --release
@@ -122,18 +125,37 @@ def summarize(results):
     return summary
 
 
-def limits_of(summary):
-    """Table 2 from the seeds' means of the irregular cases, over all
-    speeds: the largest mean per length against each threshold."""
+def table2(points):
+    """Table 2 from `points`, (mud m, peaks in SI units) of irregular runs
+    over all speeds: per quantity the limiting length, m, at which the
+    largest peak per length reaches the threshold; None where it never
+    does, NaN with fewer than three lengths."""
     units = {q: s for q, _, s in QUANTITIES}
-    irregular = [row for row in summary if row["case"][2]]
-    lengths = sorted({row["case"][0] for row in irregular})
+    lengths = sorted({m for m, _ in points})
     limits = {}
     for q, threshold in THRESHOLDS.items():
-        worst = [max(row[q]["mean"] * units[q] for row in irregular if row["case"][0] == m) for m in lengths]
-        found = limiting_length(lengths, worst, threshold) if len(lengths) > 2 else None
-        limits[q] = "n/a" if len(lengths) < 3 else (f"{found:.2f}" if found is not None else f">{lengths[-1]:g}")
+        worst = [max(p[q] * units[q] for m, p in points if m == length) for length in lengths]
+        limits[q] = limiting_length(lengths, worst, threshold) if len(lengths) > 2 else float("nan")
     return limits
+
+
+def limit_text(limit, lengths):
+    if limit is None:
+        return f">{max(lengths):g}"
+    return "n/a" if limit != limit else f"{limit:.2f}"
+
+
+def read_runs(path):
+    """The runs of a runs.csv, as `run_case` returns them."""
+    scales = {f"{q}_{u}": (q, s) for q, u, s in QUANTITIES}
+    results = []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            case = long_case(float(row["mud_length_m"]), float(row["speed_kmh"]), row["irregularity"] == "1",
+                             int(row["seed"]), False)
+            peaks_si = {scales[k][0]: float(v) / scales[k][1] for k, v in row.items() if k in scales}
+            results.append({"case": case, "wall": float(row["wall_s"]), **peaks_si})
+    return results
 
 
 def write(results, summary, limits, out):
@@ -162,6 +184,35 @@ def write(results, summary, limits, out):
             writer.writerow([q, threshold, limits[q], PAPER_LIMITS[q]])
 
 
+def report(results, out):
+    """Writes the runs, their summary and Table 2 into `out` and prints the
+    summary, Table 2 from the seeds' means and its range over the seeds."""
+    summary = summarize(results)
+    irregular = [r for r in results if r["case"].irregularity]
+    lengths = sorted({r["case"].mud_length for r in irregular})
+    means = table2([(row["case"][0], {q: row[q]["mean"] for q, _, _ in QUANTITIES})
+                    for row in summary if row["case"][2]])
+    per_seed = [table2([(r["case"].mud_length, r) for r in irregular if r["case"].seed == seed])
+                for seed in sorted({r["case"].seed for r in irregular})]
+    write(results, summary, {q: limit_text(v, lengths) for q, v in means.items()}, out)
+    units = {q: (u, s) for q, u, s in QUANTITIES}
+    print("\nper case: seed 1's peak, and mean +- standard deviation [least, largest] over the seeds")
+    for row in summary:
+        mud, kmh, irregular_case = row["case"]
+        print(f"{kmh:g} km/h, mud {mud:g} m, {'irregular' if irregular_case else 'smooth'}, {row['seeds']} seeds:")
+        for q, (unit, scale) in units.items():
+            s = {k: v * scale for k, v in row[q].items()}
+            print(f"  {q:>22} {s['seed1']:>9.4g}   {s['mean']:>9.4g} +- {s['std']:<8.3g} "
+                  f"[{s['min']:.4g}, {s['max']:.4g}] {unit}")
+    print("\nTable 2, limiting mud-pumping length (m): quantity, threshold, from the seeds' means, "
+          "least and largest over the seeds, paper")
+    for q, threshold in THRESHOLDS.items():
+        seeds = [limit_text(limits[q], lengths) for limits in per_seed]
+        known = [limits[q] for limits in per_seed if limits[q] is not None and limits[q] == limits[q]]
+        spread = f"{min(known):.2f} to {max(known):.2f}" if len(known) == len(seeds) else ", ".join(sorted(set(seeds)))
+        print(f"  {q:>22} {threshold:>7g} {limit_text(means[q], lengths):>8} {spread:>14} {PAPER_LIMITS[q]:>6}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5, help="irregularity seeds per irregular case")
@@ -173,7 +224,12 @@ def main():
                         help="the subgrade integrated explicitly (solver.explicitSoil)")
     parser.add_argument("--ssp", type=pathlib.Path, default=SSP)
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "rolling")
+    parser.add_argument("--report", type=pathlib.Path, metavar="RUNS_CSV",
+                        help="no run: the summary and Table 2 of the runs in a runs.csv this script wrote")
     args = parser.parse_args()
+    if args.report:
+        report(read_runs(args.report), args.out)
+        return
     if args.seeds < 1:
         parser.error(f"--seeds {args.seeds}: give at least one seed")
     if not args.ssp.is_file():
@@ -210,21 +266,7 @@ def main():
         client.close()
         cluster.close()
     elapsed = time.perf_counter() - start
-    summary = summarize(results)
-    limits = limits_of(summary)
-    write(results, summary, limits, args.out)
-    units = {q: (u, s) for q, u, s in QUANTITIES}
-    print("\nper case: seed 1's peak, and mean +- standard deviation [least, largest] over the seeds")
-    for row in summary:
-        mud, kmh, irregular = row["case"]
-        print(f"{kmh:g} km/h, mud {mud:g} m, {'irregular' if irregular else 'smooth'}, {row['seeds']} seeds:")
-        for q, (unit, scale) in units.items():
-            s = {k: v * scale for k, v in row[q].items()}
-            print(f"  {q:>22} {s['seed1']:>9.4g}   {s['mean']:>9.4g} +- {s['std']:<8.3g} "
-                  f"[{s['min']:.4g}, {s['max']:.4g}] {unit}")
-    print("\nTable 2 from the seeds' means, limiting mud-pumping length (m): quantity, threshold, model, paper")
-    for q, threshold in THRESHOLDS.items():
-        print(f"  {q:>22} {threshold:>7g} {limits[q]:>8} {PAPER_LIMITS[q]:>6}")
+    report(results, args.out)
     walls = [r["wall"] for r in results]
     print(f"\n{len(results)} runs in {elapsed:.0f} s on {args.workers} workers "
           f"(runs: median {statistics.median(walls):.1f} s, total {sum(walls):.0f} s); outputs in {args.out}")

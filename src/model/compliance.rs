@@ -16,8 +16,9 @@
 //! the blocks in order. The columns that add a few wheels' response to
 //! the state (`add_wheel_response`) are kept while wheels stand on them,
 //! at the dofs a rail load can move within a step: all of them, or with
-//! the explicit soil the reduced system's. Over several substeps the unit responses are integrated
-//! through the scheme, one solve per substep and wheel.
+//! the explicit soil the reduced system's. Over several substeps the unit
+//! responses are integrated through the scheme, one solve per substep and
+//! wheel.
 
 use std::collections::HashMap;
 

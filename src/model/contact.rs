@@ -246,15 +246,23 @@ impl TrackModel {
             self.integrator.responding_dofs()
         };
         let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
-        let mut add = |i: usize, da: f64| {
-            trial.a[i] += da;
-            trial.u[i] += bh2 * da;
-            trial.v[i] += gh * da;
-        };
+        let Kinematics { u, v, a } = trial;
         match responding {
-            None => response.iter().enumerate().for_each(|(i, &da)| add(i, da)),
+            None => {
+                let kinematics = a.iter_mut().zip(u.iter_mut()).zip(v.iter_mut());
+                for (((a, u), v), da) in kinematics.zip(response.iter()) {
+                    *a += da;
+                    *u += bh2 * da;
+                    *v += gh * da;
+                }
+            }
             Some(dofs) => {
-                (dofs.iter().zip(response.iter())).for_each(|(&i, &da)| add(i as usize, da))
+                for (&i, da) in dofs.iter().zip(response.iter()) {
+                    let i = i as usize;
+                    a[i] += da;
+                    u[i] += bh2 * da;
+                    v[i] += gh * da;
+                }
             }
         }
     }

@@ -78,3 +78,22 @@ def test_the_summary_is_numpy_statistics_over_the_seeds():
         assert (row["min"], row["max"]) == (values.min(), values.max())
         assert summary[(6.3, 250.0, False)][q]["std"] == 0.0
     assert summary[(6.3, 250.0, True)]["seeds"] == 5
+
+
+def test_the_runs_file_reads_back_as_written(tmp_path):
+    """`--report` summarizes a runs.csv without running: what it reads
+    is what the run wrote, but for the round-off of the units' scales
+    (a value times its scale and back: 2 ulp)."""
+    rng = np.random.default_rng(11)
+    results = [{"case": rolling.long_case(m, kmh, True, seed, False), "wall": rng.uniform(5, 9),
+                **{q: rng.uniform(1e-4, 2e5) for q, _, _ in QUANTITIES}}
+               for m in (0.0, 3.15, 6.3) for kmh in (200.0, 350.0) for seed in (1, 2)]
+    rolling.write(results, rolling.summarize(results), {q: "n/a" for q in rolling.THRESHOLDS}, tmp_path)
+    back = rolling.read_runs(tmp_path / "runs.csv")
+    assert len(back) == len(results)
+    by_case = {(rolling.key(r["case"]), r["case"].seed): r for r in back}
+    for r in results:
+        got = by_case[(rolling.key(r["case"]), r["case"].seed)]
+        for q, _, _ in QUANTITIES:
+            assert got[q] == pytest.approx(r[q], rel=4.5e-16), q
+        assert got["wall"] == r["wall"]
