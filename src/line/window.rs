@@ -114,6 +114,25 @@ fn zone_inside(line: &TrackParams, span: &Span, zone: &MudPumping) -> bool {
     zone.start >= span.start + rear && zone.end() <= span.end() - front
 }
 
+/// `zone`, which lies inside the window `span` ([`zone_inside`]), in the
+/// window's coordinates. Its start shifted by the window's comes out a few
+/// ulp short of the slab period it must keep from a window end when it
+/// lies exactly on that bound (252 - 49 x 5.04 = 5.039999999999992 m),
+/// which the window's model would refuse: the start is kept within the
+/// bounds the line-coordinate test passed, a change of round-off only.
+fn placed(line: &TrackParams, span: &Span, zone: &MudPumping) -> MudPumping {
+    let period = line.slab_period();
+    let rear = if span.start == 0.0 { 0.0 } else { period };
+    let front = if at_line_end(line, span) { 0.0 } else { period };
+    let shifted = zone.start - span.start;
+    let start = shifted.min(span.length - front - zone.length).max(rear);
+    debug_assert!(
+        (start - shifted).abs() < 1e-9,
+        "{shifted} m moved to {start} m"
+    );
+    MudPumping { start, ..*zone }
+}
+
 /// Whether the window models every mud-pumping zone that overlaps [`lo`,
 /// `hi`] m of the line. A zone cut by a window end is left out, as intact
 /// track: the window is placed so that this happens only far from the
@@ -138,14 +157,10 @@ pub fn window_params(line: &TrackParams, span: &Span) -> TrackParams {
     p.window_enabled = false;
     // The rail goes on past a window's ends; the line's own ends pin it.
     p.rail_ends_pinned = [span.start == 0.0, at_line_end(line, span)];
-    p.features = line
-        .features
-        .window(span.start, span.length, |z| zone_inside(line, span, z));
+    let in_window = |z: &MudPumping| zone_inside(line, span, z).then(|| placed(line, span, z));
+    p.features = line.features.window(span.start, span.length, in_window);
     p.mud_pumping = if line.mud_pumping.is_defect() && zone_inside(line, span, &line.mud_pumping) {
-        MudPumping {
-            start: line.mud_pumping.start - span.start,
-            ..line.mud_pumping
-        }
+        placed(line, span, &line.mud_pumping)
     } else {
         MudPumping {
             start: 0.0,
@@ -162,4 +177,55 @@ pub fn window_params(line: &TrackParams, span: &Span) -> TrackParams {
         (slabs - 0.5) * period
     };
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::MudPumping;
+
+    /// A zone that starts on a slab boundary one period into a window: its
+    /// start shifted into the window came out a few ulp short of the
+    /// period, and the window's model refused it in the middle of a run
+    /// (a 5.04 m zone centred at 254.52 m of a 504 m line, the car at
+    /// 200 km/h). The window's parameters must be valid, with the zone
+    /// where the line has it, for the scalar zone and a line file's.
+    #[test]
+    fn a_zone_one_slab_period_into_a_window_is_inside_it() {
+        let zone = MudPumping {
+            start: 252.0,
+            length: 5.04,
+            ..TrackParams::default().mud_pumping
+        };
+        let scalar = TrackParams {
+            track_length: 504.0,
+            window_enabled: true,
+            monitor_x: 254.52,
+            mud_pumping: zone,
+            ..TrackParams::default()
+        };
+        let filed = TrackParams {
+            mud_pumping: MudPumping {
+                length: 0.0,
+                ..zone
+            },
+            features: crate::line_file::parse(
+                "line-file 1\nmud_pumping start=252 length=5.04 residual=0\n",
+                "test.line",
+            )
+            .expect("a valid line file"),
+            ..scalar.clone()
+        };
+        for line in [scalar, filed] {
+            let span = span_at(&line, &line.window, 49);
+            assert!(zone_inside(&line, &span, &zone), "the zone is inside");
+            let p = window_params(&line, &span);
+            p.validate().expect("valid window parameters");
+            let starts: Vec<f64> = (p.features.zones.iter().map(|z| z.item.start))
+                .chain(p.mud_pumping.is_defect().then_some(p.mud_pumping.start))
+                .collect();
+            assert_eq!(starts.len(), 1, "one zone: {starts:?}");
+            assert!((starts[0] - 5.04).abs() < 1e-12, "{starts:?}");
+        }
+    }
 }

@@ -190,22 +190,26 @@ impl Features {
     }
 
     /// The features over [`start`, `start + length`] m, in coordinates
-    /// from `start`: the zones that `keep_zone` keeps whole, the
-    /// monitoring sections in it, the CA losses clipped, and the support profile cut at both ends (where the
-    /// factor's value becomes a knot), so that it is the same function
-    /// there.
-    pub fn window(&self, start: f64, length: f64, keep_zone: impl Fn(&MudPumping) -> bool) -> Self {
+    /// from `start`: the zones that `zone_in_window` keeps whole, as it
+    /// places them in those coordinates, the monitoring sections in it,
+    /// the CA losses clipped, and the support profile cut at both ends
+    /// (where the factor's value becomes a knot), so that it is the same
+    /// function there.
+    pub fn window(
+        &self,
+        start: f64,
+        length: f64,
+        zone_in_window: impl Fn(&MudPumping) -> Option<MudPumping>,
+    ) -> Self {
         let end = start + length;
         let zones = self
             .zones
             .iter()
-            .filter(|z| keep_zone(&z.item))
-            .map(|z| Located {
-                item: MudPumping {
-                    start: z.item.start - start,
-                    ..z.item
-                },
-                origin: z.origin.clone(),
+            .filter_map(|z| {
+                zone_in_window(&z.item).map(|item| Located {
+                    item,
+                    origin: z.origin.clone(),
+                })
             })
             .collect();
         let ca_losses = self
@@ -532,7 +536,7 @@ mod tests {
     #[test]
     fn a_window_cut_inside_a_ramp_keeps_the_same_factor() {
         let f = ramped();
-        let w = f.window(15.0, 30.0, |_| true);
+        let w = f.window(15.0, 30.0, |_| None);
         for i in 0..=300 {
             let x = 15.0 + 0.1 * i as f64;
             let (line, window) = (f.subgrade_factor(x), w.subgrade_factor(x - 15.0));
@@ -540,7 +544,7 @@ mod tests {
         }
         // A window over intact support carries no knots, so windows over
         // equal stretches compare equal.
-        assert!(f.window(60.0, 30.0, |_| true).support.is_empty());
-        assert!(f.window(0.0, 8.0, |_| true).support.is_empty());
+        assert!(f.window(60.0, 30.0, |_| None).support.is_empty());
+        assert!(f.window(0.0, 8.0, |_| None).support.is_empty());
     }
 }
