@@ -209,13 +209,21 @@ def report(results, out):
     for q, threshold in THRESHOLDS.items():
         seeds = [limit_text(limits[q], lengths) for limits in per_seed]
         known = [limits[q] for limits in per_seed if limits[q] is not None and limits[q] == limits[q]]
-        spread = f"{min(known):.2f} to {max(known):.2f}" if len(known) == len(seeds) else ", ".join(sorted(set(seeds)))
+        if seeds and len(known) == len(seeds):
+            spread = f"{min(known):.2f} to {max(known):.2f}"
+        else:
+            spread = ", ".join(sorted(set(seeds))) or "n/a"
         print(f"  {q:>22} {threshold:>7g} {limit_text(means[q], lengths):>8} {spread:>14} {PAPER_LIMITS[q]:>6}")
+    print("\nthe runs' own wall time per speed: runs, median, total")
+    for kmh in sorted({r["case"].speed_kmh for r in results}):
+        walls = [r["wall"] for r in results if r["case"].speed_kmh == kmh]
+        print(f"  {kmh:>5g} km/h {len(walls):>4} {statistics.median(walls):>7.1f} s {sum(walls):>8.0f} s")
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=5, help="irregularity seeds per irregular case")
+    parser.add_argument("--seeds", type=int, default=5,
+                        help="irregularity seeds per irregular case (0 with --smooth: no irregular case)")
     parser.add_argument("--speeds", type=float, nargs="+", default=SPEEDS, help="km/h")
     parser.add_argument("--lengths", type=float, nargs="+", default=SPANS, help="mud-pumping lengths, m")
     parser.add_argument("--smooth", action="store_true", help="also every case on smooth rail (one run each)")
@@ -230,8 +238,8 @@ def main():
     if args.report:
         report(read_runs(args.report), args.out)
         return
-    if args.seeds < 1:
-        parser.error(f"--seeds {args.seeds}: give at least one seed")
+    if args.seeds < 0 or (args.seeds == 0 and not args.smooth):
+        parser.error(f"--seeds {args.seeds}: give at least one seed, or 0 with --smooth for the smooth cases alone")
     if not args.ssp.is_file():
         raise SystemExit(f"{args.ssp} is missing: run `cargo run --release -p fmu_build` first")
 
