@@ -86,7 +86,8 @@ def run_case(ssp_bytes, case, load):
         run.add_observer(observer=series)
         signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
         for component, name in signals:
-            assert series.start_time_series(index[component], refs[component][name], CosimVariableType.REAL)
+            if not series.start_time_series(index[component], refs[component][name], CosimVariableType.REAL):
+                raise RuntimeError(f"{case}: libcosim does not record {component}.{name}")
         if not run.step(step_count=steps):
             raise RuntimeError(f"{case}: the run failed")
         wall = time.perf_counter() - start
