@@ -24,6 +24,9 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "study"))
+# libcosim's execution of an SSP file with a case's values, for the
+# libcosim tests: study/libcosim_run.py's.
+from libcosim_run import execution as libcosim_execution  # noqa: E402,F401
 FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackSubgrade.fmu"))
 
 # 250 km/h in m/s and the static wheel load of the paper's car, N.
@@ -214,13 +217,3 @@ def ssp_case_parameters(case):
     values["track.irregularity.enabled"] = case.irregularity
     values["track.irregularity.seed"] = case.seed
     return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
-
-
-def libcosim_execution(ssp, parameters):
-    """libcosim's execution of the SSP file `ssp` with `parameters` (as from
-    `ssp_case_parameters`) set as initial values: study/libcosim_run.py's.
-    Returns the execution, the slave index by component name and the value
-    references by component and variable name."""
-    from libcosim_run import execution
-
-    return execution(ssp, parameters)
