@@ -16,6 +16,7 @@ pub mod error;
 pub mod exchange;
 pub mod factor;
 pub mod grading;
+mod internal_forces;
 pub mod irregularity;
 pub mod line;
 pub mod line_file;

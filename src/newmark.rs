@@ -28,6 +28,7 @@
 use crate::assembly::System;
 use crate::error::{Divergence, Input, InputValid, ModelError};
 use crate::factor::{Factor, Symbolic};
+use crate::internal_forces::InternalForces;
 use crate::partition::Partition;
 use crate::sparse::{Pattern, Values};
 
@@ -85,159 +86,6 @@ pub struct Newmark {
     rhs: Vec<f64>,
 }
 
-/// The rows of C and K for the product C v* + K u*, two rows at a time.
-/// The dofs are paired: dof d is slot d + `offset` of the padded vectors,
-/// and slots (2r, 2r + 1) form pair r. Row pair r holds a block per
-/// column pair q that either row reaches, with the (C, K) values of its
-/// two columns side by side, zeros where an entry or a dof is absent. The
-/// dofs of a node are numbered together, so with the offset that aligns
-/// the pairs with the nodes (1 where the track's first rail node is
-/// pinned and has one dof) a block is a node's 2 x 2 coupling, and one
-/// block feeds 4-wide registers from one index and one contiguous load of
-/// (v*, u*) of the two columns. C and K are symmetric, so the pattern's
-/// column i is row i.
-struct InternalForces {
-    /// Slots before dof 0: 0 or 1.
-    offset: usize,
-    /// Per row pair, where its blocks start in `columns` and `values`.
-    block_start: Vec<usize>,
-    /// Per block, its column pair q.
-    columns: Vec<u32>,
-    /// Per block, per row of the pair: C and K of column 2q, then of
-    /// column 2q + 1.
-    values: Vec<[[f64; 4]; 2]>,
-}
-
-impl InternalForces {
-    /// With the offset that needs the fewer blocks.
-    fn new(system: &System) -> InternalForces {
-        let [even, odd] = [0, 1].map(|offset| block_count(&system.pattern, offset));
-        InternalForces::with_offset(system, usize::from(odd < even))
-    }
-
-    fn with_offset(system: &System, offset: usize) -> InternalForces {
-        let pattern = &system.pattern;
-        let (damping, stiffness) = (&system.damping.0, &system.stiffness.0);
-        let n = pattern.n;
-        let mut block_start = vec![0];
-        let (mut columns, mut values) = (Vec::new(), Vec::new());
-        let mut blocks = std::collections::BTreeMap::<u32, [[f64; 4]; 2]>::new();
-        for r in 0..slot_pairs(n, offset) {
-            blocks.clear();
-            for k in 0..2 {
-                let Some(row) = (2 * r + k).checked_sub(offset).filter(|&d| d < n) else {
-                    continue;
-                };
-                for p in pattern.col_ptr[row]..pattern.col_ptr[row + 1] {
-                    let slot = pattern.rows[p] + offset;
-                    let block = blocks.entry((slot / 2) as u32).or_default();
-                    block[k][2 * (slot % 2)] = damping[p];
-                    block[k][2 * (slot % 2) + 1] = stiffness[p];
-                }
-            }
-            columns.extend(blocks.keys());
-            values.extend(blocks.values());
-            block_start.push(columns.len());
-        }
-        InternalForces {
-            offset,
-            block_start,
-            columns,
-            values,
-        }
-    }
-
-    /// Calls `add(parity, q, block)` for row pair r's blocks: the last of
-    /// an odd count first, with parity 0, then the rest in order, the
-    /// parity alternating, so that two sums per row take turns and their
-    /// additions do not wait on each other.
-    #[inline(always)]
-    fn for_blocks(&self, r: usize, mut add: impl FnMut(usize, u32, &[[f64; 4]; 2])) {
-        let range = self.block_start[r]..self.block_start[r + 1];
-        let (columns, values) = (&self.columns[range.clone()], &self.values[range]);
-        let (columns2, values2) = (columns.chunks_exact(2), values.chunks_exact(2));
-        for (&q, block) in columns2.remainder().iter().zip(values2.remainder()) {
-            add(0, q, block);
-        }
-        for (q2, blocks2) in columns2.zip(values2) {
-            add(0, q2[0], &blocks2[0]);
-            add(1, q2[1], &blocks2[1]);
-        }
-    }
-
-    /// The rows of slots 2r and 2r + 1 of C v* + K u*, for `predicted`
-    /// holding (v*, u*) of slots 2q and 2q + 1 per column pair q.
-    #[inline(always)]
-    fn pair(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
-        let mut sums = [[[0.0; 4]; 2]; 2];
-        self.for_blocks(r, |parity, q, block| {
-            let (p, sum) = (&predicted[q as usize], &mut sums[parity]);
-            for lane in 0..4 {
-                sum[0][lane] += block[0][lane] * p[lane];
-                sum[1][lane] += block[1][lane] * p[lane];
-            }
-        });
-        let row = |k: usize| {
-            let [a, b] = [sums[0][k], sums[1][k]];
-            ((a[0] + b[0]) + (a[1] + b[1])) + ((a[2] + b[2]) + (a[3] + b[3]))
-        };
-        [row(0), row(1)]
-    }
-
-    /// [`Self::pair`] in 4-wide registers: the same products and sums in
-    /// the same order, so the same bits.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn pair_avx2(&self, r: usize, predicted: &[[f64; 4]]) -> [f64; 2] {
-        use std::arch::x86_64::*;
-        let mut sums = [[_mm256_setzero_pd(); 2]; 2];
-        self.for_blocks(r, |parity, q, block| {
-            // SAFETY: each load reads the four f64 of a [f64; 4].
-            let (p, a, b) = unsafe {
-                (
-                    _mm256_loadu_pd(predicted[q as usize].as_ptr()),
-                    _mm256_loadu_pd(block[0].as_ptr()),
-                    _mm256_loadu_pd(block[1].as_ptr()),
-                )
-            };
-            let sum = &mut sums[parity];
-            sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(a, p));
-            sum[1] = _mm256_add_pd(sum[1], _mm256_mul_pd(b, p));
-        });
-        let row = |k: usize| {
-            let mut lanes = [0.0; 4];
-            // SAFETY: the store writes the four f64 of `lanes`.
-            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), _mm256_add_pd(sums[0][k], sums[1][k])) };
-            (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
-        };
-        [row(0), row(1)]
-    }
-}
-
-/// The blocks of `pattern`'s rows in slot pairs after `offset` slots.
-fn block_count(pattern: &Pattern, offset: usize) -> usize {
-    let n = pattern.n;
-    let mut pairs = Vec::new();
-    (0..slot_pairs(n, offset))
-        .map(|r| {
-            pairs.clear();
-            let rows = (2 * r).saturating_sub(offset)..(2 * r + 2 - offset).min(n);
-            for row in rows {
-                let entries = &pattern.rows[pattern.col_ptr[row]..pattern.col_ptr[row + 1]];
-                pairs.extend(entries.iter().map(|&j| (j + offset) / 2));
-            }
-            pairs.sort_unstable();
-            pairs.dedup();
-            pairs.len()
-        })
-        .sum()
-}
-
-/// Pairs of slots that hold `n` dofs after `offset` slots.
-fn slot_pairs(n: usize, offset: usize) -> usize {
-    (n + offset).div_ceil(2)
-}
-
 impl Newmark {
     /// Factorizes the effective matrix for step `dt` s.
     pub fn new(system: &System, symbolic: &Symbolic, dt: f64) -> Result<Newmark, ModelError> {
@@ -253,7 +101,7 @@ impl Newmark {
             effective(system, symbolic, partition.as_ref(), dt)?;
         let effective = Factor::new(layout, pattern, &values)?;
         let forces = InternalForces::new(system);
-        let slots = 2 * slot_pairs(n, forces.offset);
+        let slots = forces.slots();
         Ok(Newmark {
             avx2: crate::cpu::has_avx2(),
             factors: vec![(dt, effective, diagonal)],
@@ -450,10 +298,10 @@ impl Newmark {
                 true => unsafe { self.forces.pair_avx2(r, column_pairs) },
                 _ => self.forces.pair(r, column_pairs),
             };
-            for (k, (rhs, product)) in rhs.iter_mut().zip(product).enumerate() {
-                let dof = (2 * r + k).wrapping_sub(self.forces.offset);
-                *rhs = force.get(dof).map_or(0.0, |f| f - product);
-            }
+            rhs.copy_from_slice(&product);
+        }
+        for (rhs, f) in self.rhs[dofs.clone()].iter_mut().zip(force) {
+            *rhs = f - *rhs;
         }
         let (_, factor, diagonal) = &mut self.factors[0];
         let rhs = &mut self.rhs[dofs.clone()];

@@ -590,6 +590,7 @@ mod tests {
 
     /// The column sum gives the same bits with and without AVX2, at every
     /// length's tail.
+    #[cfg(target_arch = "x86_64")]
     #[test]
     fn the_avx2_column_sum_gives_the_portable_bits() {
         if !crate::cpu::has_avx2() {
@@ -607,10 +608,7 @@ mod tests {
             let (mut portable, mut avx2) = (initial.clone(), initial.clone());
             add_four(&mut portable, loads, c);
             // SAFETY: the processor reports AVX2 (checked above).
-            #[cfg(target_arch = "x86_64")]
-            unsafe {
-                add_four_avx2(&mut avx2, loads, c)
-            };
+            unsafe { add_four_avx2(&mut avx2, loads, c) };
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&portable), bits(&avx2), "n = {n}");
             assert_ne!(bits(&portable), bits(&initial), "n = {n}: the sum ran");
