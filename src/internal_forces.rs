@@ -300,6 +300,23 @@ mod tests {
                     predicted[d + offset] = [v[d], u[d]];
                 }
                 let (pairs, _) = predicted.as_flattened().as_chunks::<4>();
+                let upper_blocks = forces.upper.columns.len();
+                let whole_blocks: std::collections::BTreeSet<(usize, usize)> = (0..n)
+                    .flat_map(|j| {
+                        (pattern.col_ptr[j]..pattern.col_ptr[j + 1])
+                            .map(move |p| ((pattern.rows[p] + offset) / 2, (j + offset) / 2))
+                    })
+                    .collect();
+                println!(
+                    "soil {}, offset {offset}: {} upper blocks of {} whole",
+                    if explicit_soil {
+                        "explicit"
+                    } else {
+                        "implicit"
+                    },
+                    upper_blocks,
+                    whole_blocks.len()
+                );
                 let mut product = |avx2: bool| -> Vec<f64> {
                     (0..forces.slots() / 2)
                         .flat_map(|r| {

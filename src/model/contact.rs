@@ -288,12 +288,13 @@ impl TrackModel {
         let mut terms = self
             .loaded_dofs(wheels, forces)
             .filter_map(|(d, load)| d.map(|d| (load, columns[&d].as_slice())));
+        let avx2 = crate::cpu::has_avx2();
         while let Some(first) = terms.next() {
             // A missing term adds zero times the first column.
             let rest = [(); 3].map(|()| terms.next().unwrap_or((0.0, first.1)));
             let [(l0, c0), (l1, c1), (l2, c2), (l3, c3)] = [first, rest[0], rest[1], rest[2]];
             let (loads, columns) = ([l0, l1, l2, l3], [c0, c1, c2, c3]);
-            match crate::cpu::has_avx2() {
+            match avx2 {
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: taken only where the processor reports AVX2.
                 true => unsafe { add_four_avx2(response, loads, columns) },

@@ -24,9 +24,9 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "study"))
-# libcosim's execution of an SSP file with a case's values, for the
-# libcosim tests: study/libcosim_run.py's.
-from libcosim_run import execution as libcosim_execution  # noqa: E402,F401
+# An SSP's component values of a case, and libcosim's execution of an SSP
+# file with them, for the SSP tests: study/libcosim_run.py's.
+from libcosim_run import execution as libcosim_execution, ssp_values  # noqa: E402,F401
 FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackSubgrade.fmu"))
 
 # 250 km/h in m/s and the static wheel load of the paper's car, N.
@@ -207,13 +207,3 @@ def contact_system_connections(wheels):
                      ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
     return expected
 
-
-def ssp_case_parameters(case):
-    """A study/coupling.py Case as the values of an SSP's components
-    ("track.<name>", "vehicle.<name>"), without solver.dt, which must come
-    from the SSP's own bindings."""
-    values = {f"track.{k}": v for k, v in case.track_parameters().items()}
-    values.update({f"vehicle.{k}": v for k, v in case.vehicle_parameters().items()})
-    values["track.irregularity.enabled"] = case.irregularity
-    values["track.irregularity.seed"] = case.seed
-    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}

@@ -28,7 +28,7 @@ from fmpy.ssp.ssd import Parameter, ParameterSet
 from libcosimpy.CosimObserver import CosimObserver
 
 from conftest import (ROOT, SSP_NS as NS, contact_system_connections, contact_system_ssd, libcosim_execution,
-                      ssp_case_parameters, system_connections)
+                      ssp_values, system_connections)
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run, run_contact  # noqa: E402
@@ -139,7 +139,7 @@ def test_fmpy_ssp_player_runs_the_pair_stably_at_the_default_step(fmus):
     in it; coupling.run_contact(passes=0, zero_first_step=True) makes the
     same calls, so the runs are bitwise equal."""
     values = {"track.solver.dt": STEP, "vehicle.solver.dt": STEP}
-    values.update(ssp_case_parameters(SSP_CASE))
+    values.update(ssp_values(SSP_CASE))
     parameters = ParameterSet(name="case", parameters=[Parameter(name=k, value=v) for k, v in values.items()])
     result = simulate_ssp(str(SSP), stop_time=(SSP_STEPS - 0.5) * STEP, step_size=STEP, parameter_set=parameters)
     reference = run_contact(fmus["track"], fmus["vehicle"], SSP_CASE, passes=0, place_wheels=False,
@@ -161,7 +161,7 @@ def test_libcosim_runs_the_pair_stably_at_the_default_step(fmus):
     ns, exactly the same double), so its run is coupling.run_contact with
     two passes, to round-off (1e-9 of a signal's peak, as for
     VehicleTrack.ssp)."""
-    execution, index, refs = libcosim_execution(str(SSP), ssp_case_parameters(SSP_CASE))
+    execution, index, refs = libcosim_execution(str(SSP), ssp_values(SSP_CASE))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     signals = {n: np.empty(SSP_STEPS) for n in TRACK_SIGNALS}

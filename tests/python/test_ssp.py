@@ -48,7 +48,7 @@ from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 from libcosimpy.CosimObserver import CosimObserver
 from lxml import etree
 
-from conftest import ROOT, libcosim_execution, ssp_case_parameters
+from conftest import ROOT, libcosim_execution, ssp_values
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, MONITOR, Z, Case, run  # noqa: E402
@@ -179,7 +179,7 @@ def fmpy_parameter_set(ssp):
                 for p in parameter_set.parameters:
                     values[f"{component.name}.{p.name}"] = typed[p.type](p.value)
     assert values == {"track.solver.dt": STEP, "vehicle.solver.dt": STEP}
-    values.update(ssp_case_parameters(CASE))
+    values.update(ssp_values(CASE))
     return ParameterSet(name="case", parameters=[Parameter(name=k, value=v) for k, v in values.items()])
 
 
@@ -207,7 +207,7 @@ def test_fmpy_ssp_player_repeats_the_jacobi_coupling(ssp, references):
 def run_libcosim(ssp):
     """The SSP as it stands: step and solver.dt from the file, the case as
     initial values; every signal recorded after each step."""
-    execution, index, refs = libcosim_execution(ssp, ssp_case_parameters(CASE))
+    execution, index, refs = libcosim_execution(ssp, ssp_values(CASE))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     groups = [("track", TRACK_SIGNALS), ("vehicle", VEHICLE_SIGNALS)]
