@@ -6,8 +6,10 @@
 //! run, the real-time factor, the window's DOFs, the models built and
 //! moves made, and the peak resident memory. Each line runs in a process
 //! of its own, so that the memory is its own, in [`ROUNDS`] interleaved
-//! rounds; the last table gives per line the median over the rounds of
-//! the median time per step, and its ratio to the 1 km line's.
+//! rounds, each round starting one line further on; the last table gives
+//! per line the median over the rounds of the median time per step, and
+//! the median over the rounds of its ratio to the 1 km line's in the same
+//! round, which the machine's drift from round to round does not move.
 //!
 //! Run with `cargo run --release --bin line_bench [-- --explicit-soil]
 //! [length m]`: with `--explicit-soil` the subgrade is integrated
@@ -24,7 +26,7 @@ use track_subgrade::{ModelError, TrackParams};
 const LENGTHS: [f64; 3] = [1_000.0, 10_000.0, 100_000.0];
 const SPEED: f64 = 250.0 / 3.6;
 const RUN: f64 = 200.0;
-const ROUNDS: usize = 5;
+const ROUNDS: usize = 9;
 
 /// Peak resident set size of this process, bytes (Linux), if known.
 fn peak_memory() -> Option<u64> {
@@ -75,7 +77,7 @@ fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
     println!(
-        "{:>9.0} {:>9.3} {:>10.3} {:>10.3} {:>9.3} {:>7} {:>7} {:>6} {:>9}",
+        "{:>9.0} {:>9.3} {:>10.4} {:>10.4} {:>9.3} {:>7} {:>7} {:>6} {:>9}",
         length,
         set_up,
         median * 1e3,
@@ -118,8 +120,9 @@ fn main() {
     );
     let me = std::env::current_exe().expect("the benchmark's own path");
     let mut medians = vec![Vec::new(); LENGTHS.len()];
-    for _ in 0..ROUNDS {
-        for (i, length) in LENGTHS.iter().enumerate() {
+    for round in 0..ROUNDS {
+        for i in (0..LENGTHS.len()).map(|k| (k + round) % LENGTHS.len()) {
+            let length = LENGTHS[i];
             let mut command = Command::new(&me);
             if explicit_soil {
                 command.arg("--explicit-soil");
@@ -142,16 +145,28 @@ fn main() {
         }
     }
     println!(
-        "\n{:>9} {:>16} {:>14}",
-        "line m", "median ms/step", "ratio to 1 km"
+        "\n{:>9} {:>16} {:>14} {:>18}",
+        "line m", "median ms/step", "ratio to 1 km", "ratios' range"
     );
-    let middle = |v: &mut Vec<f64>| {
+    let middle = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
-    let first = middle(&mut medians[0].clone());
-    for (length, m) in LENGTHS.iter().zip(medians.iter_mut()) {
-        let m = middle(m);
-        println!("{length:>9.0} {m:>16.3} {:>14.3}", m / first);
+    for (length, m) in LENGTHS.iter().zip(&medians) {
+        let ratios: Vec<f64> = m
+            .iter()
+            .zip(&medians[0])
+            .map(|(m, first)| m / first)
+            .collect();
+        let (least, most) = ratios
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
+        println!(
+            "{length:>9.0} {:>16.4} {:>14.3} {:>8.3} to {:<6.3}",
+            middle(m.clone()),
+            middle(ratios),
+            least,
+            most
+        );
     }
 }
