@@ -6,7 +6,12 @@ the repeats), the time per step and the real-time factor (simulated over
 wall seconds). The first step, which initializes the FMUs, is not
 timed; the window's moves along the line are.
 
-    .venv/bin/python study/bench_train.py [--cars 1 8] [--seconds 0.5] [--repeats 3] [--explicit-soil]
+    .venv/bin/python study/bench_train.py [--cars 1 8] [--seconds 0.5] [--repeats 3] [--explicit-soil] [--core K]
+
+With `--core K` the run keeps to core K: libcosim steps the FMUs on a
+pool of threads it starts with each execution, so that otherwise the
+track may step on either core from one step to the next, and what its
+step reads moves between the cores' own caches with it.
 
 A train of N cars needs `cargo run --release -p fmu_build -- --cars N
 --linux-only` first (TrackSubgradeContact-<4N>wheels.fmu and
@@ -15,6 +20,7 @@ window is 100.8 m for one car and 25 m longer per further car (the
 train's length), with the default margins."""
 
 import argparse
+import os
 import pathlib
 import statistics
 import time
@@ -75,7 +81,11 @@ def main():
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--fmu-dir", type=pathlib.Path, default=FMU_DIR)
     parser.add_argument("--explicit-soil", action="store_true", help="the subgrade integrated explicitly")
+    parser.add_argument("--core", type=int, help="the core to run on (all of them if not given)")
     args = parser.parse_args()
+    if args.core is not None:
+        # Before libcosim starts its threads, which inherit it.
+        os.sched_setaffinity(0, {args.core})
     log_output_level(CosimLogLevel.ERROR)
     print(f"{'cars':>4} {'wheels':>6} {'runs (s)':>24} {'median':>8} {'per step':>10} {'real-time factor':>17}")
     for cars in args.cars:
