@@ -105,6 +105,7 @@ impl TrackOrLine {
         match self {
             Self::Fixed(m) => LineState {
                 window_start: 0,
+                window_periods: 0,
                 track: m.state(),
             },
             Self::Line(l) => l.state(),
@@ -115,10 +116,12 @@ impl TrackOrLine {
     /// parameters.
     pub fn restore(&mut self, state: &LineState) -> Result<(), ModelError> {
         match self {
-            Self::Fixed(_) if state.window_start != 0 => Err(ModelError::InvalidState(format!(
-                "window start {} on a track computed as a whole",
-                state.window_start
-            ))),
+            Self::Fixed(_) if (state.window_start, state.window_periods) != (0, 0) => {
+                Err(ModelError::InvalidState(format!(
+                    "a window at slab period {} of {} periods on a track computed as a whole",
+                    state.window_start, state.window_periods
+                )))
+            }
             Self::Fixed(m) => m.restore(&state.track),
             Self::Line(l) => l.restore(state),
         }

@@ -110,6 +110,47 @@ fn with_the_explicit_soil_too() {
     );
 }
 
+/// A zone longer than the window's room to spare (20.16 m, with the
+/// window's 100.8 m and 30 m margins about a car of 20 m between its outer
+/// wheels) is modelled whole while the car is near it: the window grows
+/// over it and shrinks back past it, and the passage's peaks keep the
+/// window's accuracy against the fixed track. The residual support (0.1)
+/// keeps the base of the long void within the displacement limit.
+#[test]
+fn a_zone_longer_than_the_windows_room_is_modelled_whole() {
+    let p = TrackParams {
+        mud_pumping: MudPumping {
+            start: MONITOR - 10.08,
+            length: 20.16,
+            residual: 0.1,
+            ..TrackParams::default().mud_pumping
+        },
+        ..line(201.6)
+    };
+    passage_on_a_window_against_the_fixed_track(p.clone(), settings(), 3);
+    // On a longer line, so that the window leaves the zone behind.
+    let mut moving = LineTrack::new(TrackParams {
+        window: settings(),
+        track_length: 403.2,
+        ..p.clone()
+    })
+    .unwrap();
+    moving.equilibrate(&wheels_at(40.0)).unwrap();
+    let mut longest = 0.0f64;
+    for k in 1..=((220.0 - 40.0) / SPEED / p.dt) as usize {
+        let centre = 40.0 + SPEED * p.dt * k as f64;
+        moving.step(p.dt, &wheels_at(centre)).unwrap();
+        longest = longest.max(moving.span().length);
+    }
+    println!("longest window {longest} m, last {:?}", moving.span());
+    assert!(longest > 100.8 + 1e-9, "the window never grew: {longest} m");
+    assert!(
+        (moving.span().length - 100.8).abs() < 1e-9,
+        "past the zone the window is {:?}",
+        moving.span()
+    );
+}
+
 /// The car's static loads at 250 km/h over the line `p`, whose section is
 /// at [`MONITOR`]: the peaks at the section on a moving window against
 /// the fixed track, while the car is within 30 m of it; the window moves

@@ -20,7 +20,7 @@ use super::state_machine::State;
 use super::variables::VariableTable;
 
 /// Format version; bump on any layout change.
-pub const FORMAT_VERSION: u32 = 10;
+pub const FORMAT_VERSION: u32 = 11;
 const HEADER: usize = 8 + 4 + 4 + 8;
 
 /// Everything needed to put an instance back where it was.

@@ -36,6 +36,9 @@ use crate::params::TrackParams;
 pub struct LineState {
     /// Slab period the window starts at.
     pub window_start: usize,
+    /// Slab periods the window spans (the line's end may cut the last);
+    /// 0 for a track computed as a whole.
+    pub window_periods: usize,
     /// The state of the window's model.
     pub track: TrackState,
 }
@@ -48,6 +51,9 @@ pub struct LineTrack {
     settings: WindowSettings,
     /// Slab period the window starts at.
     start: usize,
+    /// Slab periods the window spans: those of `settings.length`, or more
+    /// where a mud-pumping zone near the wheels needs them.
+    periods: usize,
     span: Span,
     model: TrackModel,
     irregularity: Irregularity,
@@ -72,7 +78,8 @@ impl LineTrack {
         line.validate_as_line()?;
         let settings = line.window;
         let columns = Mesh::columns(&line)?;
-        let span = window::span_at(&line, &settings, 0);
+        let periods = window::least_periods(&line, &settings).min(window::line_periods(&line));
+        let span = window::span_at(&line, 0, periods);
         let model = TrackModel::on_columns(
             window::window_params(&line, &span),
             window::columns(&columns, &span),
@@ -83,6 +90,7 @@ impl LineTrack {
             columns,
             settings,
             start: 0,
+            periods,
             span,
             model,
             irregularity,
@@ -149,8 +157,8 @@ impl LineTrack {
         if fits(&self.span) {
             return Ok(());
         }
-        let start = window::start_for(&self.line, s, lo);
-        let span = window::span_at(&self.line, s, start);
+        let (start, periods) = window::window_for(&self.line, s, lo, hi);
+        let span = window::span_at(&self.line, start, periods);
         if !fits(&span) {
             let i = wheels
                 .iter()
@@ -167,7 +175,7 @@ impl LineTrack {
                 },
             ));
         }
-        self.move_to(start, span)
+        self.move_to(start, periods, span)
     }
 
     /// The model of the window `span` with parameters `params`, ready for
@@ -186,9 +194,10 @@ impl LineTrack {
         Ok(Some(model))
     }
 
-    /// Moves the window to start at slab period `start`, carrying the
-    /// state; on error the window and its state are as they were.
-    fn move_to(&mut self, start: usize, span: Span) -> Result<(), ModelError> {
+    /// Moves the window to start at slab period `start` and span `periods`
+    /// of them, carrying the state; on error the window and its state are
+    /// as they were.
+    fn move_to(&mut self, start: usize, periods: usize, span: Span) -> Result<(), ModelError> {
         let params = window::window_params(&self.line, &span);
         let old = self.model.state();
         let from = Kinematics {
@@ -215,6 +224,7 @@ impl LineTrack {
             None => self.model.restore(&state)?,
         }
         self.start = start;
+        self.periods = periods;
         self.span = span;
         self.moves += 1;
         Ok(())
@@ -394,11 +404,21 @@ impl LineTrack {
                 window::last_start(&self.line)
             )));
         }
-        if state.window_start == self.start {
+        let least = window::least_periods(&self.line, &self.settings);
+        let most = window::line_periods(&self.line) - state.window_start;
+        if !(least.min(most)..=most).contains(&state.window_periods) {
+            return Err(ModelError::InvalidState(format!(
+                "a window of {} slab periods from slab period {}: this line's span {} to {most} there",
+                state.window_periods,
+                state.window_start,
+                least.min(most)
+            )));
+        }
+        if (state.window_start, state.window_periods) == (self.start, self.periods) {
             self.model.restore(&state.track)?;
             return Ok(());
         }
-        let span = window::span_at(&self.line, &self.settings, state.window_start);
+        let span = window::span_at(&self.line, state.window_start, state.window_periods);
         let params = window::window_params(&self.line, &span);
         match self.window_model(params, &span)? {
             None => self.model.restore(&state.track)?,
@@ -409,6 +429,7 @@ impl LineTrack {
             }
         }
         self.start = state.window_start;
+        self.periods = state.window_periods;
         self.span = span;
         Ok(())
     }
@@ -417,6 +438,7 @@ impl LineTrack {
     pub fn state(&self) -> LineState {
         LineState {
             window_start: self.start,
+            window_periods: self.periods,
             track: self.model.state(),
         }
     }

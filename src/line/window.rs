@@ -24,15 +24,55 @@ impl Span {
     }
 }
 
-/// The window of `settings` on `line` that starts at slab period `k`.
-pub fn span_at(line: &TrackParams, settings: &WindowSettings, k: usize) -> Span {
+/// The slab periods of `settings.length`, the window's least length.
+pub fn least_periods(line: &TrackParams, settings: &WindowSettings) -> usize {
+    (settings.length / line.slab_period() + 1e-9).floor() as usize
+}
+
+/// The window of `periods` slab periods on `line` that starts at slab
+/// period `k`, cut by the line's end.
+pub fn span_at(line: &TrackParams, k: usize, periods: usize) -> Span {
     let period = line.slab_period();
-    let periods = (settings.length / period + 1e-9).floor();
     let start = k as f64 * period;
     Span {
         start,
-        length: (periods * period).min(line.track_length - start),
+        length: (periods as f64 * period).min(line.track_length - start),
     }
+}
+
+/// The window for loaded wheels in [`lo`, `hi`] m, as (start, slab
+/// periods): it starts at [`start_for`] and spans `settings.length`, or
+/// more where that window would not model a mud-pumping zone within the
+/// margins of the wheels whole, or where taking in a zone behind the
+/// wheels pulled its start back so far that the foremost wheel loses its
+/// front margin. It then ends a slab period past such zones, and the
+/// wheels keep at least the margins they would keep on intact track. So a
+/// zone near the wheels is modelled whole whatever its length; a train
+/// longer than the window less its margins still does not fit.
+pub fn window_for(
+    line: &TrackParams,
+    settings: &WindowSettings,
+    lo: f64,
+    hi: f64,
+) -> (usize, usize) {
+    let period = line.slab_period();
+    let least = least_periods(line, settings);
+    let start = start_for(line, settings, lo);
+    let on_period = |x: f64| (x / period - 1e-9).ceil() * period;
+    let for_wheels = (clamp_start(line, lo - settings.rear_margin) + least) as f64 * period;
+    let reach = (lo - settings.rear_margin, hi + settings.front_margin);
+    let end = line
+        .defect_zones()
+        .filter(|z| z.end() >= reach.0 && z.start <= reach.1)
+        .map(|z| z.end() + period)
+        .fold(for_wheels.min(on_period(reach.1)), f64::max);
+    let periods = ((end - start as f64 * period) / period - 1e-9).ceil() as usize;
+    (start, periods.max(least).min(line_periods(line) - start))
+}
+
+/// Slab periods of the line, the last one cut by its end.
+pub fn line_periods(line: &TrackParams) -> usize {
+    (line.track_length / line.slab_period() - 1e-9).ceil() as usize
 }
 
 /// The last slab period a window may start at: the one that leaves at
@@ -58,7 +98,13 @@ pub fn start_for(line: &TrackParams, settings: &WindowSettings, lo: f64) -> usiz
     {
         rear = zone.start - period;
     }
-    let k = (rear / period).floor();
+    clamp_start(line, rear)
+}
+
+/// The slab period a window starts at to start at or before `rear` m,
+/// within the line.
+fn clamp_start(line: &TrackParams, rear: f64) -> usize {
+    let k = (rear / line.slab_period()).floor();
     (k.max(0.0) as usize).min(last_start(line))
 }
 
@@ -217,7 +263,7 @@ mod tests {
             ..scalar.clone()
         };
         for line in [scalar, filed] {
-            let span = span_at(&line, &line.window, 49);
+            let span = span_at(&line, 49, least_periods(&line, &line.window));
             assert!(zone_inside(&line, &span, &zone), "the zone is inside");
             let p = window_params(&line, &span);
             p.validate().expect("valid window parameters");

@@ -69,7 +69,7 @@ pub fn public(key: TrackParam) -> (&'static str, &'static str) {
         MudPumpingVoidDepth => ("mudPumping.voidDepth", "Depth of the void under the base inside the mud-pumping zone, unloaded; with contact.unilateral the removed support returns where the base sinks this deep"),
         ContactUnilateral => ("contact.unilateral", "Base-subgrade contact in compression only, preloaded by the self-weight of rail, slabs and base (false = bilateral, the paper's model)"),
         WindowEnabled => ("window.enabled", "Compute the track as a line on a window that follows the wheels (track.length is then the line's, up to 1e6 m), instead of as a whole"),
-        WindowLength => ("window.length", "Length of the moving window, rounded down to whole slab periods (with window.enabled)"),
+        WindowLength => ("window.length", "Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more (with window.enabled)"),
         WindowRearMargin => ("window.rearMargin", "Track the moving window keeps behind the rearmost loaded wheel (with window.enabled)"),
         WindowFrontMargin => ("window.frontMargin", "Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)"),
         ExplicitSoil => ("solver.explicitSoil", "Integrate the subgrade's continuum elements explicitly, on a lumped mass, and the rest of the track implicitly: a step then solves only the track above the soil and the soil's top row. Elements not stable at solver.dt stay implicit; the lumped mass changes the dynamic peaks (docs/model.md)"),

@@ -13,8 +13,8 @@
 //! items; the outputs (wheel positions, z, v, eta, then the
 //! section, the window's start and the line file's sections) as count u32 + f64s; the substep f64
 //! and substep count u64 of the compliance outputs; model flag u8 and, if
-//! set, the window's start (slab periods, u64; 0 for a track computed as a
-//! whole), model time f64 and displacement, velocity, acceleration as count
+//! set, the window's start and length (slab periods, u64 each; 0 and 0 for
+//! a track computed as a whole), model time f64 and displacement, velocity, acceleration as count
 //! u64 + f64s. Every value is checked as a setter would check it.
 
 use fmi2::bytes::{Reader, Writer};
@@ -123,6 +123,7 @@ impl TrackSnapshot {
             Some(m) => {
                 w.u8(1);
                 w.u64(m.window_start as u64);
+                w.u64(m.window_periods as u64);
                 w.f64(m.track.time);
                 w.long_reals(&m.track.displacement);
                 w.long_reals(&m.track.velocity);
@@ -198,6 +199,8 @@ impl TrackSnapshot {
             1 => Some(LineState {
                 window_start: usize::try_from(r.u64("window start")?)
                     .map_err(|e| format!("window start: {e}"))?,
+                window_periods: usize::try_from(r.u64("window periods")?)
+                    .map_err(|e| format!("window periods: {e}"))?,
                 track: TrackState {
                     time: r.f64("model time")?,
                     displacement: r.long_reals("displacements")?,

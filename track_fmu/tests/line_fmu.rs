@@ -9,6 +9,8 @@
 //!   moves by 3.1 % when it is lengthened (`window_margins`).
 //! - A saved state restored before a move of the window gives the same
 //!   steps bitwise, in the instance and in a new one from its bytes.
+//! - Over a zone longer than the window's room to spare the window grows,
+//!   and a state saved there restores from its bytes, bitwise.
 //! - A loaded wheel beyond the window's reach is refused with fmi2Error, by
 //!   name, and the instance's outputs keep their last values.
 //! - The contact track on a window returns the wheel–rail forces of the
@@ -187,6 +189,74 @@ fn a_state_saved_before_a_move_restores_bitwise() {
     // SAFETY: copy is a state of `other`.
     assert_eq!(unsafe { fmi2SetFMUstate(other.c, copy) }, fmi2OK);
     assert_eq!(outputs_after(&other, 100, 4000, lead), first);
+    // SAFETY: both states belong to their instances and are freed once.
+    unsafe {
+        assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(other.c, &mut copy), fmi2OK);
+    }
+}
+
+/// An instance on the 10 080 m line with a zone of `zone` m and residual
+/// support `residual` centred on the section at 5042.52 m, the leading
+/// wheel at `lead` m, after 100 steps; and its state's size in bytes.
+fn over_a_zone(zone: f64, residual: f64, lead: f64) -> (Host, usize) {
+    let monitor = 5042.52;
+    let h = Host::new();
+    h.enter_init();
+    configure(&h, 10_080.0, monitor, true);
+    for (name, value) in [
+        ("mudPumping.start", monitor - zone / 2.0),
+        ("mudPumping.length", zone),
+        ("mudPumping.residual", residual),
+    ] {
+        assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
+    }
+    place(&h, lead);
+    // SAFETY: a live instance in initialization mode.
+    let status = unsafe { fmi2ExitInitializationMode(h.c) };
+    assert_eq!(status, fmi2OK, "{:?}", h.messages());
+    outputs_after(&h, 0, 100, lead);
+    let mut state = ptr::null_mut();
+    let mut size = 0;
+    // SAFETY: a live instance, a slot for its state and one for the size;
+    // the state is freed once.
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(h.c, &mut state), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(h.c, state, &mut size), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
+    }
+    (h, size)
+}
+
+/// Over a zone longer than the window's room to spare (20.16 m, residual
+/// support 0.1) the window grows to hold it whole, and a state saved there
+/// restores from its bytes in an instance whose window is elsewhere: the
+/// same steps, bitwise. The grown window holds more DOFs, so its state
+/// takes more bytes than one before the zone.
+#[test]
+fn a_state_saved_on_a_grown_window_restores_from_its_bytes() {
+    let over = 5042.52 + 10.0;
+    let (h, grown) = over_a_zone(20.16, 0.1, over);
+    let (other, before) = over_a_zone(20.16, 0.1, 4900.0);
+    assert!(
+        grown > before,
+        "{grown} bytes over the zone, {before} before it"
+    );
+    let mut state = ptr::null_mut();
+    // SAFETY: a live instance and a slot for its state.
+    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut state) }, fmi2OK);
+    let mut bytes = vec![0 as fmi2Byte; grown];
+    // SAFETY: bytes is `grown` long, the state's size.
+    let status = unsafe { fmi2SerializeFMUstate(h.c, state, bytes.as_mut_ptr(), grown) };
+    assert_eq!(status, fmi2OK);
+    let first = outputs_after(&h, 100, 2000, over);
+    let mut copy = ptr::null_mut();
+    // SAFETY: bytes came from fmi2SerializeFMUstate of the same FMU.
+    let status = unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), grown, &mut copy) };
+    assert_eq!(status, fmi2OK, "{:?}", other.messages());
+    // SAFETY: copy is a state of `other`.
+    assert_eq!(unsafe { fmi2SetFMUstate(other.c, copy) }, fmi2OK);
+    assert_eq!(outputs_after(&other, 100, 2000, over), first);
     // SAFETY: both states belong to their instances and are freed once.
     unsafe {
         assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
