@@ -280,6 +280,22 @@ fn a_state_taken_before_a_move_restores_across_it() {
     moving.restore(&saved).unwrap();
     run(&mut moving, 100, 3000);
     assert_eq!((moving.section(), moving.rail_displacement(100.0)), first);
+    // A window shorter than window.length's 20 slab periods, or past the
+    // line's end (40 periods from its start), is refused and changes
+    // nothing.
+    let now = moving.state();
+    for periods in [19, 41] {
+        let bad = track_subgrade::line::LineState {
+            window_start: 0,
+            window_periods: periods,
+            ..saved.clone()
+        };
+        assert!(
+            matches!(moving.restore(&bad), Err(ModelError::InvalidState(_))),
+            "{periods} periods"
+        );
+        assert_eq!(moving.state(), now);
+    }
 }
 
 #[test]

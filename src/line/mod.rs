@@ -408,7 +408,7 @@ impl LineTrack {
         let most = window::line_periods(&self.line) - state.window_start;
         if !(least.min(most)..=most).contains(&state.window_periods) {
             return Err(ModelError::InvalidState(format!(
-                "a window of {} slab periods from slab period {}: this line's span {} to {most} there",
+                "a window of {} slab periods from slab period {}: this line's windows span {} to {most} there",
                 state.window_periods,
                 state.window_start,
                 least.min(most)
