@@ -69,9 +69,17 @@ fn step(h: &Host, t: f64) -> fmi2Status {
 
 /// The instance, initialized with the leading wheel at `lead` m.
 fn started(length: f64, monitor: f64, window: bool, lead: f64) -> Host {
+    started_with(length, monitor, window, lead, &[])
+}
+
+/// [`started`] with the Real parameters `more` set after [`configure`]'s.
+fn started_with(length: f64, monitor: f64, window: bool, lead: f64, more: &[(&str, f64)]) -> Host {
     let h = Host::new();
     h.enter_init();
     configure(&h, length, monitor, window);
+    for &(name, value) in more {
+        assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
+    }
     place(&h, lead);
     // SAFETY: a live instance in initialization mode.
     let status = unsafe { fmi2ExitInitializationMode(h.c) };
@@ -171,6 +179,16 @@ fn a_state_saved_before_a_move_restores_bitwise() {
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, state) }, fmi2OK);
     assert_eq!(outputs_after(&h, 100, 4000, lead), first);
 
+    let bytes = serialized(&h, state);
+    let other = started(length, monitor, true, lead);
+    restore_bytes(&other, &bytes);
+    assert_eq!(outputs_after(&other, 100, 4000, lead), first);
+    // SAFETY: the state belongs to `h` and is freed once.
+    assert_eq!(unsafe { fmi2FreeFMUstate(h.c, &mut state) }, fmi2OK);
+}
+
+/// The bytes of `state`, a live state of `h`.
+fn serialized(h: &Host, state: fmi2FMUstate) -> Vec<fmi2Byte> {
     let mut size = 0;
     // SAFETY: a live state of this instance and a slot for its size.
     assert_eq!(
@@ -181,51 +199,46 @@ fn a_state_saved_before_a_move_restores_bitwise() {
     // SAFETY: bytes is size long.
     let status = unsafe { fmi2SerializeFMUstate(h.c, state, bytes.as_mut_ptr(), size) };
     assert_eq!(status, fmi2OK);
-    let other = started(length, monitor, true, lead);
+    bytes
+}
+
+/// The bytes of the state `h` is in now.
+fn state_bytes(h: &Host) -> Vec<fmi2Byte> {
+    let mut state = ptr::null_mut();
+    // SAFETY: a live instance and a slot for its state.
+    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut state) }, fmi2OK);
+    let bytes = serialized(h, state);
+    // SAFETY: the state belongs to `h` and is freed once.
+    assert_eq!(unsafe { fmi2FreeFMUstate(h.c, &mut state) }, fmi2OK);
+    bytes
+}
+
+/// Sets `h` to the state of `bytes`, serialized by the same FMU.
+fn restore_bytes(h: &Host, bytes: &[fmi2Byte]) {
     let mut copy = ptr::null_mut();
     // SAFETY: bytes came from fmi2SerializeFMUstate of the same FMU.
-    let status = unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut copy) };
-    assert_eq!(status, fmi2OK, "{:?}", other.messages());
-    // SAFETY: copy is a state of `other`.
-    assert_eq!(unsafe { fmi2SetFMUstate(other.c, copy) }, fmi2OK);
-    assert_eq!(outputs_after(&other, 100, 4000, lead), first);
-    // SAFETY: both states belong to their instances and are freed once.
+    let status = unsafe { fmi2DeSerializeFMUstate(h.c, bytes.as_ptr(), bytes.len(), &mut copy) };
+    assert_eq!(status, fmi2OK, "{:?}", h.messages());
+    // SAFETY: copy is a state of `h`, freed once.
     unsafe {
-        assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
-        assert_eq!(fmi2FreeFMUstate(other.c, &mut copy), fmi2OK);
+        assert_eq!(fmi2SetFMUstate(h.c, copy), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(h.c, &mut copy), fmi2OK);
     }
 }
 
-/// An instance on the 10 080 m line with a zone of `zone` m and residual
-/// support `residual` centred on the section at 5042.52 m, the leading
-/// wheel at `lead` m, after 100 steps; and its state's size in bytes.
-fn over_a_zone(zone: f64, residual: f64, lead: f64) -> (Host, usize) {
-    let monitor = 5042.52;
-    let h = Host::new();
-    h.enter_init();
-    configure(&h, 10_080.0, monitor, true);
-    for (name, value) in [
+/// An instance on the 10 080 m line with 20.16 m of mud pumping at
+/// residual support 0.1 centred on the section at 5042.52 m, the leading
+/// wheel at `lead` m, after 100 steps.
+fn over_a_long_zone(lead: f64) -> Host {
+    let (monitor, zone) = (5042.52, 20.16);
+    let more = [
         ("mudPumping.start", monitor - zone / 2.0),
         ("mudPumping.length", zone),
-        ("mudPumping.residual", residual),
-    ] {
-        assert_eq!(h.set_real(name, value), fmi2OK, "{name}");
-    }
-    place(&h, lead);
-    // SAFETY: a live instance in initialization mode.
-    let status = unsafe { fmi2ExitInitializationMode(h.c) };
-    assert_eq!(status, fmi2OK, "{:?}", h.messages());
+        ("mudPumping.residual", 0.1),
+    ];
+    let h = started_with(10_080.0, monitor, true, lead, &more);
     outputs_after(&h, 0, 100, lead);
-    let mut state = ptr::null_mut();
-    let mut size = 0;
-    // SAFETY: a live instance, a slot for its state and one for the size;
-    // the state is freed once.
-    unsafe {
-        assert_eq!(fmi2GetFMUstate(h.c, &mut state), fmi2OK);
-        assert_eq!(fmi2SerializedFMUstateSize(h.c, state, &mut size), fmi2OK);
-        assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
-    }
-    (h, size)
+    h
 }
 
 /// Over a zone longer than the window's room to spare (20.16 m, residual
@@ -236,32 +249,18 @@ fn over_a_zone(zone: f64, residual: f64, lead: f64) -> (Host, usize) {
 #[test]
 fn a_state_saved_on_a_grown_window_restores_from_its_bytes() {
     let over = 5042.52 + 10.0;
-    let (h, grown) = over_a_zone(20.16, 0.1, over);
-    let (other, before) = over_a_zone(20.16, 0.1, 4900.0);
+    let h = over_a_long_zone(over);
+    let other = over_a_long_zone(4900.0);
+    let (grown, before) = (state_bytes(&h), state_bytes(&other));
     assert!(
-        grown > before,
-        "{grown} bytes over the zone, {before} before it"
+        grown.len() > before.len(),
+        "{} bytes over the zone, {} before it",
+        grown.len(),
+        before.len()
     );
-    let mut state = ptr::null_mut();
-    // SAFETY: a live instance and a slot for its state.
-    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut state) }, fmi2OK);
-    let mut bytes = vec![0 as fmi2Byte; grown];
-    // SAFETY: bytes is `grown` long, the state's size.
-    let status = unsafe { fmi2SerializeFMUstate(h.c, state, bytes.as_mut_ptr(), grown) };
-    assert_eq!(status, fmi2OK);
     let first = outputs_after(&h, 100, 2000, over);
-    let mut copy = ptr::null_mut();
-    // SAFETY: bytes came from fmi2SerializeFMUstate of the same FMU.
-    let status = unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), grown, &mut copy) };
-    assert_eq!(status, fmi2OK, "{:?}", other.messages());
-    // SAFETY: copy is a state of `other`.
-    assert_eq!(unsafe { fmi2SetFMUstate(other.c, copy) }, fmi2OK);
+    restore_bytes(&other, &grown);
     assert_eq!(outputs_after(&other, 100, 2000, over), first);
-    // SAFETY: both states belong to their instances and are freed once.
-    unsafe {
-        assert_eq!(fmi2FreeFMUstate(h.c, &mut state), fmi2OK);
-        assert_eq!(fmi2FreeFMUstate(other.c, &mut copy), fmi2OK);
-    }
 }
 
 #[test]
