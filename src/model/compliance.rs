@@ -15,8 +15,13 @@
 //! another element, so a step costs 16 multiplications per pair, reading
 //! the blocks in order. The columns that add a few wheels' response to
 //! the state (`add_wheel_response`) are kept while wheels stand on them,
-//! at the dofs a rail load can move within a step: all of them, or with
-//! the explicit soil the reduced system's. Over several substeps the unit
+//! at the dofs a rail load can move within a step (all of them, or with
+//! the explicit soil the reduced system's), and only between the first
+//! and the last of those dofs where the column is not negligible: the
+//! effective matrix is dominated by its mass, so its inverse falls off
+//! by orders of magnitude per element along the track, and a column is
+//! below round-off beyond some 15 m on either side of its dof (a third of
+//! the values on a 100.8 m track, a seventh on 275.8 m). Over several substeps the unit
 //! responses are integrated through the scheme, one solve per substep and
 //! wheel.
 
@@ -34,7 +39,11 @@ pub struct ComplianceCache {
     /// A^-1 e_d by dof d at the dofs it can move
     /// ([`crate::newmark::Newmark::responding_dofs`]): all of them with the
     /// soil implicit, the reduced system's with the soil explicit.
-    pub(super) columns: HashMap<usize, Vec<f64>>,
+    pub(super) columns: HashMap<usize, KeptColumn>,
+    /// The most values a kept column has held; 0 before the first.
+    pub(super) longest_kept: usize,
+    /// The values the kept columns hold.
+    kept_values: usize,
     /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`].
     rail_columns: HashMap<usize, Vec<f64>>,
     /// Per dof its place among the rail's dofs (rail node r, dof k at
@@ -52,10 +61,54 @@ pub struct ComplianceCache {
     stale: Vec<bool>,
 }
 
-/// Kept columns beyond which those no wheel stands on now are dropped
-/// (each is one vector of the model's size): a wheel uses 4 at a time, 2
-/// more when it enters the next rail element. A train of n wheels keeps
-/// up to 6 n.
+/// A column of the inverse effective matrix at the dofs a rail load moves
+/// within a step, from the first one at which it is not negligible to the
+/// last ([`NEGLIGIBLE`]).
+pub(super) struct KeptColumn {
+    /// Where `values` start among those dofs.
+    pub(super) first: usize,
+    pub(super) values: Vec<f64>,
+}
+
+impl KeptColumn {
+    /// `column` without its ends' values at or below [`NEGLIGIBLE`] times
+    /// its largest.
+    pub(super) fn of(column: &[f64]) -> KeptColumn {
+        let largest = column.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let kept = |v: &f64| v.abs() > NEGLIGIBLE * largest;
+        let first = column.iter().position(kept).unwrap_or(0);
+        let end = column.iter().rposition(kept).map_or(first, |i| i + 1);
+        KeptColumn {
+            first,
+            values: column[first..end].to_vec(),
+        }
+    }
+
+    /// One past the last dof it holds, among those a rail load moves.
+    pub(super) fn end(&self) -> usize {
+        self.first + self.values.len()
+    }
+
+    /// Its values over `range` of those dofs, which it holds.
+    pub(super) fn over(&self, range: std::ops::Range<usize>) -> &[f64] {
+        &self.values[range.start - self.first..range.end - self.first]
+    }
+}
+
+/// Relative size of a column's value, to its largest, at or below which
+/// the column's ends are dropped: about the round-off of the solve that
+/// gives it (the effective matrix's condition number, well under 1e4 at
+/// `solver.dt`, times the unit round-off 1.1e-16, relative to the largest
+/// value), so that the response differs from the whole columns' by less
+/// than their own error.
+const NEGLIGIBLE: f64 = 1e-15;
+
+/// Columns of the model's size whose values the kept columns may hold
+/// before those no wheel stands on now are dropped: a wheel uses 4 at a
+/// time, 2 more when it enters the next rail element, so a train of n
+/// wheels is given 6 n. Without their negligible ends they hold a third to
+/// a seventh of that each, so that the rail dofs of a window for a train
+/// keep theirs as the train runs over them and none is solved for twice.
 const MAX_COLUMNS: usize = 64;
 
 /// The kept columns at the rail's dofs may hold this many times the values
@@ -91,6 +144,8 @@ impl TrackModel {
         if self.compliance_cache.dt != dt {
             self.compliance_cache.dt = dt;
             self.compliance_cache.columns.clear();
+            self.compliance_cache.longest_kept = 0;
+            self.compliance_cache.kept_values = 0;
             self.compliance_cache.rail_columns.clear();
             self.compliance_cache.blocks.clear();
         }
@@ -115,18 +170,18 @@ impl TrackModel {
         }));
         let on_track = interpolations
             .iter()
-            .filter(|(dofs, _)| dofs.iter().any(Option::is_some));
-        let keep_whole = !self.responds_by_solve(on_track.count());
+            .filter(|(dofs, _)| dofs.iter().any(Option::is_some))
+            .count();
         for (dofs, _) in &interpolations {
             for &d in dofs.iter().flatten() {
                 let cache = &self.compliance_cache;
                 let known = cache.rail_columns.contains_key(&d);
-                if known && (!keep_whole || cache.columns.contains_key(&d)) {
+                if known && (cache.columns.contains_key(&d) || self.responds_by_solve(on_track)) {
                     continue;
                 }
                 let column = self.column(d);
-                let cache = &mut self.compliance_cache;
                 if !known {
+                    let cache = &mut self.compliance_cache;
                     let mut rail = vec![0.0; 2 * self.mesh.rail_dofs.len()];
                     for (c, &slot) in column.iter().zip(&cache.rail_slot) {
                         if slot != u32::MAX {
@@ -135,10 +190,9 @@ impl TrackModel {
                     }
                     cache.rail_columns.insert(d, rail);
                 }
-                if keep_whole {
-                    let column = self.responding_part(column);
-                    self.compliance_cache.columns.insert(d, column);
-                }
+                // Kept even where the response is by solve: it is solved
+                // for already, and it tells how long the kept columns are.
+                self.keep_column(d, column);
             }
         }
         self.refresh_blocks(&interpolations);
@@ -159,7 +213,7 @@ impl TrackModel {
         let cache = &mut self.compliance_cache;
         let rail_values = cache.rail_columns.len() * 2 * self.mesh.rail_dofs.len();
         let whole_columns = MAX_COLUMNS.max(6 * n);
-        let whole_over = cache.columns.len() > whole_columns;
+        let whole_over = cache.kept_values > whole_columns * self.mesh.dof_count;
         let rail_over = rail_values > RAIL_VALUES_PER_WHOLE * whole_columns * self.mesh.dof_count;
         if whole_over || rail_over {
             // Dropping only what no wheel uses keeps a long train from
@@ -170,6 +224,7 @@ impl TrackModel {
                 .collect();
             if whole_over {
                 cache.columns.retain(|d, _| in_use.contains(d));
+                cache.kept_values = cache.columns.values().map(|c| c.values.len()).sum();
             }
             if rail_over {
                 cache.rail_columns.retain(|d, _| in_use.contains(d));
@@ -221,12 +276,21 @@ impl TrackModel {
         column
     }
 
-    /// The values of a rail dof's `column` at the dofs it can move, as
-    /// [`ComplianceCache::columns`] keeps them (the others are zero).
-    pub(super) fn responding_part(&self, column: Vec<f64>) -> Vec<f64> {
-        match self.integrator.responding_dofs() {
-            None => column,
-            Some(dofs) => dofs.iter().map(|&i| column[i as usize]).collect(),
+    /// Keeps rail dof d's whole `column` as [`ComplianceCache::columns`]
+    /// keeps it: at the dofs it can move, without its negligible ends.
+    pub(super) fn keep_column(&mut self, d: usize, column: Vec<f64>) {
+        let kept = match self.integrator.responding_dofs() {
+            None => KeptColumn::of(&column),
+            Some(dofs) => {
+                let responding: Vec<f64> = dofs.iter().map(|&i| column[i as usize]).collect();
+                KeptColumn::of(&responding)
+            }
+        };
+        let cache = &mut self.compliance_cache;
+        cache.longest_kept = cache.longest_kept.max(kept.values.len());
+        cache.kept_values += kept.values.len();
+        if let Some(old) = cache.columns.insert(d, kept) {
+            cache.kept_values -= old.values.len();
         }
     }
 

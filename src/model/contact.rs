@@ -220,8 +220,8 @@ impl TrackModel {
 
     /// [`Self::add_wheel_forces`] by one solve or by the columns: either
     /// way the response in accelerations goes into `response` first (by
-    /// the columns, at their dofs only) and then, in one pass, into the
-    /// accelerations, displacements and velocities.
+    /// the columns, over the dofs they hold only) and then, in one pass,
+    /// into the accelerations, displacements and velocities.
     fn add_wheel_response(
         &mut self,
         dt: f64,
@@ -231,8 +231,14 @@ impl TrackModel {
         response: &mut Vec<f64>,
         by_solve: bool,
     ) {
-        response.clear();
-        let responding = if by_solve {
+        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
+        let add = |a: &mut f64, u: &mut f64, v: &mut f64, da: f64| {
+            *a += da;
+            *u += bh2 * da;
+            *v += gh * da;
+        };
+        if by_solve {
+            response.clear();
             response.resize(self.mesh.dof_count, 0.0);
             for (d, load) in self.loaded_dofs(wheels, forces) {
                 if let Some(d) = d {
@@ -240,37 +246,46 @@ impl TrackModel {
                 }
             }
             self.integrator.solve(&self.symbolic, response);
-            None
-        } else {
-            self.add_columns(wheels, forces, response);
-            self.integrator.responding_dofs()
-        };
-        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
+            let Kinematics { u, v, a } = trial;
+            let kinematics = a.iter_mut().zip(u.iter_mut()).zip(v.iter_mut());
+            for (((a, u), v), &da) in kinematics.zip(response.iter()) {
+                add(a, u, v, da);
+            }
+            return;
+        }
+        let first = self.add_columns(wheels, forces, response);
         let Kinematics { u, v, a } = trial;
-        match responding {
+        match self.integrator.responding_dofs() {
             None => {
-                let kinematics = a.iter_mut().zip(u.iter_mut()).zip(v.iter_mut());
-                for (((a, u), v), da) in kinematics.zip(response.iter()) {
-                    *a += da;
-                    *u += bh2 * da;
-                    *v += gh * da;
+                let range = first..first + response.len();
+                let kinematics = a[range.clone()]
+                    .iter_mut()
+                    .zip(&mut u[range.clone()])
+                    .zip(&mut v[range]);
+                for (((a, u), v), &da) in kinematics.zip(response.iter()) {
+                    add(a, u, v, da);
                 }
             }
             Some(dofs) => {
-                for (&i, da) in dofs.iter().zip(response.iter()) {
+                for (&i, &da) in dofs[first..].iter().zip(response.iter()) {
                     let i = i as usize;
-                    a[i] += da;
-                    u[i] += bh2 * da;
-                    v[i] += gh * da;
+                    add(&mut a[i], &mut u[i], &mut v[i], da);
                 }
             }
         }
     }
 
-    /// `response` (empty) = the loaded dofs' kept columns times their loads,
-    /// at the columns' dofs, four columns to a pass over `response`, so
-    /// that it is read and written a quarter as often as column by column.
-    fn add_columns(&mut self, wheels: &[ContactWheel], forces: &[f64], response: &mut Vec<f64>) {
+    /// `response` = the loaded dofs' kept columns times their loads over
+    /// the dofs from the first any of them holds, which it returns, to the
+    /// last; four columns to a pass over `response` where they overlap,
+    /// so that it is read and written a quarter as often as column by
+    /// column, and each column alone beyond.
+    fn add_columns(
+        &mut self,
+        wheels: &[ContactWheel],
+        forces: &[f64],
+        response: &mut Vec<f64>,
+    ) -> usize {
         // The columns are kept by `compliance` for as many wheels on the
         // track; fewer loaded ones may still take this way.
         loop {
@@ -280,27 +295,55 @@ impl TrackModel {
                 .find(|d| !self.compliance_cache.columns.contains_key(d));
             let Some(d) = missing else { break };
             let column = self.column(d);
-            let column = self.responding_part(column);
-            self.compliance_cache.columns.insert(d, column);
+            self.keep_column(d, column);
         }
         let columns = &self.compliance_cache.columns;
-        response.resize(self.kept_column_length(), 0.0);
-        let mut terms = self
-            .loaded_dofs(wheels, forces)
-            .filter_map(|(d, load)| d.map(|d| (load, columns[&d].as_slice())));
+        let terms = || {
+            self.loaded_dofs(wheels, forces)
+                .filter_map(|(d, load)| d.map(|d| (load, &columns[&d])))
+        };
+        let (first, end) = terms().fold((usize::MAX, 0), |(first, end), (_, c)| {
+            (first.min(c.first), end.max(c.end()))
+        });
+        response.clear();
+        if first >= end {
+            return 0;
+        }
+        response.resize(end - first, 0.0);
         let avx2 = crate::cpu::has_avx2();
-        while let Some(first) = terms.next() {
+        let mut terms = terms();
+        while let Some(head) = terms.next() {
             // A missing term adds zero times the first column.
-            let rest = [(); 3].map(|()| terms.next().unwrap_or((0.0, first.1)));
-            let [(l0, c0), (l1, c1), (l2, c2), (l3, c3)] = [first, rest[0], rest[1], rest[2]];
-            let (loads, columns) = ([l0, l1, l2, l3], [c0, c1, c2, c3]);
+            let rest = [(); 3].map(|()| terms.next().unwrap_or((0.0, head.1)));
+            let group = [head, rest[0], rest[1], rest[2]];
+            let lo = group.iter().map(|(_, c)| c.first).max().unwrap_or(0);
+            let hi = group
+                .iter()
+                .map(|(_, c)| c.end())
+                .min()
+                .unwrap_or(0)
+                .max(lo);
+            let loads = group.map(|(l, _)| l);
+            let slices = group.map(|(_, c)| c.over(lo..hi));
+            let out = &mut response[lo - first..hi - first];
             match avx2 {
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: taken only where the processor reports AVX2.
-                true => unsafe { add_four_avx2(response, loads, columns) },
-                _ => add_four(response, loads, columns),
+                true => unsafe { add_four_avx2(out, loads, slices) },
+                _ => add_four(out, loads, slices),
+            }
+            for (load, c) in group.iter().filter(|(load, _)| *load != 0.0) {
+                let beyond = hi.max(c.first).min(c.end());
+                for range in [c.first..lo.min(c.end()), beyond..c.end()] {
+                    let values = c.over(range.clone());
+                    let out = &mut response[range.start - first..range.end - first];
+                    for (r, v) in out.iter_mut().zip(values) {
+                        *r += load * v;
+                    }
+                }
             }
         }
+        first
     }
 
     /// The substep's wheel forces and base-contact forces together, from
@@ -620,9 +663,10 @@ mod tests {
     /// linear map in another order: they agree to round-off, bounded here
     /// by 1e-10 of the largest value (the effective matrix's condition
     /// number at dt = 1e-4 s, well under 1e4, times the 48 summed columns
-    /// times the unit round-off is far below it). With the explicit soil
-    /// the columns are kept at the reduced system's dofs only, and the
-    /// solve's response must be zero at the others.
+    /// times the unit round-off is far below it; the columns' dropped ends
+    /// add at most 1e-15 of a column's largest value per dof and column).
+    /// With the explicit soil the columns are kept at the reduced system's
+    /// dofs only, and the solve's response must be zero at the others.
     #[test]
     fn one_solve_is_the_sum_of_the_columns() {
         for explicit_soil in [false, true] {
@@ -663,6 +707,15 @@ mod tests {
         m.add_wheel_response(dt, &wheels, &forces, &mut by_solve, &mut buffer, true);
         let peak = by_solve.a.iter().fold(0.0f64, |p, a| p.max(a.abs()));
         assert!(peak > 0.0);
+        let responding = m.integrator.responding_dofs().map_or(m.mesh.dof_count, <[u32]>::len);
+        println!(
+            "explicit soil {explicit_soil}: kept columns of up to {} of {responding} values",
+            m.kept_column_length()
+        );
+        assert!(
+            m.kept_column_length() < responding,
+            "no column lost its negligible ends"
+        );
         if let Some(dofs) = m.integrator.responding_dofs() {
             assert!(dofs.len() < m.mesh.dof_count, "no dof is explicit");
             let mut responding = vec![false; m.mesh.dof_count];

@@ -263,9 +263,14 @@ impl TrackModel {
 
     /// Values of each column the contact keeps to add a wheel's response:
     /// the dofs a rail load moves within a step (all of them, or with the
-    /// explicit soil the reduced system's).
+    /// explicit soil the reduced system's) but the column's negligible
+    /// ends; the most of any column kept so far, or before the first all
+    /// those dofs.
     pub fn kept_column_length(&self) -> usize {
-        (self.integrator.responding_dofs()).map_or(self.mesh.dof_count, <[u32]>::len)
+        match self.compliance_cache.longest_kept {
+            0 => (self.integrator.responding_dofs()).map_or(self.mesh.dof_count, <[u32]>::len),
+            longest => longest,
+        }
     }
 
     /// The explicit soil's stable step, s (None with the soil implicit).
