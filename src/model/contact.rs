@@ -707,7 +707,10 @@ mod tests {
         m.add_wheel_response(dt, &wheels, &forces, &mut by_solve, &mut buffer, true);
         let peak = by_solve.a.iter().fold(0.0f64, |p, a| p.max(a.abs()));
         assert!(peak > 0.0);
-        let responding = m.integrator.responding_dofs().map_or(m.mesh.dof_count, <[u32]>::len);
+        let responding = m
+            .integrator
+            .responding_dofs()
+            .map_or(m.mesh.dof_count, <[u32]>::len);
         println!(
             "explicit soil {explicit_soil}: kept columns of up to {} of {responding} values",
             m.kept_column_length()
