@@ -25,7 +25,8 @@
 //! responses are integrated through the scheme, one solve per substep and
 //! wheel.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
 
 use super::TrackModel;
 use crate::error::ModelError;
@@ -39,13 +40,13 @@ pub struct ComplianceCache {
     /// A^-1 e_d by dof d at the dofs it can move
     /// ([`crate::newmark::Newmark::responding_dofs`]): all of them with the
     /// soil implicit, the reduced system's with the soil explicit.
-    pub(super) columns: HashMap<usize, KeptColumn>,
+    pub(super) columns: DofMap<KeptColumn>,
     /// The most values a kept column has held; 0 before the first.
     pub(super) longest_kept: usize,
     /// The values the kept columns hold.
     kept_values: usize,
     /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`].
-    rail_columns: HashMap<usize, Vec<f64>>,
+    rail_columns: DofMap<Vec<f64>>,
     /// Per dof its place among the rail's dofs (rail node r, dof k at
     /// 2r + k), or `u32::MAX` off the rail; empty until first used.
     rail_slot: Vec<u32>,
@@ -59,6 +60,37 @@ pub struct ComplianceCache {
     blocks: Vec<[[f64; 4]; 4]>,
     /// Per wheel, whether its blocks are to be read again in this call.
     stale: Vec<bool>,
+}
+
+/// A map by dof, hashed by one multiplication: its keys are the model's
+/// own dof numbers, so a hash that resists chosen keys buys nothing, and
+/// a train's step looks up hundreds of them.
+pub(super) type DofMap<V> = HashMap<usize, V, BuildHasherDefault<DofHasher>>;
+
+/// The hash of [`DofMap`]: the key times an odd constant (a bijection, so
+/// consecutive dofs fall in distinct buckets), its high bits mixed by the
+/// multiplication for the table's tags.
+#[derive(Default)]
+pub(super) struct DofHasher(u64);
+
+impl Hasher for DofHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_u64(&mut self, key: u64) {
+        self.0 = (self.0 ^ key).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+
+    fn write_usize(&mut self, key: usize) {
+        self.write_u64(key as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 /// A column of the inverse effective matrix at the dofs a rail load moves
@@ -218,7 +250,7 @@ impl TrackModel {
         if whole_over || rail_over {
             // Dropping only what no wheel uses keeps a long train from
             // solving for all its columns again at once.
-            let in_use: std::collections::HashSet<usize> = interpolations
+            let in_use: HashSet<usize, BuildHasherDefault<DofHasher>> = interpolations
                 .iter()
                 .flat_map(|(dofs, _)| dofs.iter().flatten().copied())
                 .collect();
