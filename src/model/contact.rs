@@ -323,14 +323,16 @@ impl TrackModel {
                 .min()
                 .unwrap_or(0)
                 .max(lo);
-            let loads = group.map(|(l, _)| l);
-            let slices = group.map(|(_, c)| c.over(lo..hi));
-            let out = &mut response[lo - first..hi - first];
-            match avx2 {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: taken only where the processor reports AVX2.
-                true => unsafe { add_four_avx2(out, loads, slices) },
-                _ => add_four(out, loads, slices),
+            if lo < hi {
+                let loads = group.map(|(l, _)| l);
+                let slices = group.map(|(_, c)| c.over(lo..hi));
+                let out = &mut response[lo - first..hi - first];
+                match avx2 {
+                    #[cfg(target_arch = "x86_64")]
+                    // SAFETY: taken only where the processor reports AVX2.
+                    true => unsafe { add_four_avx2(out, loads, slices) },
+                    _ => add_four(out, loads, slices),
+                }
             }
             for (load, c) in group.iter().filter(|(load, _)| *load != 0.0) {
                 let beyond = hi.max(c.first).min(c.end());
@@ -669,12 +671,19 @@ mod tests {
     /// dofs only, and the solve's response must be zero at the others.
     #[test]
     fn one_solve_is_the_sum_of_the_columns() {
+        // A train's wheels 1.7 m apart, whose groups of four columns are a
+        // wheel's; and three wheels far apart, the first on the element of
+        // the rail's pinned first node (0 to 0.02 m, three dofs), so that
+        // groups hold columns that do not overlap (0.01 and 45 m) or do in
+        // part (45 and 58 m).
+        let train: Vec<f64> = (0..12).map(|k| 20.0 + 1.7 * k as f64).collect();
         for explicit_soil in [false, true] {
-            compare_solve_and_columns(explicit_soil);
+            compare_solve_and_columns(explicit_soil, &train);
+            compare_solve_and_columns(explicit_soil, &[0.01, 45.0, 58.0]);
         }
     }
 
-    fn compare_solve_and_columns(explicit_soil: bool) {
+    fn compare_solve_and_columns(explicit_soil: bool, x: &[f64]) {
         let centre = 32.76;
         let p = TrackParams {
             explicit_soil,
@@ -688,18 +697,15 @@ mod tests {
             ..TrackParams::default()
         };
         let mut m = TrackModel::new(p).expect("valid parameters");
-        let wheels: Vec<ContactWheel> = (0..12)
-            .map(|k| ContactWheel {
-                x: 20.0 + 1.7 * k as f64,
-                wheel_z: 8e-4,
-            })
+        let wheels: Vec<ContactWheel> = x
+            .iter()
+            .map(|&x| ContactWheel { x, wheel_z: 8e-4 })
             .collect();
-        let forces: Vec<f64> = (0..12).map(|k| 6e4 + 1e3 * k as f64).collect();
-        let (dt, x) = (1e-4, wheels.iter().map(|w| w.x).collect::<Vec<_>>());
+        let forces: Vec<f64> = (0..x.len()).map(|k| 6e4 + 1e3 * k as f64).collect();
+        let dt = 1e-4;
         // The compliance keeps the columns the first way reads.
-        let mut compliance = vec![0.0; 144];
-        m.compliance(&x, dt, 1, &mut compliance)
-            .expect("compliance");
+        let mut compliance = vec![0.0; x.len() * x.len()];
+        m.compliance(x, dt, 1, &mut compliance).expect("compliance");
         let mut by_columns = Kinematics::zeros(m.mesh.dof_count);
         let mut by_solve = by_columns.clone();
         let mut buffer = Vec::new();
@@ -712,7 +718,8 @@ mod tests {
             .responding_dofs()
             .map_or(m.mesh.dof_count, <[u32]>::len);
         println!(
-            "explicit soil {explicit_soil}: kept columns of up to {} of {responding} values",
+            "explicit soil {explicit_soil}, {} wheels: kept columns of up to {} of {responding} values",
+            x.len(),
             m.kept_column_length()
         );
         assert!(
