@@ -55,6 +55,13 @@ fn options() -> Options {
             other => panic!("unknown argument {other}"),
         }
     }
+    assert!(o.cars >= 1, "--cars {}: at least 1", o.cars);
+    assert!(o.repeats >= 1, "--repeats {}: at least 1", o.repeats);
+    assert!(
+        o.seconds > 0.0 && o.seconds.is_finite(),
+        "--seconds {}: a positive number",
+        o.seconds
+    );
     o
 }
 
