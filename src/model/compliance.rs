@@ -20,10 +20,10 @@
 //! and the last of those dofs where the column is not negligible: the
 //! effective matrix is dominated by its mass, so its inverse falls off
 //! by orders of magnitude per element along the track, and a column is
-//! below round-off beyond some 15 m on either side of its dof (a third of
-//! the values on a 100.8 m track, a seventh on 275.8 m). Over several substeps the unit
-//! responses are integrated through the scheme, one solve per substep and
-//! wheel.
+//! below round-off some 15 m on either side of its dof (a third of the
+//! values on the 100.8 m track of `track_bench`, which prints them). Over
+//! several substeps the unit responses are integrated through the scheme,
+//! one solve per substep and wheel.
 
 use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
@@ -138,9 +138,11 @@ const NEGLIGIBLE: f64 = 1e-15;
 /// Columns of the model's size whose values the kept columns may hold
 /// before those no wheel stands on now are dropped: a wheel uses 4 at a
 /// time, 2 more when it enters the next rail element, so a train of n
-/// wheels is given 6 n. Without their negligible ends they hold a third to
-/// a seventh of that each, so that the rail dofs of a window for a train
-/// keep theirs as the train runs over them and none is solved for twice.
+/// wheels is given 6 n. Without their negligible ends they hold a third
+/// of that each on a 100.8 m track, less on a longer one (their length
+/// does not grow with the track's), so that the rail dofs of a window for
+/// a train keep theirs as the train runs over them and none is solved for
+/// twice.
 const MAX_COLUMNS: usize = 64;
 
 /// The kept columns at the rail's dofs may hold this many times the values

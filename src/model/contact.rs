@@ -231,13 +231,9 @@ impl TrackModel {
         response: &mut Vec<f64>,
         by_solve: bool,
     ) {
-        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
-        let add = |a: &mut f64, u: &mut f64, v: &mut f64, da: f64| {
-            *a += da;
-            *u += bh2 * da;
-            *v += gh * da;
-        };
-        if by_solve {
+        // The response starts at dof `first`, or at the `first` of the
+        // reduced system's dofs where they are `indexed`.
+        let (first, indexed) = if by_solve {
             response.clear();
             response.resize(self.mesh.dof_count, 0.0);
             for (d, load) in self.loaded_dofs(wheels, forces) {
@@ -246,16 +242,19 @@ impl TrackModel {
                 }
             }
             self.integrator.solve(&self.symbolic, response);
-            let Kinematics { u, v, a } = trial;
-            let kinematics = a.iter_mut().zip(u.iter_mut()).zip(v.iter_mut());
-            for (((a, u), v), &da) in kinematics.zip(response.iter()) {
-                add(a, u, v, da);
-            }
-            return;
-        }
-        let first = self.add_columns(wheels, forces, response);
+            (0, None)
+        } else {
+            let first = self.add_columns(wheels, forces, response);
+            (first, self.integrator.responding_dofs())
+        };
+        let (bh2, gh) = (BETA * dt * dt, GAMMA * dt);
+        let add = |a: &mut f64, u: &mut f64, v: &mut f64, da: f64| {
+            *a += da;
+            *u += bh2 * da;
+            *v += gh * da;
+        };
         let Kinematics { u, v, a } = trial;
-        match self.integrator.responding_dofs() {
+        match indexed {
             None => {
                 let range = first..first + response.len();
                 let kinematics = a[range.clone()]
