@@ -448,10 +448,20 @@ impl Mesh {
 
     /// Index of the rail element that holds `xv`, clamped to the rail.
     pub fn rail_element(&self, xv: f64) -> usize {
-        self.rail_x
-            .partition_point(|&c| c <= xv)
-            .saturating_sub(1)
-            .min(self.rail_x.len() - 2)
+        let x = &self.rail_x;
+        let last = x.len() - 2;
+        // The rail's nodes are about evenly spaced, so the search starts
+        // where the mean spacing puts `xv` and walks the few nodes to it: a
+        // train's step asks for every wheel several times.
+        let spacing = (x[last + 1] - x[0]) / (last + 1) as f64;
+        let mut e = (((xv - x[0]) / spacing) as usize).min(last);
+        while e > 0 && x[e] > xv {
+            e -= 1;
+        }
+        while e < last && x[e + 1] <= xv {
+            e += 1;
+        }
+        e
     }
 
     /// Index of the slab whose extent holds `xv`, if any.
@@ -495,6 +505,36 @@ mod tests {
         for f in &m.fasteners {
             assert!((m.rail_x[f.rail_node] - m.x[f.column]).abs() < 1e-12);
             assert!(m.slabs[f.slab].has_column(f.column));
+        }
+    }
+
+    /// The element found from the mean spacing is the one a scan of the
+    /// rail's nodes finds, at nodes, between them, near the slab gaps'
+    /// shorter elements, off both ends and at a NaN.
+    #[test]
+    fn the_rail_element_is_the_last_node_at_or_before_the_point() {
+        for element_length in [0.315, 0.2] {
+            let (_, m) = mesh(|p| p.element_length = element_length);
+            let x = &m.rail_x;
+            let scan = |xv: f64| {
+                let at_or_before = x[..x.len() - 1].iter().rposition(|&c| c <= xv);
+                at_or_before.unwrap_or(0)
+            };
+            let end = x[x.len() - 1];
+            let mut points = vec![
+                -1.0,
+                f64::NEG_INFINITY,
+                end,
+                end + 3.0,
+                f64::INFINITY,
+                f64::NAN,
+            ];
+            points.extend(x.iter().copied());
+            points.extend(x.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            points.extend(x.iter().map(|&c| c - 1e-9));
+            for xv in points {
+                assert_eq!(m.rail_element(xv), scan(xv), "x = {xv}");
+            }
         }
     }
 

@@ -45,8 +45,11 @@ pub struct ComplianceCache {
     pub(super) longest_kept: usize,
     /// The values the kept columns hold.
     kept_values: usize,
-    /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`].
-    rail_columns: DofMap<Vec<f64>>,
+    /// A^-1 e_d by dof d at the rail's dofs, by [`Self::rail_slot`],
+    /// without its negligible ends.
+    rail_columns: DofMap<KeptColumn>,
+    /// The values the rail's kept columns hold.
+    rail_values: usize,
     /// Per dof its place among the rail's dofs (rail node r, dof k at
     /// 2r + k), or `u32::MAX` off the rail; empty until first used.
     rail_slot: Vec<u32>,
@@ -121,6 +124,14 @@ impl KeptColumn {
         self.first + self.values.len()
     }
 
+    /// Its value at dof `i` of those dofs: zero beyond its ends.
+    pub(super) fn at(&self, i: usize) -> f64 {
+        i.checked_sub(self.first)
+            .and_then(|k| self.values.get(k))
+            .copied()
+            .unwrap_or(0.0)
+    }
+
     /// Its values over `range` of those dofs, which it holds.
     pub(super) fn over(&self, range: std::ops::Range<usize>) -> &[f64] {
         &self.values[range.start - self.first..range.end - self.first]
@@ -148,9 +159,10 @@ const MAX_COLUMNS: usize = 64;
 /// The kept columns at the rail's dofs may hold this many times the values
 /// the whole columns may (`MAX_COLUMNS.max(6 n)` of the model's size)
 /// before those no wheel stands on now are dropped: enough for the rail of
-/// a window that holds the train (eight cars: 5.3 million values against
-/// 6.2 million allowed, by the test below), and no more memory on a long
-/// fixed track than twice the whole columns'.
+/// a window that holds the train even at the columns' full length (eight
+/// cars: 5.3 million values against 6.2 million allowed, by the test
+/// below), and no more memory on a long fixed track than twice the whole
+/// columns'.
 const RAIL_VALUES_PER_WHOLE: usize = 2;
 
 impl TrackModel {
@@ -181,6 +193,7 @@ impl TrackModel {
             self.compliance_cache.longest_kept = 0;
             self.compliance_cache.kept_values = 0;
             self.compliance_cache.rail_columns.clear();
+            self.compliance_cache.rail_values = 0;
             self.compliance_cache.blocks.clear();
         }
         if self.compliance_cache.rail_slot.is_empty() {
@@ -222,7 +235,13 @@ impl TrackModel {
                             rail[slot as usize] = *c;
                         }
                     }
-                    cache.rail_columns.insert(d, rail);
+                    // Without its negligible ends: a train's blocks then
+                    // read columns that stay in cache, and wheels far
+                    // apart are not coupled at all, so the contact's
+                    // Newton matrix is banded.
+                    let kept = KeptColumn::of(&rail);
+                    cache.rail_values += kept.values.len();
+                    cache.rail_columns.insert(d, kept);
                 }
                 // Kept even where the response is by solve: it is solved
                 // for already, and it tells how long the kept columns are.
@@ -245,10 +264,10 @@ impl TrackModel {
             }
         }
         let cache = &mut self.compliance_cache;
-        let rail_values = cache.rail_columns.len() * 2 * self.mesh.rail_dofs.len();
         let whole_columns = MAX_COLUMNS.max(6 * n);
         let whole_over = cache.kept_values > whole_columns * self.mesh.dof_count;
-        let rail_over = rail_values > RAIL_VALUES_PER_WHOLE * whole_columns * self.mesh.dof_count;
+        let rail_over =
+            cache.rail_values > RAIL_VALUES_PER_WHOLE * whole_columns * self.mesh.dof_count;
         if whole_over || rail_over {
             // Dropping only what no wheel uses keeps a long train from
             // solving for all its columns again at once.
@@ -262,6 +281,7 @@ impl TrackModel {
             }
             if rail_over {
                 cache.rail_columns.retain(|d, _| in_use.contains(d));
+                cache.rail_values = cache.rail_columns.values().map(|c| c.values.len()).sum();
             }
         }
         self.compliance_cache.interpolations = interpolations;
@@ -287,17 +307,21 @@ impl TrackModel {
             cache.stale.push(fresh || cache.block_dofs[i] != *dofs);
             cache.block_dofs[i] = *dofs;
         }
+        if !cache.stale.contains(&true) {
+            return;
+        }
         let (columns, slot, dofs) = (&cache.rail_columns, &cache.rail_slot, &cache.block_dofs);
-        let block = |i: usize, j: usize| {
-            dofs[j].map(|dj| match dj {
-                Some(dj) => dofs[i].map(|di| di.map_or(0.0, |di| columns[&dj][slot[di] as usize])),
-                None => [0.0; 4],
-            })
-        };
-        for i in (0..n).filter(|&i| cache.stale[i]) {
-            for j in 0..n {
-                cache.blocks[i * n + j] = block(i, j);
-                cache.blocks[j * n + i] = block(j, i);
+        // By wheel j, so that each of its columns is looked up once for all
+        // the blocks that read it.
+        for j in 0..n {
+            let columns_j = dofs[j].map(|dj| dj.map(|dj| &columns[&dj]));
+            for i in (0..n).filter(|&i| cache.stale[i] || cache.stale[j]) {
+                cache.blocks[i * n + j] = columns_j.map(|column| match column {
+                    Some(column) => {
+                        dofs[i].map(|di| di.map_or(0.0, |di| column.at(slot[di] as usize)))
+                    }
+                    None => [0.0; 4],
+                });
             }
         }
     }
