@@ -509,8 +509,9 @@ mod tests {
     }
 
     /// The element found from the mean spacing is the one a scan of the
-    /// rail's nodes finds, at nodes, between them, near the slab gaps'
-    /// shorter elements, off both ends and at a NaN.
+    /// rail's nodes finds: at nodes, between them, just before them (the
+    /// refined band's shorter elements put the mean spacing's guess
+    /// several nodes off), off both ends and at a NaN.
     #[test]
     fn the_rail_element_is_the_last_node_at_or_before_the_point() {
         for element_length in [0.315, 0.2] {

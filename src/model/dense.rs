@@ -46,8 +46,7 @@ mod tests {
     use super::*;
 
     /// Against the solution known beforehand: x chosen, b = a x formed, on
-    /// a banded matrix, the same matrix full, and one that needs a row
-    /// swap. The matrices have condition numbers below 100, so the error
+    /// a banded matrix, a full one, and one that needs a row swap. The matrices have condition numbers below 100, so the error
     /// is a few hundred eps at most; 1e-12 relative.
     #[test]
     fn solves_banded_full_and_pivoted_systems() {
