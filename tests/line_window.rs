@@ -436,3 +436,62 @@ fn the_contact_on_a_window_sees_the_lines_irregularity() {
         );
     }
 }
+
+/// A contact step that fails (a wheel pressed 0.5 m into the rail, which
+/// would move it beyond the displacement limit) and is undone leaves the
+/// line exactly as it was, at every step of a run that crosses moves of
+/// the window, so at least one failed step had moved it first; the run
+/// then ends bit for bit where a run without the failed steps does.
+#[test]
+fn a_failed_contact_step_is_undone_even_where_it_moved_the_window() {
+    use track_subgrade::model::ContactWheel;
+    let p = line(201.6);
+    // The Hertz coefficient G of a 0.43 m wheel, m/N^(2/3).
+    let hertz = 4.57e-8 * 0.43f64.powf(-0.149);
+    // About the rail's static deflection plus the Hertz compression.
+    let height = 0.9e-3;
+    let wheels = |k: usize| {
+        wheels_at(55.0 + SPEED * p.dt * k as f64).map(|w| ContactWheel {
+            x: w.x,
+            wheel_z: height,
+        })
+    };
+    let started = || {
+        let mut line = LineTrack::new(TrackParams {
+            window: settings(),
+            ..p.clone()
+        })
+        .unwrap();
+        let mut forces = [0.0; 4];
+        line.equilibrate_with_contact(&wheels(0), hertz, &mut forces)
+            .unwrap();
+        (line, forces)
+    };
+    let (mut failing, mut failing_forces) = started();
+    let (mut reference, mut reference_forces) = started();
+    let mut undone_moves = 0;
+    for k in 1..3000 {
+        let (before, forces, moves) = (failing.state(), failing_forces, failing.moves());
+        let mut pressed = wheels(k);
+        pressed[0].wheel_z = 0.5;
+        let failed = failing.step_with_contact(p.dt, &pressed, hertz, &mut failing_forces);
+        assert!(
+            matches!(failed, Err(ModelError::Diverged { .. })),
+            "step {k}: {failed:?}"
+        );
+        undone_moves += usize::from(failing.moves() > moves);
+        failing.undo_failed_step().unwrap();
+        assert_eq!(failing.state(), before, "step {k}");
+        failing_forces = forces;
+        for (line, forces) in [
+            (&mut failing, &mut failing_forces),
+            (&mut reference, &mut reference_forces),
+        ] {
+            line.step_with_contact(p.dt, &wheels(k), hertz, forces)
+                .unwrap();
+        }
+    }
+    assert!(undone_moves > 0, "no failed step moved the window");
+    assert_eq!(failing.state(), reference.state());
+    assert_eq!(failing_forces, reference_forces);
+}

@@ -173,14 +173,22 @@ impl<M: Fmu2Model> Instance<M> {
         self.fmu
             .begin_step(t, h, &self.inputs)
             .map_err(|e| CallError::Refused(format!("step from t = {t} s with h = {h} s: {e}")))?;
-        let before = self
-            .fmu
-            .checkpoint()
-            .ok_or("no model: fmi2ExitInitializationMode did not succeed")?;
+        let before = match n == 1 && self.fmu.undoes_one_substep() {
+            true => None,
+            false => Some(
+                self.fmu
+                    .checkpoint()
+                    .ok_or("no model: fmi2ExitInitializationMode did not succeed")?,
+            ),
+        };
         let sub = h / n as f64;
         for k in 1..=n {
             if let Err(e) = self.fmu.substep(&self.inputs, k as f64 * sub, sub) {
-                let rollback = match self.fmu.rollback(&before) {
+                let undone = match &before {
+                    Some(before) => self.fmu.rollback(before),
+                    None => self.fmu.undo_substep(),
+                };
+                let rollback = match undone {
                     Ok(()) => String::new(),
                     Err(r) => format!(" (rolling back failed as well: {r})"),
                 };

@@ -76,6 +76,18 @@ pub trait Fmu2Model: Sized + 'static {
     fn build(&mut self, start_time: f64, inputs: &[f64]) -> Result<String, ModelFailure>;
     /// The dynamic state before a step; `None` when there is no model.
     fn checkpoint(&self) -> Option<Self::Checkpoint>;
+    /// Whether [`Self::undo_substep`] puts the dynamic state back after a
+    /// failed communication step of one substep, so that the step takes no
+    /// checkpoint. The default is no.
+    fn undoes_one_substep(&self) -> bool {
+        false
+    }
+    /// After the one substep of a communication step failed, where
+    /// [`Self::undoes_one_substep`] said yes: puts the dynamic state back
+    /// as it was before it.
+    fn undo_substep(&mut self) -> Result<(), ModelFailure> {
+        Ok(())
+    }
     /// Puts the dynamic state back after a failed substep.
     fn rollback(&mut self, checkpoint: &Self::Checkpoint) -> Result<(), ModelFailure>;
     /// Before the substeps of the communication step from `t` s of `h` s:

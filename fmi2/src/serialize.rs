@@ -22,6 +22,9 @@ use super::variables::VariableTable;
 /// Format version; bump on any layout change.
 pub const FORMAT_VERSION: u32 = 11;
 const HEADER: usize = 8 + 4 + 4 + 8;
+/// Where the state machine's phase, one byte, sits in the bytes: right
+/// after the header (magic, version, input count, fingerprint).
+pub const PHASE_OFFSET: usize = HEADER;
 
 /// Everything needed to put an instance back where it was.
 #[derive(Debug, Clone, PartialEq)]

@@ -69,6 +69,9 @@ pub struct LineTrack {
     contact_local: Vec<ContactWheel>,
     /// Wheel positions in window coordinates, for the compliance.
     local_x: Vec<f64>,
+    /// The state before the window's last move, while the step that moved
+    /// it is the last one ([`LineTrack::undo_failed_step`]).
+    before_move: Option<LineState>,
 }
 
 impl LineTrack {
@@ -100,6 +103,7 @@ impl LineTrack {
             contact_loads: Vec::new(),
             contact_local: Vec::new(),
             local_x: Vec::new(),
+            before_move: None,
         })
     }
 
@@ -223,6 +227,16 @@ impl LineTrack {
             }
             None => self.model.restore(&state)?,
         }
+        self.before_move = Some(LineState {
+            window_start: self.start,
+            window_periods: self.periods,
+            track: TrackState {
+                time: old.time,
+                displacement: from.u,
+                velocity: from.v,
+                acceleration: from.a,
+            },
+        });
         self.start = start;
         self.periods = periods;
         self.span = span;
@@ -308,9 +322,20 @@ impl LineTrack {
         hertz: f64,
         forces: &mut [f64],
     ) -> Result<(), ModelError> {
+        self.before_move = None;
         self.with_contact_wheels(wheels, |model, local| {
             model.step_with_contact(dt, local, hertz, forces)
         })
+    }
+
+    /// After [`Self::step_with_contact`] failed, puts the line back as it
+    /// was before it: the window's model leaves its state as it was on
+    /// error, so only a move of the window the step made is undone.
+    pub fn undo_failed_step(&mut self) -> Result<(), ModelError> {
+        match self.before_move.take() {
+            Some(state) => self.restore(&state),
+            None => Ok(()),
+        }
     }
 
     /// [`TrackModel::equilibrate_with_contact`] on the line, with the

@@ -38,6 +38,8 @@ pub struct ContactFmu {
     pub flats: WheelFlats,
     /// Contact forces on the rail as of the last computation, N.
     pub forces: Vec<f64>,
+    /// `forces` before the current substep, for [`Fmu2Model::undo_substep`].
+    forces_before: Vec<f64>,
     /// The inputs of the last step, once one was made.
     pub history: Option<InputHistory>,
     /// The wheels of the current substep, kept so that a step allocates
@@ -145,6 +147,7 @@ impl Fmu2Model for ContactFmu {
             wheel_radius: DEFAULT_WHEEL_RADIUS,
             flats: WheelFlats::none(WHEELS),
             forces: vec![0.0; WHEELS],
+            forces_before: vec![0.0; WHEELS],
             history: None,
             wheels: vec![
                 ContactWheel {
@@ -288,11 +291,30 @@ impl Fmu2Model for ContactFmu {
             *wheel = wheel_in_step(inputs, self.history.as_ref(), jump, w, tau);
             with_flat(wheel, &self.flats, w, self.wheel_radius);
         }
+        self.forces_before.clone_from(&self.forces);
         match self.track.model.as_mut() {
             Some(model) => model
                 .step_with_contact(h, &self.wheels, hertz, &mut self.forces)
                 .map_err(|e| failure("", &e)),
             None => Err(ModelFailure::Invalid("no model".to_owned())),
+        }
+    }
+
+    /// The contact step leaves the track's state as it was on error but
+    /// for a move of the window, which the line undoes, and the forces,
+    /// kept before the substep: a one-substep step copies no state
+    /// (docs/performance.md, "A step without a copy of the state").
+    fn undoes_one_substep(&self) -> bool {
+        self.track.model.is_some()
+    }
+
+    fn undo_substep(&mut self) -> Result<(), ModelFailure> {
+        self.forces.clone_from(&self.forces_before);
+        match self.track.model.as_mut() {
+            Some(model) => model
+                .undo_failed_contact_step()
+                .map_err(|e| ModelFailure::Invalid(message(&e))),
+            None => Ok(()),
         }
     }
 

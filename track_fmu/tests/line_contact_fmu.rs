@@ -10,7 +10,7 @@ use std::ffi::CString;
 use std::ptr;
 use std::sync::OnceLock;
 
-use fmi2::types::fmi2Status::fmi2OK;
+use fmi2::types::fmi2Status::{fmi2Discard, fmi2OK};
 use fmi2::types::*;
 use fmi2::variables::VariableTable;
 use track_fmu::contact_exports::*;
@@ -117,6 +117,31 @@ impl Slave {
     }
 }
 
+impl Slave {
+    /// The instance's state as fmi2SerializeFMUstate writes it, but for
+    /// the state machine's phase (stepFailed after a failed step) and the
+    /// checksum of the bytes, its last eight.
+    fn serialized(&self) -> Vec<fmi2Byte> {
+        let mut state = ptr::null_mut();
+        let mut size = 0;
+        // SAFETY: a live instance; the state is freed before returning and
+        // the buffer holds `size` bytes.
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(self.c, &mut state), fmi2OK);
+            assert_eq!(fmi2SerializedFMUstateSize(self.c, state, &mut size), fmi2OK);
+            let mut bytes = vec![0 as fmi2Byte; size];
+            assert_eq!(
+                fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr(), size),
+                fmi2OK
+            );
+            fmi2FreeFMUstate(self.c, &mut state);
+            bytes.truncate(bytes.len() - 8);
+            bytes.remove(fmi2::serialize::PHASE_OFFSET);
+            bytes
+        }
+    }
+}
+
 impl Drop for Slave {
     fn drop(&mut self) {
         // SAFETY: the instance is freed once, here.
@@ -161,5 +186,48 @@ fn the_contact_track_on_a_window_gives_the_forces_of_the_whole_track() {
             100.0 * error
         );
         assert!(error < 0.01, "{name} off by {error:e}");
+    }
+}
+
+/// A step of one substep that fails (wheel 1 pressed 0.5 m into the rail,
+/// which would move it beyond the displacement limit) returns fmi2Discard
+/// and leaves the instance as it was: its saved state is the same bytes as
+/// that of an instance with the same inputs that did not take the step,
+/// at every step of 20 m of travel. The leading wheel starts at 65 m, 5.8
+/// m before the default window (100.8 m, 30 m margins) must move, so some
+/// of the failed steps moved the window first. The master then recovers
+/// by setting the state it saved before the step, as FMI 2.0 has it.
+#[test]
+fn a_failed_step_leaves_the_instance_as_it_was() {
+    let lead = 65.0;
+    let failing = Slave::started(201.6, 103.32, true, lead);
+    let reference = Slave::started(201.6, 103.32, true, lead);
+    for k in 0..(20.0 / SPEED / DT).round() as usize {
+        let t = k as f64 * DT;
+        for s in [&failing, &reference] {
+            s.place(lead + SPEED * t);
+            s.set("wheel[1].zWheel", 0.5);
+        }
+        let mut saved = ptr::null_mut();
+        // SAFETY: a live, initialized instance; `saved` is freed below.
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(failing.c, &mut saved), fmi2OK);
+            assert_eq!(
+                fmi2DoStep(failing.c, t, DT, fmi2False),
+                fmi2Discard,
+                "step {k}"
+            );
+        }
+        assert!(failing.serialized() == reference.serialized(), "step {k}");
+        // SAFETY: as above.
+        unsafe {
+            assert_eq!(fmi2SetFMUstate(failing.c, saved), fmi2OK);
+            fmi2FreeFMUstate(failing.c, &mut saved);
+        }
+        for s in [&failing, &reference] {
+            s.place(lead + SPEED * t);
+            // SAFETY: a live, initialized instance.
+            assert_eq!(unsafe { fmi2DoStep(s.c, t, DT, fmi2False) }, fmi2OK);
+        }
     }
 }
