@@ -27,7 +27,11 @@ pub struct Partition {
     /// Position in the implicit pattern of each entry of `reduced`.
     reduced_source: Vec<usize>,
     symbolic: Symbolic,
-    /// The reduced right-hand side and solution.
+    /// With the envelope layout, the model's dof at each position of the
+    /// reduced system's order, so that its solve reads and writes the
+    /// model's right-hand side in place.
+    placed_order: Option<Vec<usize>>,
+    /// The reduced right-hand side and solution, for the other layout.
     work: Vec<f64>,
     /// The explicit elements' stable step, s.
     stable_step: f64,
@@ -70,12 +74,22 @@ impl Partition {
             rows,
         };
         let symbolic = Symbolic::analyse(&reduced)?;
+        let placed_order = match &symbolic {
+            Symbolic::Envelope(s) => Some(s.order().iter().map(|&k| coupled[k] as usize).collect()),
+            #[cfg(feature = "supernodal")]
+            Symbolic::Supernodal(_) => None,
+        };
+        let work = match placed_order {
+            Some(_) => Vec::new(),
+            None => vec![0.0; coupled.len()],
+        };
         Ok(Partition {
+            placed_order,
             diagonal_runs: runs(&diagonal),
             coupled_runs: runs(&coupled),
             diagonal,
             diagonal_source,
-            work: vec![0.0; coupled.len()],
+            work,
             coupled,
             reduced,
             reduced_source,
@@ -116,6 +130,10 @@ impl Partition {
             for (r, d) in rhs[first..first + count].iter_mut().zip(&mut inverses) {
                 *r *= d;
             }
+        }
+        if let (Factor::Envelope(f), Some(order)) = (&mut *factor, &self.placed_order) {
+            f.solve_ordered(order, rhs);
+            return;
         }
         let mut work = self.work.as_mut_slice();
         for &(first, count) in &self.coupled_runs {

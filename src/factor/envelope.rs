@@ -70,6 +70,11 @@ impl EnvelopeSymbolic {
         }
     }
 
+    /// `order()[k]`: the dof at position k.
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
     /// Number of stored values of the factor L.
     pub fn factor_nnz(&self) -> usize {
         self.start[self.order.len()]
@@ -157,22 +162,29 @@ impl EnvelopeFactor {
 
     /// Overwrites `rhs` with the solution of A x = rhs, in the tiles.
     pub fn solve_in_place(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
+        self.solve_ordered(&symbolic.order, rhs);
+    }
+
+    /// [`Self::solve_in_place`] of the values `rhs[order[k]]`, the row at
+    /// position k being at `order[k]`: the symbolic order itself, or one
+    /// that places the system's dofs in a longer vector.
+    pub fn solve_ordered(&mut self, order: &[usize], rhs: &mut [f64]) {
         if self.avx2 {
             #[cfg(target_arch = "x86_64")]
             {
                 // SAFETY: `avx2` is true only where the processor reports AVX2.
-                unsafe { self.solve_avx2(symbolic, rhs) };
+                unsafe { self.solve_avx2(order, rhs) };
                 return;
             }
         }
-        self.tiles.solve::<false>(&symbolic.order, rhs);
+        self.tiles.solve::<false>(order, rhs);
     }
 
     /// [`Tiles::solve`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn solve_avx2(&mut self, symbolic: &EnvelopeSymbolic, rhs: &mut [f64]) {
-        self.tiles.solve::<true>(&symbolic.order, rhs);
+    fn solve_avx2(&mut self, order: &[usize], rhs: &mut [f64]) {
+        self.tiles.solve::<true>(order, rhs);
     }
 }
 
