@@ -578,8 +578,16 @@ fn default_experiment(w: &mut Writer<Vec<u8>>, step: f64) -> io::Result<()> {
                         .with_attribute(("type", "com.opensimulationplatform"))
                         .write_inner_content(|w| {
                             w.create_element("osp:Algorithm").write_inner_content(|w| {
+                                // The track takes nearly all of a step, so
+                                // stepping the two FMUs on worker threads
+                                // gains nothing and costs a hand-over per
+                                // step: with no workers libcosim steps them
+                                // on the thread that runs the execution.
                                 w.create_element("osp:FixedStepAlgorithm")
-                                    .with_attribute(("baseStepSize", step.as_str()))
+                                    .with_attributes([
+                                        ("baseStepSize", step.as_str()),
+                                        ("numWorkerThreads", "0"),
+                                    ])
                                     .write_empty()?;
                                 Ok(())
                             })?;
@@ -664,7 +672,9 @@ mod tests {
         let ssd = generate().expect("ssd");
         assert_eq!(ssd.matches("<ssv:Parameter name=\"solver.dt\">").count(), 2);
         assert_eq!(ssd.matches("<ssv:Real value=\"0.000025\"/>").count(), 2);
-        assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.000025\"/>"));
+        assert!(ssd.contains(
+            "<osp:FixedStepAlgorithm baseStepSize=\"0.000025\" numWorkerThreads=\"0\"/>"
+        ));
         assert!(ssd.contains("source=\"resources/TrackSubgrade.fmu\""));
         assert!(ssd.contains("source=\"resources/VehicleCRH2C.fmu\""));
         assert_eq!(ssd.matches("<ssd:Connection ").count(), 16);
@@ -685,7 +695,8 @@ mod tests {
         }));
         let ssd = generate_contact().expect("ssd");
         assert_eq!(ssd.matches("<ssv:Real value=\"0.0001\"/>").count(), 2);
-        assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0001\"/>"));
+        assert!(ssd
+            .contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0001\" numWorkerThreads=\"0\"/>"));
         assert!(ssd.contains("source=\"resources/TrackSubgradeContact.fmu\""));
         assert!(ssd.contains("source=\"resources/VehicleCRH2CForceIn.fmu\""));
     }

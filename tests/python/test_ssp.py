@@ -165,6 +165,7 @@ def test_the_system_file_is_ssp_1_0_and_connects_every_wheel(ssp, fmus):
     algorithm = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/"
                           "osp:FixedStepAlgorithm", NS)
     assert float(algorithm.get("baseStepSize")) == STEP
+    assert algorithm.get("numWorkerThreads") == "0"
 
 
 def fmpy_parameter_set(ssp):
