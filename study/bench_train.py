@@ -27,13 +27,11 @@ import argparse
 import os
 import pathlib
 import statistics
-import sys
 import time
 
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from libcosim_run import execution  # noqa: E402
+from libcosim_run import execution
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
@@ -54,14 +52,14 @@ def run(cars, seconds, directory=FMU_DIR, explicit_soil=False):
     values = {"track.track.length": 10_000.0, "track.window.length": 100.8 + SPACING * (cars - 1),
               "track.mudPumping.start": 5000.0, "track.monitor.x": 5002.52, "track.window.enabled": True,
               "track.solver.explicitSoil": explicit_soil, "vehicle.vehicle.startX": 300.0}
-    run, _, _ = execution(ssp, values)
+    cosim, _, _ = execution(ssp, values)
     log_output_level(CosimLogLevel.ERROR)
     steps = int(round(seconds / H))
     # The first step initializes both FMUs (the track's factorization and
     # static state): set-up, not stepping, so it is left out.
-    assert run.step(step_count=1), f"{cars} cars: the initialization failed"
+    assert cosim.step(step_count=1), f"{cars} cars: the initialization failed"
     start = time.perf_counter()
-    assert run.step(step_count=steps), f"{cars} cars: the run failed"
+    assert cosim.step(step_count=steps), f"{cars} cars: the run failed"
     return time.perf_counter() - start
 
 

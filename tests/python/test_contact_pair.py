@@ -122,8 +122,8 @@ def test_the_system_file_is_ssp_1_0_and_binds_the_default_step():
 @pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="counts the process's threads in /proc")
 def test_libcosim_steps_the_system_on_the_calling_thread():
     """The system file gives libcosim no worker threads: the track takes
-    nearly all of a step, and a hand-over to a worker per step cost a
-    sixth of a one-car step (docs/performance.md, "libcosim on the calling
+    nearly all of a step, and a hand-over to a worker per step cost about
+    14 % of a one-car step (docs/performance.md, "libcosim on the calling
     thread"). libcosim's default starts a pool with each execution."""
     threads = len(os.listdir("/proc/self/task"))
     execution, _, _ = libcosim_execution(str(SSP), ssp_values(SSP_CASE))
