@@ -173,13 +173,14 @@ impl<M: Fmu2Model> Instance<M> {
         self.fmu
             .begin_step(t, h, &self.inputs)
             .map_err(|e| CallError::Refused(format!("step from t = {t} s with h = {h} s: {e}")))?;
-        let before = match n == 1 && self.fmu.undoes_one_substep() {
-            true => None,
-            false => Some(
+        let before = if n == 1 && self.fmu.undoes_one_substep() {
+            None
+        } else {
+            Some(
                 self.fmu
                     .checkpoint()
                     .ok_or("no model: fmi2ExitInitializationMode did not succeed")?,
-            ),
+            )
         };
         let sub = h / n as f64;
         for k in 1..=n {

@@ -115,9 +115,7 @@ impl Slave {
         assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, fmi2OK);
         s
     }
-}
 
-impl Slave {
     /// The instance's state as fmi2SerializeFMUstate writes it, but for
     /// the state machine's phase (stepFailed after a failed step) and the
     /// checksum of the bytes, its last eight.
