@@ -125,6 +125,15 @@ pub enum Valid {
     /// A track computed as a whole, [10, max] m; a longer line needs the
     /// moving window.
     WholeTrackLength(f64),
+    /// [0, `longest`] m: a mud-pumping zone on a line whose window, which
+    /// holds the zone whole with a wheel's margins beside it, stays within
+    /// the `max` m of track the model builds.
+    ZoneFitsWindow {
+        /// The longest such zone here, m.
+        longest: f64,
+        /// The longest window, m.
+        max: f64,
+    },
 }
 
 /// Where an input's valid values lie.
@@ -156,6 +165,16 @@ pub enum InputValid {
         rear_margin: f64,
         /// Track kept ahead of the foremost loaded wheel, m.
         front_margin: f64,
+    },
+    /// Where the window for the loaded wheels, with their margins and the
+    /// mud-pumping zones near them held whole, stays within `max` m of track.
+    WindowAtMost {
+        /// Start of the window those wheels would need on the line, m.
+        start: f64,
+        /// Its end on the line, m.
+        end: f64,
+        /// The longest window the model builds, m.
+        max: f64,
     },
 }
 
@@ -317,6 +336,12 @@ impl ModelError {
                         names.parameter(Param::Track(TrackParam::WindowFrontMargin)),
                         names.parameter(Param::Track(TrackParam::WindowLength)),
                     ),
+                    InputValid::WindowAtMost { start, end, max } => format!(
+                        "(a window of at most {max} m): the loaded wheels with their margins \
+                         and the mud-pumping zones near them held whole would need the window \
+                         [{start}, {end}] m, {} m long; the zones near a train must be shorter",
+                        end - start
+                    ),
                 };
                 format!(
                     "input {} = {value:e} is outside its valid range {range}",
@@ -466,6 +491,11 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
             track(TrackParam::SlabLength)
         ),
         Valid::OnASlab => "a position on a slab, not in a gap between slabs".to_owned(),
+        Valid::ZoneFitsWindow { longest, max } => format!(
+            "[0, {longest}] m while {} is true: the window holds the zone whole with a \
+             wheel's margins beside it, and no window is longer than {max} m",
+            track(TrackParam::WindowEnabled)
+        ),
         Valid::WholeTrackLength(max) => format!(
             "[10, {max}] m while {} is false (the whole track is computed); a longer line \
              needs {} = true",

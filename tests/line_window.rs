@@ -495,3 +495,88 @@ fn a_failed_contact_step_is_undone_even_where_it_moved_the_window() {
     assert_eq!(failing.state(), reference.state());
     assert_eq!(failing_forces, reference_forces);
 }
+
+/// A mud-pumping zone the window would have to hold whole is refused when
+/// no window the model builds (at most 5000 m, the longest fixed track)
+/// can hold it with a loaded wheel's margins beside it: when the line is
+/// built, naming the zone's length and the longest that fits, not when
+/// the wheels reach it. A zone that fits is accepted, and a train that
+/// would need a longer window beside it is refused at its step, with the
+/// window it would need, leaving the state as it was.
+#[test]
+fn zones_no_window_can_hold_are_refused_when_the_line_is_built() {
+    let on_line = |length: f64| TrackParams {
+        track_length: 20_000.0,
+        monitor_x: 1_000.0,
+        mud_pumping: MudPumping {
+            start: 10_000.0,
+            length,
+            residual: 0.5,
+            ..TrackParams::default().mud_pumping
+        },
+        window: settings(),
+        ..TrackParams::default()
+    };
+    let longest = match LineTrack::new(on_line(6_000.0)) {
+        Err(e @ ModelError::InvalidParameter { .. }) => {
+            let text = e.to_string();
+            assert!(text.contains("MudPumpingLength = 6e3"), "{text}");
+            let bound = text.split("[0, ").nth(1).expect("a range");
+            bound[..bound.find(']').expect("its end")]
+                .parse::<f64>()
+                .expect("a number")
+        }
+        other => panic!("{:?}", other.err()),
+    };
+    // The zone, the margins (60 m) and up to two slab periods of rounding.
+    let room = 5_000.0 - 60.0;
+    assert!(longest <= room && longest >= room - 2.0 * 5.0, "{longest}");
+    assert!(LineTrack::new(on_line(longest + 0.5)).is_err());
+    let mut fits = LineTrack::new(on_line(longest - 10.0)).expect("a zone that fits");
+
+    let listed = TrackParams {
+        features: track_subgrade::line_file::parse(
+            "line-file 1\nmud_pumping start=12000 length=6000 residual=0.5\n",
+            "long.line",
+        )
+        .unwrap(),
+        ..on_line(6.3)
+    };
+    match LineTrack::new(listed) {
+        Err(e @ ModelError::InvalidFeature { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("long.line") && text.contains("length"),
+                "{text}"
+            );
+        }
+        other => panic!("{:?}", other.err()),
+    }
+
+    let before = fits.state();
+    let train = [
+        WheelLoad {
+            x: 9_700.0,
+            force: 68.7e3,
+        },
+        WheelLoad {
+            x: 9_990.0,
+            force: 68.7e3,
+        },
+    ];
+    match fits.step(1e-4, &train) {
+        Err(ModelError::InvalidInput {
+            value,
+            valid: InputValid::WindowAtMost { start, end, max },
+            ..
+        }) => {
+            assert_eq!((value, max), (9_990.0, 5_000.0));
+            assert!(
+                start <= 9_700.0 - 30.0 && end > start + max,
+                "[{start}, {end}]"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(fits.state(), before);
+}

@@ -22,14 +22,16 @@ mod window;
 pub use crate::params::WindowSettings;
 pub use window::Span;
 
-use crate::error::{Input, InputValid, ModelError};
+use crate::error::{Input, InputValid, ModelError, Valid};
 use crate::irregularity::Irregularity;
 use crate::mesh::Mesh;
 use crate::model::{
     check_wheels, ContactWheel, SectionResponse, TrackModel, TrackState, WheelLoad,
 };
 use crate::newmark::Kinematics;
-use crate::params::TrackParams;
+use crate::param_keys::TrackParam;
+use crate::params::features::refuse;
+use crate::params::{MudPumping, TrackParams, MAX_TRACK_LENGTH};
 
 /// The dynamic state of a line: its window and the window's state.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,11 +76,83 @@ pub struct LineTrack {
     before_move: Option<LineState>,
 }
 
+/// Slack on the window's length against [`MAX_TRACK_LENGTH`], m: a window
+/// of whole slab periods that ends at the limit is built.
+const WINDOW_ROUND_OFF: f64 = 1e-9;
+
+/// Refuses a mud-pumping zone that no window the model builds can hold
+/// whole with a loaded wheel's margins beside it (the scalar zone, else
+/// the first such zone of the line file), at the start rather than when
+/// the wheels reach it.
+fn check_zones_fit_windows(line: &TrackParams) -> Result<(), ModelError> {
+    let listed = (0..line.features.zones.len()).map(Some);
+    for which in std::iter::once(None).chain(listed) {
+        let zone = zone_of(line, which);
+        if !zone.is_defect() || window_near_fits(line, which, zone.length) {
+            continue;
+        }
+        // The window grows with the zone by whole slab periods: the
+        // longest zone that fits, by bisection, to 1e-6 m.
+        let (mut longest, mut over) = (0.0, zone.length);
+        while over - longest > 1e-6 {
+            let mid = 0.5 * (longest + over);
+            if window_near_fits(line, which, mid) {
+                longest = mid;
+            } else {
+                over = mid;
+            }
+        }
+        let max = MAX_TRACK_LENGTH;
+        return Err(match which {
+            None => ModelError::track(
+                TrackParam::MudPumpingLength,
+                zone.length,
+                Valid::ZoneFitsWindow { longest, max },
+            ),
+            Some(k) => refuse(
+                &line.features.zones[k].origin,
+                "length",
+                zone.length,
+                format!(
+                    "[0, {longest:.6}] m: the window holds the zone whole with a wheel's \
+                     margins beside it, and no window is longer than {max} m"
+                ),
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The scalar mud-pumping zone of `line` (`None`), or its line file's
+/// zone `k`.
+fn zone_of(line: &TrackParams, which: Option<usize>) -> MudPumping {
+    match which {
+        None => line.mud_pumping,
+        Some(k) => line.features.zones[k].item,
+    }
+}
+
+/// Whether every window a single loaded wheel near the zone `which` of
+/// `line`, made `length` m long, is given stays within
+/// [`MAX_TRACK_LENGTH`].
+fn window_near_fits(line: &TrackParams, which: Option<usize>, length: f64) -> bool {
+    let mut line = line.clone();
+    let zone = match which {
+        None => &mut line.mud_pumping,
+        Some(k) => &mut line.features.zones[k].item,
+    };
+    zone.length = length;
+    let zone = *zone;
+    window::longest_window_near(&line, &line.window, &zone).length
+        <= MAX_TRACK_LENGTH + WINDOW_ROUND_OFF
+}
+
 impl LineTrack {
     /// Validates the line's parameters ([`TrackParams::validate_as_line`])
     /// and builds the window of `line.window` at the line's start.
     pub fn new(line: TrackParams) -> Result<Self, ModelError> {
         line.validate_as_line()?;
+        check_zones_fit_windows(&line)?;
         let settings = line.window;
         let columns = Mesh::columns(&line)?;
         let periods = window::least_periods(&line, &settings).min(window::line_periods(&line));
@@ -163,11 +237,22 @@ impl LineTrack {
         }
         let (start, periods) = window::window_for(&self.line, s, lo, hi);
         let span = window::span_at(&self.line, start, periods);
+        let i = wheels
+            .iter()
+            .position(|w| w.force != 0.0 && w.x == hi)
+            .unwrap_or(0);
+        if span.length > MAX_TRACK_LENGTH + WINDOW_ROUND_OFF {
+            return Err(ModelError::input(
+                Input::WheelPosition(i),
+                hi,
+                InputValid::WindowAtMost {
+                    start: span.start,
+                    end: span.end(),
+                    max: MAX_TRACK_LENGTH,
+                },
+            ));
+        }
         if !fits(&span) {
-            let i = wheels
-                .iter()
-                .position(|w| w.force != 0.0 && w.x == hi)
-                .unwrap_or(0);
             return Err(ModelError::input(
                 Input::WheelPosition(i),
                 hi,

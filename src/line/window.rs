@@ -70,6 +70,34 @@ pub fn window_for(
     (start, periods.max(least).min(line_periods(line) - start))
 }
 
+/// The longest window a single loaded wheel near `zone` is given: the
+/// wheel placed every quarter slab period from the front margin before
+/// the zone to the rear margin past it, where [`window_for`] takes the
+/// zone in (with any zone it chains to).
+pub fn longest_window_near(
+    line: &TrackParams,
+    settings: &WindowSettings,
+    zone: &MudPumping,
+) -> Span {
+    let step = 0.25 * line.slab_period();
+    let first = (zone.start - settings.front_margin - step).max(0.0);
+    let last = (zone.end() + settings.rear_margin + step).min(line.track_length);
+    let places = ((last - first) / step).ceil() as usize;
+    (0..=places)
+        .map(|k| (first + k as f64 * step).min(last))
+        .map(|x| {
+            let (start, periods) = window_for(line, settings, x, x);
+            span_at(line, start, periods)
+        })
+        .fold(span_at(line, 0, 0), |longest, this| {
+            if this.length > longest.length {
+                this
+            } else {
+                longest
+            }
+        })
+}
+
 /// Slab periods of the line, the last one cut by its end.
 pub fn line_periods(line: &TrackParams) -> usize {
     (line.track_length / line.slab_period() - 1e-9).ceil() as usize
