@@ -9,6 +9,14 @@
 //! they are), the step halved, and the track lengthened from 60.48 to
 //! 100.8 m about the same section.
 //!
+//! Then the same four peaks on the reference mesh of `cargo run --release
+//! --bin soil_convergence`, every soil row 6 to 18 times finer than the
+//! default's and elements half as long, with every subgrade row halved
+//! once more: the refinement under which the coarser meshes below move
+//! some intact-track peaks past their tolerances, and where the fine mesh
+//! shows that the model's peaks converge. Its peaks are the converged
+//! values the coarser meshes are measured against there.
+//!
 //! Tolerances, fixed from what the study needs of these outputs: velocity
 //! 3 %, accelerations 5 % of each peak per refinement. Table 2's
 //! subgrade-velocity limit sits where the peak rises by about 60 % over
@@ -29,9 +37,9 @@ const TOLERANCES: [f64; 4] = [0.05, 0.05, 0.03, 0.05];
 
 /// Checks that fail at these tolerances, printed and not asserted: on
 /// intact track the subgrade rows' refinement moves the base acceleration
-/// by 5.9 % and the subgrade velocity by 3.2 % (docs/verification.md). The
-/// 6.3 m case, where Table 2's limits lie, converges. Against a mesh finer
-/// everywhere (`cargo run --release --bin soil_convergence`) the default's
+/// by 5.9 % and the subgrade velocity by 3.2 % (docs/verification.md): the
+/// default mesh is not converged for them. The 6.3 m case, where Table 2's
+/// limits lie, converges. Against the fine mesh (the last tests) the default's
 /// intact base acceleration is 6.7 % high, but within 1.1 % below 100 Hz:
 /// that departure lies in the content above, the rail's fastener passing
 /// (110 Hz) and what it sets ringing in the soil. The subgrade velocity is
@@ -250,4 +258,53 @@ fn explicit_soil_converges_under_refinement_but_for_one_peak() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The reference mesh of `cargo run --release --bin soil_convergence`:
+/// every soil row 6 to 18 times finer than the default's (top row 0.025
+/// m, growth 1.5^(1/8), none taller than 0.1 m) and elements half as long
+/// (0.315 m).
+fn fine_mesh(mud: f64) -> TrackParams {
+    let base = track(60.48, mud);
+    TrackParams {
+        soil_top_height: 0.025,
+        soil_growth: base.soil_growth.powf(0.125),
+        soil_max_height: 0.1,
+        element_length: 0.5 * base.element_length,
+        ..base
+    }
+}
+
+/// The fine mesh with every subgrade row halved once more (top row, cap
+/// and growth as above), at the tolerances of this file: the refinement
+/// the coarser meshes fail on intact track, where the fastener passing
+/// sets the peaks. The two cases are two tests, so that they run side by
+/// side (about 90 s each).
+fn fine_mesh_converges(mud: f64) {
+    let fine = fine_mesh(mud);
+    let halved = TrackParams {
+        soil_top_height: 0.5 * fine.soil_top_height,
+        soil_growth: fine.soil_growth.sqrt(),
+        soil_max_height: 0.5 * fine.soil_max_height,
+        ..fine.clone()
+    };
+    let mut failures = Vec::new();
+    compare(
+        &format!("{mud} m, fine mesh, every subgrade row halved"),
+        &peaks(fine),
+        &peaks(halved),
+        &[],
+        &mut failures,
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn intact_track_peaks_converge_on_the_fine_mesh() {
+    fine_mesh_converges(0.0);
+}
+
+#[test]
+fn mud_pumping_peaks_converge_on_the_fine_mesh() {
+    fine_mesh_converges(6.3);
 }
