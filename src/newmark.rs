@@ -215,7 +215,7 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        self.step_dispatch(symbolic, None, state, force, limit)
+        self.step_dispatch(symbolic, None, state, Some(force), Some(limit))
     }
 
     /// [`Newmark::step`] from the state `from` into `into`, whose values are
@@ -229,7 +229,22 @@ impl Newmark {
         force: &[f64],
         limit: f64,
     ) -> Result<(), Divergence> {
-        self.step_dispatch(symbolic, Some(from), into, force, limit)
+        self.step_dispatch(symbolic, Some(from), into, Some(force), Some(limit))
+    }
+
+    /// The step from `from` into `into`, as [`Newmark::step_from`] makes it,
+    /// under `force` at the step's end (`None`: no force), without testing
+    /// the result: for a caller that adds to `into` before accepting it and
+    /// tests it then ([`out_of_bounds`]), so that the state is read once.
+    pub fn trial_step(
+        &mut self,
+        symbolic: &Symbolic,
+        from: &Kinematics,
+        into: &mut Kinematics,
+        force: Option<&[f64]>,
+    ) {
+        let untested = self.step_dispatch(symbolic, Some(from), into, force, None);
+        debug_assert!(untested.is_ok(), "a step without a limit has no fault");
     }
 
     fn step_dispatch(
@@ -237,8 +252,8 @@ impl Newmark {
         symbolic: &Symbolic,
         from: Option<&Kinematics>,
         into: &mut Kinematics,
-        force: &[f64],
-        limit: f64,
+        force: Option<&[f64]>,
+        limit: Option<f64>,
     ) -> Result<(), Divergence> {
         if self.avx2 {
             #[cfg(target_arch = "x86_64")]
@@ -258,15 +273,16 @@ impl Newmark {
         symbolic: &Symbolic,
         from: Option<&Kinematics>,
         into: &mut Kinematics,
-        force: &[f64],
-        limit: f64,
+        force: Option<&[f64]>,
+        limit: Option<f64>,
     ) -> Result<(), Divergence> {
         self.step_in::<true>(symbolic, from, into, force, limit)
     }
 
-    /// The step from `from` (else from `into` itself) into `into`, in the
-    /// registers of the function it is compiled into; with `AVX2` (only
-    /// where the processor has it) the product in
+    /// The step from `from` (else from `into` itself) into `into` under
+    /// `force` (`None`: none), tested against `limit` (`None`: not tested),
+    /// in the registers of the function it is compiled into; with `AVX2`
+    /// (only where the processor has it) the product in
     /// [`InternalForces::pair_avx2`].
     #[inline(always)]
     fn step_in<const AVX2: bool>(
@@ -274,8 +290,8 @@ impl Newmark {
         symbolic: &Symbolic,
         from: Option<&Kinematics>,
         into: &mut Kinematics,
-        force: &[f64],
-        limit: f64,
+        force: Option<&[f64]>,
+        limit: Option<f64>,
     ) -> Result<(), Divergence> {
         let dt = self.dt();
         let state = from.unwrap_or(into);
@@ -298,10 +314,12 @@ impl Newmark {
                 true => unsafe { self.forces.pair_avx2(r, column_pairs) },
                 _ => self.forces.pair(r, column_pairs),
             };
-            rhs.copy_from_slice(&product);
+            // Negated here, so that a step without force needs no pass to
+            // subtract it: f + (-p) is f - p to the bit.
+            rhs.copy_from_slice(&[-product[0], -product[1]]);
         }
-        for (rhs, f) in self.rhs[dofs.clone()].iter_mut().zip(force) {
-            *rhs = f - *rhs;
+        for (rhs, f) in self.rhs[dofs.clone()].iter_mut().zip(force.unwrap_or(&[])) {
+            *rhs += f;
         }
         let (_, factor, diagonal) = &mut self.factors[0];
         let rhs = &mut self.rhs[dofs.clone()];
@@ -311,14 +329,16 @@ impl Newmark {
         }
         let bdt2 = BETA * dt * dt;
         let new_u = |(&[_, u], &a): (&[f64; 2], &f64)| u + bdt2 * a;
-        // As in `out_of_bounds`: blocks without a branch per value.
-        let blocks =
-            (self.predicted[dofs.clone()].chunks(BLOCK)).zip(self.rhs[dofs.clone()].chunks(BLOCK));
-        for (predicted, a) in blocks {
-            let values = || predicted.iter().zip(a).map(new_u);
-            let faulty = values().fold(false, |any, u| any | beyond(u, limit));
-            if let Some(fault) = faulty.then(|| first_beyond(values(), limit)).flatten() {
-                return Err(fault);
+        if let Some(limit) = limit {
+            // As in `out_of_bounds`: blocks without a branch per value.
+            let blocks = (self.predicted[dofs.clone()].chunks(BLOCK))
+                .zip(self.rhs[dofs.clone()].chunks(BLOCK));
+            for (predicted, a) in blocks {
+                let values = || predicted.iter().zip(a).map(new_u);
+                let faulty = values().fold(false, |any, u| any | beyond(u, limit));
+                if let Some(fault) = faulty.then(|| first_beyond(values(), limit)).flatten() {
+                    return Err(fault);
+                }
             }
         }
         let state_rows = into.u.iter_mut().zip(&mut into.v).zip(&mut into.a);

@@ -16,7 +16,8 @@
 //! of track, soil implicit and explicit, with the values of each column
 //! the contact keeps to add a wheel's response and of a solve.
 //!
-//! Run with `cargo run --release --bin track_bench`.
+//! Run with `cargo run --release --bin track_bench`; with `-- --contact`
+//! only the last table, each step time the middle of three runs.
 
 use std::time::Instant;
 use track_subgrade::model::ContactWheel;
@@ -57,6 +58,10 @@ fn main() {
         "date: {}",
         std::env::var("BENCH_DATE").unwrap_or_else(|_| "(set BENCH_DATE)".into())
     );
+    if std::env::args().any(|a| a == "--contact") {
+        print_contact_steps(3);
+        return;
+    }
     const LENGTHS: [f64; 3] = [60.48, 100.8, 500.0];
     let rows: Vec<Row> = LENGTHS.iter().map(|&l| bench(l, false)).collect();
     let explicit_rows: Vec<Row> = LENGTHS.iter().map(|&l| bench(l, true)).collect();
@@ -88,13 +93,21 @@ fn main() {
         );
     }
     println!();
+    print_contact_steps(1);
+}
+
+/// The table of [`contact_step`], soil implicit and explicit, each step
+/// time the middle of `runs` runs.
+fn print_contact_steps(runs: usize) {
     println!("car's four wheels with the contact inside the track, 100.8 m, median ms per step:");
     println!(
         "{:>9} {:>6} {:>13} {:>12} {:>8}",
         "soil", "DOFs", "column values", "solve values", "step"
     );
     for explicit_soil in [false, true] {
-        let (model, step) = contact_step(explicit_soil);
+        let mut runs: Vec<_> = (0..runs).map(|_| contact_step(explicit_soil)).collect();
+        runs.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let (model, step) = runs.swap_remove(runs.len() / 2);
         println!(
             "{:>9} {:>6} {:>13} {:>12} {:>8.3}",
             if explicit_soil {

@@ -105,22 +105,19 @@ impl TrackModel {
         trial: &mut Kinematics,
         work: &mut ContactWork,
     ) -> Result<(), ModelError> {
-        self.force.fill(0.0);
-        if let Some(contact) = &self.base_contact {
-            contact.add_settled_load(&mut self.force);
-        }
+        // Only the base contact's settled load acts on the track here; the
+        // wheels' forces are added after the step, through their columns.
+        let force = match &self.base_contact {
+            Some(contact) => {
+                self.force.fill(0.0);
+                contact.add_settled_load(&mut self.force);
+                Some(self.force.as_slice())
+            }
+            None => None,
+        };
+        // Tested below, once the wheels' response is in.
         self.integrator
-            .step_from(
-                &self.symbolic,
-                &self.state,
-                trial,
-                &self.force,
-                f64::INFINITY,
-            )
-            .map_err(|cause| ModelError::Diverged {
-                time: self.time + dt,
-                cause,
-            })?;
+            .trial_step(&self.symbolic, &self.state, trial, force);
         let n = wheels.len();
         work.x.clear();
         work.x.extend(wheels.iter().map(|w| w.x));
@@ -129,6 +126,17 @@ impl TrackModel {
         work.free.clear();
         work.free
             .extend(work.x.iter().map(|&xi| self.rail_value(xi, &trial.u)));
+        // The step is tested at the end; a fault that already reaches the
+        // wheels stops the contact's solve before it starts.
+        if let Some(&value) = work.free.iter().find(|f| f.is_nan()) {
+            return Err(ModelError::Diverged {
+                time: self.time + dt,
+                cause: crate::error::Divergence::DisplacementBeyondLimit {
+                    value,
+                    limit: self.params.displacement_limit,
+                },
+            });
+        }
         if let Some(mut contact) = self.base_contact.take() {
             // Out of the model while the passes borrow the model too.
             let mut columns = contact.take_columns(dt);
