@@ -131,7 +131,7 @@ impl TrackModel {
         if let Some(&value) = work.free.iter().find(|f| f.is_nan()) {
             return Err(ModelError::Diverged {
                 time: self.time + dt,
-                cause: crate::error::Divergence::DisplacementBeyondLimit {
+                cause: Divergence::DisplacementBeyondLimit {
                     value,
                     limit: self.params.displacement_limit,
                 },
