@@ -314,9 +314,10 @@ impl Newmark {
                 true => unsafe { self.forces.pair_avx2(r, column_pairs) },
                 _ => self.forces.pair(r, column_pairs),
             };
-            // Negated here, so that a step without force needs no pass to
-            // subtract it: f + (-p) is f - p to the bit.
-            rhs.copy_from_slice(&[-product[0], -product[1]]);
+            // 0 - p here, so that a step without force needs no pass to
+            // subtract it: (0 - p) + f is f - p to the bit, signed zeros
+            // included, for any f that is not -0 (a load summed onto zeros).
+            rhs.copy_from_slice(&[0.0 - product[0], 0.0 - product[1]]);
         }
         for (rhs, f) in self.rhs[dofs.clone()].iter_mut().zip(force.unwrap_or(&[])) {
             *rhs += f;
@@ -517,6 +518,45 @@ mod tests {
         };
         assert!(wide.u.iter().any(|&u| u != 0.0), "the load moved nothing");
         assert_eq!(bits(wide), bits(portable));
+    }
+
+    /// A trial step without a force gives the step under a force of zeros
+    /// to the bit, signed zeros included: from rest, where every product is
+    /// zero, and then from the state a load has set moving.
+    #[test]
+    fn a_trial_step_without_force_is_the_step_under_zeros_bit_for_bit() {
+        let model = TrackModel::new(TrackParams::default()).expect("the default track");
+        let system = model.system();
+        let symbolic = Symbolic::analyse(&system.pattern).expect("a factor layout");
+        let n = system.pattern.n;
+        let zeros = vec![0.0; n];
+        let load: Vec<f64> = (0..n).map(|i| ((i * 7919) % 1000) as f64 - 500.0).collect();
+        let mut newmark = Newmark::new(system, &symbolic, 1e-4).expect("factorized");
+        let bits = |k: &Kinematics| -> Vec<u64> {
+            k.u.iter()
+                .chain(&k.v)
+                .chain(&k.a)
+                .map(|x| x.to_bits())
+                .collect()
+        };
+        let mut from = Kinematics::zeros(n);
+        for loaded in [false, true] {
+            if loaded {
+                newmark
+                    .step(&symbolic, &mut from, &load, 1.0)
+                    .expect("a bounded step");
+            }
+            let (mut zero_force, mut no_force) = (Kinematics::zeros(n), Kinematics::zeros(n));
+            newmark
+                .step_from(&symbolic, &from, &mut zero_force, &zeros, 1.0)
+                .expect("a bounded step");
+            newmark.trial_step(&symbolic, &from, &mut no_force, None);
+            assert_eq!(
+                bits(&no_force),
+                bits(&zero_force),
+                "loaded before: {loaded}"
+            );
+        }
     }
 
     /// The stable step is a bound the explicit soil needs: stepped past
