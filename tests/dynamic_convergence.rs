@@ -13,9 +13,9 @@
 //! --bin soil_convergence`, every soil row 6 to 18 times finer than the
 //! default's and elements half as long, with every subgrade row halved
 //! once more: the refinement under which the coarser meshes below move
-//! some intact-track peaks past their tolerances, and where the fine mesh
-//! shows that the model's peaks converge. Its peaks are the converged
-//! values the coarser meshes are measured against there.
+//! some peaks past their tolerances, and where the fine mesh shows that
+//! the model's peaks converge. Its peaks are the converged values that
+//! `soil_convergence` measures the coarser meshes against.
 //!
 //! Tolerances, fixed from what the study needs of these outputs: velocity
 //! 3 %, accelerations 5 % of each peak per refinement. Table 2's
