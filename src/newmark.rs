@@ -509,15 +509,17 @@ mod tests {
             state
         });
         let [wide, portable] = &runs;
-        let bits = |k: &Kinematics| -> Vec<u64> {
-            k.u.iter()
-                .chain(&k.v)
-                .chain(&k.a)
-                .map(|x| x.to_bits())
-                .collect()
-        };
         assert!(wide.u.iter().any(|&u| u != 0.0), "the load moved nothing");
         assert_eq!(bits(wide), bits(portable));
+    }
+
+    /// The bits of every displacement, velocity and acceleration of `k`.
+    fn bits(k: &Kinematics) -> Vec<u64> {
+        k.u.iter()
+            .chain(&k.v)
+            .chain(&k.a)
+            .map(|x| x.to_bits())
+            .collect()
     }
 
     /// A trial step without a force gives the step under a force of zeros
@@ -532,13 +534,6 @@ mod tests {
         let zeros = vec![0.0; n];
         let load: Vec<f64> = (0..n).map(|i| ((i * 7919) % 1000) as f64 - 500.0).collect();
         let mut newmark = Newmark::new(system, &symbolic, 1e-4).expect("factorized");
-        let bits = |k: &Kinematics| -> Vec<u64> {
-            k.u.iter()
-                .chain(&k.v)
-                .chain(&k.a)
-                .map(|x| x.to_bits())
-                .collect()
-        };
         let mut from = Kinematics::zeros(n);
         for loaded in [false, true] {
             if loaded {

@@ -88,7 +88,11 @@ fn check_zones_fit_windows(line: &TrackParams) -> Result<(), ModelError> {
     let listed = (0..line.features.zones.len()).map(Some);
     for which in std::iter::once(None).chain(listed) {
         let zone = zone_of(line, which);
-        if !zone.is_defect() || window_near_fits(line, which, zone.length) {
+        if !zone.is_defect() {
+            continue;
+        }
+        let window = window::longest_window_near(line, &line.window, &zone);
+        if window.length <= MAX_TRACK_LENGTH + WINDOW_ROUND_OFF {
             continue;
         }
         // The window grows with the zone by whole slab periods: the
@@ -134,7 +138,7 @@ fn zone_of(line: &TrackParams, which: Option<usize>) -> MudPumping {
 
 /// Whether every window a single loaded wheel near the zone `which` of
 /// `line`, made `length` m long, is given stays within
-/// [`MAX_TRACK_LENGTH`].
+/// [`MAX_TRACK_LENGTH`]: the bisection's test, on a copy of the line.
 fn window_near_fits(line: &TrackParams, which: Option<usize>, length: f64) -> bool {
     let mut line = line.clone();
     let zone = match which {
