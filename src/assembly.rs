@@ -19,6 +19,7 @@ use crate::elements::{beam, quad};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use crate::params::TrackParams;
+use crate::quad_cache::QuadCache;
 use crate::sparse::{Pattern, Values};
 
 /// The assembled system.
@@ -82,10 +83,12 @@ fn quad_material(
     }
 }
 
-/// Calls `visit` for every element of the track.
+/// Calls `visit` for every element of the track, the continua's matrices
+/// from `cache`.
 fn for_each_element(
     mesh: &Mesh,
     p: &TrackParams,
+    cache: &mut QuadCache,
     mut visit: impl FnMut(Contribution<'_>),
 ) -> Result<(), ModelError> {
     // Rail.
@@ -121,7 +124,6 @@ fn for_each_element(
         });
     }
     // Continua.
-    let (alpha, beta) = p.rayleigh();
     use quad::PlaneState::{Strain, Stress};
     let slab_material = [quad_material(&p.slab, p.slab_width, Stress)];
     let base_material = [quad_material(&p.base, p.base_width, Stress)];
@@ -156,34 +158,34 @@ fn for_each_element(
                 let scaled = is_soil.then(|| soil(layer, 0.5 * (x0 + x1)));
                 let material = scaled.as_ref().unwrap_or(layer);
                 let (z0, z1) = (block.z[row], block.z[row + 1]);
-                let coords = [[x0, z0], [x1, z0], [x1, z1], [x0, z1]];
                 let nodes = [
                     block.node(row, c),
                     block.node(row, c + 1),
                     block.node(row + 1, c + 1),
                     block.node(row + 1, c),
                 ];
-                let dofs: Vec<Option<usize>> = nodes.iter().flatten().copied().collect();
-                let degenerate =
-                    || ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"));
-                let k = quad::stiffness(&coords, material).ok_or_else(degenerate)?;
-                let m = quad::mass(&coords, material).ok_or_else(degenerate)?;
+                let mut dofs = [None; 8];
+                let mut free = 0u8;
+                for (i, node) in nodes.iter().enumerate() {
+                    for (j, dof) in node.iter().enumerate() {
+                        dofs[2 * i + j] = *dof;
+                        if dof.is_some() {
+                            free |= 1 << (2 * i + j);
+                        }
+                    }
+                }
                 let lumped = is_soil && p.explicit_soil;
-                let m = if lumped { quad::lumped(&m) } else { m };
-                // Elements too small to be stable at the step stay
-                // implicit (at the defaults, those of the half gaps at the
-                // track's ends). The margin admits the substeps a master's
-                // time grid makes a few ulp longer than `solver.dt`.
-                let explicit = lumped
-                    .then(|| element_stable_step(&m, &k, &dofs, alpha, beta))
-                    .filter(|&stable| stable >= p.dt * (1.0 + crate::newmark::SAME_STEP));
-                let c_mat = m * alpha + k * beta;
+                let e = cache
+                    .get(x1 - x0, z1 - z0, material, lumped, free)
+                    .ok_or_else(|| {
+                        ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"))
+                    })?;
                 visit(Contribution {
                     dofs: &dofs,
-                    mass: m.transpose().as_slice(),
-                    damping: c_mat.transpose().as_slice(),
-                    stiffness: k.transpose().as_slice(),
-                    explicit,
+                    mass: e.mass.transpose().as_slice(),
+                    damping: e.damping.transpose().as_slice(),
+                    stiffness: e.stiffness.transpose().as_slice(),
+                    explicit: e.explicit,
                 });
             }
         }
@@ -330,7 +332,11 @@ pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
     } else {
         Vec::new()
     };
-    for_each_element(mesh, p, |e| {
+    // The margin admits the substeps a master's time grid makes a few ulp
+    // longer than `solver.dt`.
+    let least_stable = p.dt * (1.0 + crate::newmark::SAME_STEP);
+    let mut cache = QuadCache::new(p.rayleigh(), least_stable);
+    for_each_element(mesh, p, &mut cache, |e| {
         element_dofs.push(e.dofs.to_vec());
         if p.explicit_soil && e.explicit.is_none() {
             implicit_dofs.push(e.dofs.to_vec());
@@ -346,7 +352,7 @@ pub fn assemble(mesh: &Mesh, p: &TrackParams) -> Result<System, ModelError> {
     let mut implicit = implicit_pattern.as_ref().map(Matrices::zeros);
     let mut stable_step = f64::INFINITY;
     let mut defect = None;
-    for_each_element(mesh, p, |e| {
+    for_each_element(mesh, p, &mut cache, |e| {
         let mut added = whole.add(&pattern, &e, false);
         if let (Some(part), Some(part_pattern)) = (&mut implicit, &implicit_pattern) {
             added = added.and_then(|()| part.add(part_pattern, &e, e.explicit.is_some()));
@@ -408,43 +414,21 @@ impl Matrices {
             }
             return Ok(());
         }
-        self.mass.add(pattern, e.dofs, |i, j| e.mass[i * n + j])?;
-        self.damping
-            .add(pattern, e.dofs, |i, j| e.damping[i * n + j])?;
-        self.stiffness
-            .add(pattern, e.dofs, |i, j| e.stiffness[i * n + j])
-    }
-}
-
-/// The largest stable step of an element with the lumped (diagonal) mass
-/// `m` and stiffness `k` on `dofs` if integrated explicitly, s: 2 (sqrt(1 +
-/// xi^2) - xi) / omega for its highest frequency omega on its free dofs and
-/// the Rayleigh ratio xi = alpha / (2 omega) + beta omega / 2 there
-/// (central differences with the damping on the predicted velocity). The
-/// mesh's highest frequency is at most the highest of its elements'
-/// (Irons' bound).
-fn element_stable_step(
-    m: &quad::Matrix8,
-    k: &quad::Matrix8,
-    dofs: &[Option<usize>],
-    alpha: f64,
-    beta: f64,
-) -> f64 {
-    // The fixed dofs' rows and columns zeroed: their eigenvalues are 0,
-    // the rest those of the free block.
-    let free = |i: usize| dofs.get(i).is_some_and(|d| d.is_some());
-    let scaled = quad::Matrix8::from_fn(|a, b| {
-        if free(a) && free(b) {
-            k[(a, b)] / (m[(a, a)] * m[(b, b)]).sqrt()
-        } else {
-            0.0
+        // One search of the pattern per entry, for the three matrices.
+        for (j, dj) in e.dofs.iter().enumerate() {
+            let Some(col) = dj else { continue };
+            for (i, di) in e.dofs.iter().enumerate() {
+                let Some(row) = di else { continue };
+                let pos = pattern.position(*row, *col).ok_or_else(|| {
+                    format!("entry ({row}, {col}) is not in the sparsity pattern")
+                })?;
+                // Row-major element matrices: entry (i, j) at i n + j.
+                let at = i * n + j;
+                self.mass.0[pos] += e.mass[at];
+                self.damping.0[pos] += e.damping[at];
+                self.stiffness.0[pos] += e.stiffness[at];
+            }
         }
-    });
-    let highest = scaled
-        .symmetric_eigenvalues()
-        .iter()
-        .fold(0.0f64, |h, &l| h.max(l));
-    let omega = highest.sqrt();
-    let xi = alpha / (2.0 * omega) + 0.5 * beta * omega;
-    2.0 * ((1.0 + xi * xi).sqrt() - xi) / omega
+        Ok(())
+    }
 }

@@ -29,6 +29,7 @@ pub mod parameter;
 pub mod params;
 pub mod partition;
 pub mod passage;
+mod quad_cache;
 pub mod range;
 pub mod sparse;
 pub mod splitmix;

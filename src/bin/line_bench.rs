@@ -3,8 +3,10 @@
 //! car's four wheel loads run at 250 km/h from 200 m before the zone to
 //! 200 m past it on a window of 100.8 m with 30 m margins, dt = 1e-4 s.
 //! Prints per line the set-up time, the median time per step over the
-//! run, the real-time factor, the window's DOFs, the models built and
-//! moves made, and the peak resident memory. Each line runs in a process
+//! run, the real-time factor, the window's DOFs, the models built, the
+//! mean time of a step that builds one (the step with the build: a move
+//! near the zone and the monitoring section, whose mesh differs from the
+//! intact track's), the moves made, and the peak resident memory. Each line runs in a process
 //! of its own, so that the memory is its own, in [`ROUNDS`] interleaved
 //! rounds, each round starting one line further on; the last table gives
 //! per line the median over the rounds of the median time per step, and
@@ -67,17 +69,26 @@ fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
     let set_up = set_up.elapsed().as_secs_f64();
     let steps = (2.0 * RUN / SPEED / dt).round() as usize;
     let mut times = Vec::with_capacity(steps);
+    let mut build_times = Vec::new();
     for k in 1..=steps {
         let wheels = static_wheels(&vehicle, first + SPEED * dt * k as f64);
+        let builds = track.builds();
         let t = Instant::now();
         track.step(dt, &wheels)?;
         times.push(t.elapsed().as_secs_f64());
+        if track.builds() > builds {
+            build_times.push(t.elapsed().as_secs_f64());
+        }
     }
+    let build = match build_times.len() {
+        0 => "n/a".to_string(),
+        n => format!("{:.1}", build_times.iter().sum::<f64>() / n as f64 * 1e3),
+    };
     let mean = times.iter().sum::<f64>() / times.len() as f64;
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
     println!(
-        "{:>9.0} {:>9.3} {:>10.4} {:>10.4} {:>9.3} {:>7} {:>7} {:>6} {:>9}",
+        "{:>9.0} {:>9.3} {:>10.4} {:>10.4} {:>9.3} {:>7} {:>7} {:>9} {:>6} {:>9}",
         length,
         set_up,
         median * 1e3,
@@ -85,6 +96,7 @@ fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
         dt / median,
         track.model().dof_count(),
         track.builds(),
+        build,
         track.moves(),
         peak_memory().map_or("n/a".into(), |b| format!("{:.0} MB", b as f64 / 1e6))
     );
@@ -107,7 +119,7 @@ fn main() {
         return;
     }
     println!(
-        "{:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>7} {:>6} {:>9}",
+        "{:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>7} {:>9} {:>6} {:>9}",
         "line m",
         "set-up s",
         "median ms",
@@ -115,6 +127,7 @@ fn main() {
         "RT factor",
         "DOFs",
         "builds",
+        "build ms",
         "moves",
         "memory"
     );
