@@ -26,6 +26,12 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosim_run import execution, ssp_values
 from rolling import H, SSP, TRACK_OUT, long_case
 
+# Car-centre distance from the section within which a stretch counts as
+# near it, m: about where the window holds the section (and the zone
+# centred there), the car's half length (12.5 m) with the 30 m margin
+# and the window's rounding to slab periods.
+NEAR = 50.0
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -77,8 +83,12 @@ def main():
           f"{'explicit' if args.explicit_soil else 'implicit'} soil: {steps} steps")
     print(f"  set-up {set_up:.3f} s, first step {first:.3f} s, the other steps {stepping:.3f} s, "
           f"read back {read_back:.3f} s")
-    print(f"  median step {statistics.median(t for _, t in per_step) * 1e3:.4f} ms; per stretch of {args.chunk} "
-          "steps, car centre from the section (m): ms per step")
+    near = [t for x, t in per_step if abs(x) <= NEAR]
+    far = [t for x, t in per_step if abs(x) > NEAR]
+    print(f"  median step {statistics.median(t for _, t in per_step) * 1e3:.4f} ms; medians of the stretches "
+          f"within {NEAR:g} m of the section {statistics.median(near) * 1e3:.4f} ms, beyond "
+          f"{statistics.median(far) * 1e3:.4f} ms (ratio {statistics.median(near) / statistics.median(far):.2f})")
+    print(f"  per stretch of {args.chunk} steps, car centre from the section (m): ms per step")
     for x, t in per_step:
         print(f"  {x:>8.1f} {t * 1e3:>9.4f}")
 
