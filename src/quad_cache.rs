@@ -188,6 +188,9 @@ mod tests {
         let (x0, z0) = (250.47, -1.35);
         let placed = [[x0, z0], [x0 + w, z0], [x0 + w, z0 + h], [x0, z0 + h]];
         let k = quad::stiffness(&placed, &soil()).unwrap();
+        // The placed corners carry round-off of 1e-16 of 250 m, which is
+        // 4e-14 of the 0.63 m side; the stiffness goes with the sides'
+        // ratios, so 1e-12 leaves that a margin and no more.
         let scale = k.amax();
         assert!((local.stiffness - k).amax() <= 1e-12 * scale);
         assert_eq!(cache.len(), 1);
