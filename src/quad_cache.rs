@@ -4,10 +4,9 @@
 //! and away from the graded stretches the columns repeat one width, so
 //! the same rectangle of the same material recurs hundreds of times. Its
 //! matrices depend on its sides and material alone when computed in the
-//! element's own coordinates (first node at the origin), which also makes
-//! a window's elements the line's to the last bit wherever it lies. The
-//! assembly walks the elements twice (pattern, then values); both walks
-//! read the one computation per shape kept here.
+//! element's own coordinates (first node at the origin), not on where it
+//! lies. The assembly walks the elements twice (pattern, then values);
+//! both walks read the one computation per shape kept here.
 
 use std::collections::HashMap;
 
