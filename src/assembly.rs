@@ -414,21 +414,13 @@ impl Matrices {
             }
             return Ok(());
         }
-        // One search of the pattern per entry, for the three matrices.
-        for (j, dj) in e.dofs.iter().enumerate() {
-            let Some(col) = dj else { continue };
-            for (i, di) in e.dofs.iter().enumerate() {
-                let Some(row) = di else { continue };
-                let pos = pattern.position(*row, *col).ok_or_else(|| {
-                    format!("entry ({row}, {col}) is not in the sparsity pattern")
-                })?;
-                // Row-major element matrices: entry (i, j) at i n + j.
-                let at = i * n + j;
-                self.mass.0[pos] += e.mass[at];
-                self.damping.0[pos] += e.damping[at];
-                self.stiffness.0[pos] += e.stiffness[at];
-            }
-        }
-        Ok(())
+        // One search of the pattern per entry, for the three matrices
+        // (row-major element matrices: entry (i, j) at i n + j).
+        pattern.for_each_position(e.dofs, |i, j, pos| {
+            let at = i * n + j;
+            self.mass.0[pos] += e.mass[at];
+            self.damping.0[pos] += e.damping[at];
+            self.stiffness.0[pos] += e.stiffness[at];
+        })
     }
 }

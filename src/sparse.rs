@@ -51,6 +51,28 @@ impl Pattern {
             .map(|k| range.start + k)
     }
 
+    /// Calls `visit(i, j, position)` for each pair of free dofs of the
+    /// element `dofs` (i, j its local indices, column j outer), with the
+    /// pair's position in the value arrays. Fails, naming the entry, when a
+    /// pair is not in the pattern.
+    pub fn for_each_position(
+        &self,
+        dofs: &[Option<usize>],
+        mut visit: impl FnMut(usize, usize, usize),
+    ) -> Result<(), String> {
+        for (j, dj) in dofs.iter().enumerate() {
+            let Some(col) = dj else { continue };
+            for (i, di) in dofs.iter().enumerate() {
+                let Some(row) = di else { continue };
+                let pos = self.position(*row, *col).ok_or_else(|| {
+                    format!("entry ({row}, {col}) is not in the sparsity pattern")
+                })?;
+                visit(i, j, pos);
+            }
+        }
+        Ok(())
+    }
+
     /// Number of stored entries.
     pub fn nnz(&self) -> usize {
         self.rows.len()
@@ -76,17 +98,7 @@ impl Values {
         dofs: &[Option<usize>],
         m: impl Fn(usize, usize) -> f64,
     ) -> Result<(), String> {
-        for (j, dj) in dofs.iter().enumerate() {
-            let Some(col) = dj else { continue };
-            for (i, di) in dofs.iter().enumerate() {
-                let Some(row) = di else { continue };
-                let pos = pattern.position(*row, *col).ok_or_else(|| {
-                    format!("entry ({row}, {col}) is not in the sparsity pattern")
-                })?;
-                self.0[pos] += m(i, j);
-            }
-        }
-        Ok(())
+        pattern.for_each_position(dofs, |i, j, pos| self.0[pos] += m(i, j))
     }
 
     /// x^T A y for the symmetric matrix A with these values on `pattern`

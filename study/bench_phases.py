@@ -43,6 +43,8 @@ def main():
     parser.add_argument("--no-observer", action="store_true", help="record no signal")
     parser.add_argument("--ssp", type=pathlib.Path, default=SSP, help="the system file (another build's)")
     args = parser.parse_args()
+    if args.chunk < 1:
+        parser.error(f"--chunk {args.chunk}: give at least 1 step per stretch")
     if not args.ssp.is_file():
         raise SystemExit(f"{args.ssp} is missing: run `cargo run --release -p fmu_build` first")
 
@@ -85,9 +87,12 @@ def main():
           f"read back {read_back:.3f} s")
     near = [t for x, t in per_step if abs(x) <= NEAR]
     far = [t for x, t in per_step if abs(x) > NEAR]
-    print(f"  median step {statistics.median(t for _, t in per_step) * 1e3:.4f} ms; medians of the stretches "
-          f"within {NEAR:g} m of the section {statistics.median(near) * 1e3:.4f} ms, beyond "
-          f"{statistics.median(far) * 1e3:.4f} ms (ratio {statistics.median(near) / statistics.median(far):.2f})")
+    print(f"  median step {statistics.median(t for _, t in per_step) * 1e3:.4f} ms", end="")
+    if near and far:
+        print(f"; medians of the stretches within {NEAR:g} m of the section "
+              f"{statistics.median(near) * 1e3:.4f} ms, beyond {statistics.median(far) * 1e3:.4f} ms "
+              f"(ratio {statistics.median(near) / statistics.median(far):.2f})", end="")
+    print()
     print(f"  per stretch of {args.chunk} steps, car centre from the section (m): ms per step")
     for x, t in per_step:
         print(f"  {x:>8.1f} {t * 1e3:>9.4f}")

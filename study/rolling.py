@@ -12,11 +12,13 @@ each quantity's peak for seed 1 beside the mean, standard deviation, least
 and largest over the seeds (summary.csv), and Table 2's limiting lengths
 from the seeds' means (limits.csv); prints them, Table 2's least and
 largest limits over the seeds, and the study's wall time. `--report
-RUNS_CSV` prints and writes the same from a runs.csv, without running.
+RUNS_CSV` prints and writes the same from a runs.csv, without running;
+`--against RUNS_CSV` also prints the largest relative departure of a
+peak from the same run in another runs.csv (two builds' studies).
 
     .venv/bin/python study/rolling.py [--seeds 5] [--speeds 200 250 300 350]
         [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil]
-    .venv/bin/python study/rolling.py --report study/results/rolling_runs.csv
+    .venv/bin/python study/rolling.py --report study/results/rolling_runs.csv [--against OTHER_RUNS_CSV]
 
 The default is the 44 irregular cases of the paper's sweep (4 speeds, 11
 lengths); `--smooth` adds the 44 on smooth rail. Needs `cargo run --release
@@ -221,6 +223,38 @@ def report(results, out):
         print(f"  {kmh:>5g} km/h {len(walls):>4} {statistics.median(walls):>7.1f} s {sum(walls):>8.0f} s")
 
 
+def largest_departure(results, other):
+    """The largest relative departure of a peak of `results` from the same
+    run's in `other` (both as `run_case` returns them), as (departure,
+    quantity, run key); runs missing from `other` and zero peaks there are
+    left out. None when no peak compares."""
+    def run_key(case):
+        return (*key(case), case.seed)
+
+    theirs = {run_key(r["case"]): r for r in other}
+    worst = None
+    for r in results:
+        o = theirs.get(run_key(r["case"]))
+        if o is None:
+            continue
+        for q, _, _ in QUANTITIES:
+            if o[q] != 0.0:
+                d = abs(r[q] - o[q]) / abs(o[q])
+                if worst is None or d > worst[0]:
+                    worst = (d, q, run_key(r["case"]))
+    return worst
+
+
+def print_departure(results, against):
+    worst = largest_departure(results, read_runs(against))
+    if worst is None:
+        print(f"\nno run of {against} compares with these")
+        return
+    d, q, (mud, kmh, irregular, seed) = worst
+    print(f"\nlargest departure of a peak from {against}: {d:.2e} (relative), {q} at {kmh:g} km/h, mud {mud:g} m, "
+          f"{f'seed {seed}' if irregular else 'smooth'}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5,
@@ -235,9 +269,14 @@ def main():
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "rolling")
     parser.add_argument("--report", type=pathlib.Path, metavar="RUNS_CSV",
                         help="no run: the summary and Table 2 of the runs in a runs.csv this script wrote")
+    parser.add_argument("--against", type=pathlib.Path, metavar="RUNS_CSV",
+                        help="also print the largest relative departure of a peak from the same run in a runs.csv")
     args = parser.parse_args()
     if args.report:
-        report(read_runs(args.report), args.out)
+        results = read_runs(args.report)
+        report(results, args.out)
+        if args.against:
+            print_departure(results, args.against)
         return
     if args.seeds < 0 or (args.seeds == 0 and not args.smooth):
         parser.error(f"--seeds {args.seeds}: give at least one seed, or 0 with --smooth for the smooth cases alone")
@@ -276,6 +315,8 @@ def main():
         cluster.close()
     elapsed = time.perf_counter() - start
     report(results, args.out)
+    if args.against:
+        print_departure(results, args.against)
     walls = [r["wall"] for r in results]
     print(f"\n{len(results)} runs in {elapsed:.0f} s on {args.workers} workers "
           f"(runs: median {statistics.median(walls):.1f} s, total {sum(walls):.0f} s); outputs in {args.out}")

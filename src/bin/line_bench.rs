@@ -4,9 +4,9 @@
 //! 200 m past it on a window of 100.8 m with 30 m margins, dt = 1e-4 s.
 //! Prints per line the set-up time, the median time per step over the
 //! run, the real-time factor, the window's DOFs, the models built, the
-//! mean time of a step that builds one (the step with the build: a move
-//! near the zone and the monitoring section, whose mesh differs from the
-//! intact track's), the moves made, and the peak resident memory. Each line runs in a process
+//! mean time of a step that builds one (a move near the zone and the
+//! monitoring section, whose mesh differs from the intact track's), the
+//! moves made, and the peak resident memory. Each line runs in a process
 //! of its own, so that the memory is its own, in [`ROUNDS`] interleaved
 //! rounds, each round starting one line further on; the last table gives
 //! per line the median over the rounds of the median time per step, and
@@ -75,9 +75,10 @@ fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
         let builds = track.builds();
         let t = Instant::now();
         track.step(dt, &wheels)?;
-        times.push(t.elapsed().as_secs_f64());
+        let time = t.elapsed().as_secs_f64();
+        times.push(time);
         if track.builds() > builds {
-            build_times.push(t.elapsed().as_secs_f64());
+            build_times.push(time);
         }
     }
     let build = match build_times.len() {

@@ -97,3 +97,21 @@ def test_the_runs_file_reads_back_as_written(tmp_path):
         for q, _, _ in QUANTITIES:
             assert got[q] == pytest.approx(r[q], rel=4.5e-16), q
         assert got["wall"] == r["wall"]
+
+
+def test_the_largest_departure_names_the_peak_and_the_run():
+    """Two studies' runs compared peak by peak: the worst relative
+    departure is found, runs the other study lacks and its zero peaks
+    are left out."""
+    def run(mud, seed, **peaks_si):
+        values = {q: 1.0 for q, _, _ in QUANTITIES}
+        values.update(peaks_si)
+        return {"case": rolling.long_case(mud, 250.0, True, seed, False), **values}
+
+    ours = [run(0.0, 1, wheel_force=1.01), run(6.3, 2, slab_acceleration=1.5, base_acceleration=7.0),
+            run(6.3, 3, rail_displacement=9.0)]
+    theirs = [run(0.0, 1), run(6.3, 2, slab_acceleration=1.2, base_acceleration=0.0)]
+    d, q, case = rolling.largest_departure(ours, theirs)
+    assert q == "slab_acceleration" and case == (6.3, 250.0, True, 2)
+    assert abs(d - 0.25) < 1e-12
+    assert rolling.largest_departure(ours, []) is None
