@@ -4,13 +4,15 @@
 //! with Aitken relaxation (the track restored and re-stepped until the
 //! forces agree). The vehicle is stepped by the same integrator as the
 //! vehicle FMU; this is the yardstick for the co-simulation of the two
-//! FMUs.
+//! FMUs. Wheel flats ([`Coupled::with_flats`]) lower each wheel's contact
+//! point as the two FMUs that solve the contact lower it.
 
 use crate::error::{Divergence, ModelError};
 use crate::model::{SectionResponse, TrackModel, WheelLoad};
 use crate::track::Track;
 use crate::vehicle::{VehicleParams, WHEELS};
 use crate::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
+use crate::wheel_flat::WheelFlats;
 
 /// What one step produced.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +43,8 @@ pub struct Coupled<T: Track = TrackModel> {
     dt: f64,
     speed: f64,
     start_x: f64,
+    /// The wheels' flats.
+    flats: WheelFlats,
     /// Relative force tolerance of the iteration.
     pub tolerance: f64,
 }
@@ -54,6 +58,36 @@ impl<T: Track> Coupled<T> {
         speed: f64,
         start_x: f64,
     ) -> Result<Self, ModelError> {
+        let none = WheelFlats::none(WHEELS);
+        Self::with_flats(
+            track,
+            vehicle,
+            speed,
+            start_x,
+            (none.length, none.x, [0.0; WHEELS]),
+        )
+    }
+
+    /// [`Coupled::new`] with wheel flats of `length` m, each wheel's of
+    /// `depths` m (0: none), each flat's centre on the rail where its wheel
+    /// stands at `x` m (and a wheel circumference before and after), which
+    /// the static equilibrium already stands on. A value out of its range
+    /// is refused with [`ModelError::InvalidFlat`].
+    pub fn with_flats(
+        track: T,
+        vehicle: VehicleParams,
+        speed: f64,
+        start_x: f64,
+        (length, x, depths): (f64, f64, [f64; WHEELS]),
+    ) -> Result<Self, ModelError> {
+        let flats = WheelFlats {
+            length,
+            x,
+            depths: depths.to_vec(),
+        };
+        if let Some(error) = flats.error() {
+            return Err(error);
+        }
         let vehicle = VehicleIntegrator::new(vehicle)?;
         let dt = track.dt();
         let motion = vehicle.equilibrium(&[0.0; WHEELS])?;
@@ -64,6 +98,7 @@ impl<T: Track> Coupled<T> {
             dt,
             speed,
             start_x,
+            flats,
             tolerance: 1e-9,
         };
         coupled.equilibrate()?;
@@ -87,8 +122,16 @@ impl<T: Track> Coupled<T> {
         self.vehicle.params().wheel_offsets().map(|d| centre + d)
     }
 
+    /// The rail top each wheel meets, m: the rail's displacement, the
+    /// irregularity and the wheel's flat (a flat lowers the contact point
+    /// as a dip in the rail would).
     fn rail_top(&self, x: &[f64; WHEELS]) -> [f64; WHEELS] {
-        std::array::from_fn(|w| self.track.rail_displacement(x[w]) + self.track.irregularity(x[w]))
+        let radius = self.vehicle.params().wheel_radius;
+        std::array::from_fn(|w| {
+            self.track.rail_displacement(x[w])
+                + self.track.irregularity(x[w])
+                + self.flats.drop(w, x[w], radius)
+        })
     }
 
     fn loads(x: &[f64; WHEELS], f: &[f64; WHEELS]) -> [WheelLoad; WHEELS] {
@@ -174,5 +217,37 @@ impl<T: Track> Coupled<T> {
             time,
             cause: Divergence::NoConvergence { iterations: 100 },
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::passage::centred_case;
+
+    /// A flat out of its range is refused before anything is computed,
+    /// by the FMUs' parameter name, the value and the range.
+    #[test]
+    fn a_flat_out_of_range_is_refused_by_name() {
+        let track = TrackModel::new(centred_case(60.48, 0.0)).expect("a track");
+        let refused = Coupled::with_flats(
+            track,
+            VehicleParams::default(),
+            69.4,
+            20.0,
+            (0.05, 30.0, [0.0, 0.01, 0.0, 0.0]),
+        );
+        match refused {
+            Err(e @ ModelError::InvalidFlat { .. }) => {
+                let message = e.to_string();
+                assert!(
+                    message.contains("wheel[2].flat.depth = 1e-2")
+                        && message.contains("[0, 0.005] m"),
+                    "{message}"
+                );
+            }
+            Err(other) => panic!("refused for another reason: {other}"),
+            Ok(_) => panic!("a 10 mm flat is accepted"),
+        }
     }
 }

@@ -226,6 +226,15 @@ pub enum ModelError {
         /// The valid values, with their unit.
         valid: String,
     },
+    /// A wheel flat's value is outside its valid range.
+    InvalidFlat {
+        /// Which value.
+        field: crate::wheel_flat::FlatField,
+        /// The rejected value, m.
+        value: f64,
+        /// The valid values, with their unit.
+        valid: String,
+    },
     /// An input is outside its valid range or not finite.
     InvalidInput {
         /// Which input.
@@ -354,6 +363,14 @@ impl ModelError {
                 value,
                 valid,
             } => format!("{origin}: {field} = {value} is outside its valid range {valid}"),
+            Self::InvalidFlat {
+                field,
+                value,
+                valid,
+            } => format!(
+                "parameter {} = {value:e} is outside its valid range {valid}",
+                field.name()
+            ),
             Self::InvalidState(detail) => format!("the state does not fit the model: {detail}"),
             Self::Diverged { time, cause } => format!(
                 "the solution diverged at t = {time} s: {}",

@@ -3,6 +3,7 @@
 //! flat, s m past its leading edge, rolls over the rail, once per turn of
 //! the wheel. It adds to the track's irregularity under that wheel.
 
+use crate::error::ModelError;
 use crate::range::Range;
 use std::f64::consts::TAU;
 
@@ -131,12 +132,17 @@ impl WheelFlats {
     /// The refusal of the first value out of its range, naming the
     /// parameter, the value and the range.
     pub fn refusal(&self) -> Option<String> {
-        self.invalid().map(|(field, value, valid)| {
-            format!(
-                "parameter {} = {value:e} is outside its valid range {valid}",
-                field.name()
-            )
-        })
+        self.error().map(|e| e.to_string())
+    }
+
+    /// [`WheelFlats::refusal`] as the model's error.
+    pub fn error(&self) -> Option<ModelError> {
+        self.invalid()
+            .map(|(field, value, valid)| ModelError::InvalidFlat {
+                field,
+                value,
+                valid,
+            })
     }
 
     /// The first value out of its range: which, its value and the range

@@ -5,11 +5,15 @@
 //!
 //! `cargo run --release --bin coupled_reference -- [mud m] [speed km/h]
 //! [irregularity 0|1] [track length m] [approach m] [travel m] [unilateral
-//! 0|1]`, defaults 6.3 250 1 100.8 30 60 0: the car centre starts `approach` before the
-//! section and travels `travel`. The last line, `RESULT {...}`, gives the
-//! peaks as JSON for the co-simulation tests. Vehicle peaks (forces, car
-//! body) leave out the first `RUN_IN` m, where the car settles from the
-//! static start into rolling on the irregular rail.
+//! 0|1] [flat depth m] [flat length m] [flat x m]`, defaults 6.3 250 1
+//! 100.8 30 60 0 0 0.05 0: the car centre starts `approach` before the
+//! section and travels `travel`; the leading wheel has a flat of that
+//! depth and length whose centre is on the rail where the wheel stands at
+//! `flat x`. The last line, `RESULT {...}`, gives the peaks as JSON for the
+//! co-simulation tests. Vehicle peaks (forces, car body) leave out the
+//! first `RUN_IN` m, where the car settles from the static start into
+//! rolling on the irregular rail; `wheel_force_max_with_run_in` is the
+//! force's peak over the whole run.
 
 use std::time::Instant;
 use track_subgrade::coupled::Coupled;
@@ -35,6 +39,9 @@ fn main() {
         (arg(1, 6.3), arg(2, 250.0), arg(3, 1.0) > 0.5, arg(4, 100.8));
     let (approach, travel) = (arg(5, 30.0), arg(6, 60.0));
     let unilateral = arg(7, 0.0) > 0.5;
+    let mut depths = [0.0; 4];
+    depths[0] = arg(8, 0.0);
+    let flat = (arg(9, 0.05), arg(10, 0.0), depths);
     let p = TrackParams {
         irregularity_enabled: irregularity,
         contact_unilateral: unilateral,
@@ -44,21 +51,24 @@ fn main() {
     let run = || -> Result<(), track_subgrade::ModelError> {
         let vehicle = VehicleParams::default();
         let static_load = vehicle.weight() / 4.0;
-        let mut system = Coupled::new(
+        let mut system = Coupled::with_flats(
             TrackModel::new(p.clone())?,
             vehicle,
             speed,
             p.monitor_x - approach,
+            flat,
         )?;
         let steps = (travel / speed / p.dt).round() as usize;
         let start = Instant::now();
         let (mut f_max, mut f_min, mut body_a) = (0.0f64, f64::INFINITY, 0.0f64);
+        let mut f_max_with_run_in = 0.0f64;
         let mut peak = [0.0f64; 8];
         let mut iterations = 0;
         let mut rail_under_wheels = 0.0f64;
         let mut lifted = 0.0f64;
         for _ in 0..steps {
             let s = system.step()?;
+            f_max_with_run_in = s.force.iter().fold(f_max_with_run_in, |m, f| m.max(*f));
             if speed * s.time >= RUN_IN {
                 for f in s.force {
                     f_max = f_max.max(f);
@@ -114,7 +124,7 @@ fn main() {
             start.elapsed().as_secs_f64()
         );
         println!(
-            "RESULT {{\"wheel_force_max\": {f_max:e}, \"rail_under_wheels_max\": {rail_under_wheels:e}, \"monitor_rail_max\": {:e}, \"body_acceleration_max\": {body_a:e}}}",
+            "RESULT {{\"wheel_force_max\": {f_max:e}, \"rail_under_wheels_max\": {rail_under_wheels:e}, \"monitor_rail_max\": {:e}, \"body_acceleration_max\": {body_a:e}, \"wheel_force_max_with_run_in\": {f_max_with_run_in:e}}}",
             peak[0]
         );
         Ok(())

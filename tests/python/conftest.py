@@ -3,9 +3,11 @@
 The FMU is taken from $TRACK_FMU or target/fmu/TrackSubgrade.fmu (what
 `cargo run --release -p fmu_build` writes)."""
 
+import json
 import os
 import pathlib
 import shutil
+import subprocess
 import sys
 import tempfile
 from ctypes import byref
@@ -28,6 +30,7 @@ sys.path.insert(0, str(ROOT / "study"))
 # file with them, for the SSP tests: study/libcosim_run.py's.
 from libcosim_run import execution as libcosim_execution, ssp_values  # noqa: E402,F401
 FMU = pathlib.Path(os.environ.get("TRACK_FMU", ROOT / "target" / "fmu" / "TrackSubgrade.fmu"))
+CARGO_TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 
 # 250 km/h in m/s and the static wheel load of the paper's car, N.
 SPEED = 250 / 3.6
@@ -207,3 +210,16 @@ def contact_system_connections(wheels):
                      ("track", f"{w}.z", "vehicle", f"{w}.zRail"), ("track", f"{w}.eta", "vehicle", f"{w}.eta")}
     return expected
 
+
+def monolithic_reference(case, flat=(0.0, 0.05, 0.0)):
+    """The peaks of `coupled_reference` (vehicle and track in one Newmark
+    scheme) for `case` (study/coupling.py's Case: mud, speed, irregularity,
+    track length, approach, travel), with a flat of `flat` = (depth m,
+    length m, x m) on the leading wheel: its RESULT line as a dict."""
+    binary = CARGO_TARGET / "release" / "coupled_reference"
+    assert binary.is_file(), f"{binary} is missing: `cargo build --release --bin coupled_reference`"
+    args = [case.mud_length, case.speed_kmh, int(case.irregularity), case.track_length, case.approach, case.travel,
+            0, *flat]
+    out = subprocess.run([str(binary)] + [repr(float(a)) for a in args], check=True, capture_output=True, text=True)
+    line = next(l for l in out.stdout.splitlines() if l.startswith("RESULT "))
+    return json.loads(line[len("RESULT "):])

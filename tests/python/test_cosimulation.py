@@ -5,32 +5,19 @@ case: 6.3 m of mud pumping, 250 km/h, with irregularity, 100.8 m of track.
 The issue asks for 1 %; both solve the same fixed point to 1e-9 of the
 wheel load per step, so the agreement is far closer."""
 
-import json
 import os
-import pathlib
-import subprocess
 import sys
 
 import numpy as np
 
-from conftest import ROOT
+from conftest import ROOT, monolithic_reference
 
 sys.path.insert(0, str(ROOT / "study"))
 from coupling import F, Z, Case, run  # noqa: E402
 
-TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 VEHICLE_FMU = os.environ.get("VEHICLE_FMU", str(ROOT / "target" / "fmu" / "VehicleCRH2C.fmu"))
 CASE = Case(mud_length=6.3, speed_kmh=250.0, irregularity=True, track_length=100.8, approach=10.0, travel=25.0)
 RUN_IN = 20.0
-
-
-def monolithic():
-    binary = TARGET / "release" / "coupled_reference"
-    assert binary.is_file(), f"{binary} is missing: `cargo build --release --bin coupled_reference`"
-    args = [CASE.mud_length, CASE.speed_kmh, 1, CASE.track_length, CASE.approach, CASE.travel]
-    out = subprocess.run([str(binary)] + [repr(float(a)) for a in args], check=True, capture_output=True, text=True)
-    line = next(l for l in out.stdout.splitlines() if l.startswith("RESULT "))
-    return json.loads(line[len("RESULT "):])
 
 
 def test_iterative_cosimulation_matches_the_monolithic_reference(fmu_path):
@@ -38,7 +25,7 @@ def test_iterative_cosimulation_matches_the_monolithic_reference(fmu_path):
     rolling = history["time"] * CASE.speed_kmh / 3.6 >= RUN_IN
     force = max(history[name][rolling].max() for name in F)
     rail = max(history[name].max() for name in Z)
-    reference = monolithic()
+    reference = monolithic_reference(CASE)
     print(f"force {force:.6e} vs {reference['wheel_force_max']:.6e} N; "
           f"rail {rail:.6e} vs {reference['rail_under_wheels_max']:.6e} m; "
           f"{history['iterations'][1:].mean():.2f} iterations per step")

@@ -9,7 +9,8 @@ here, the contact forces the FMU returns are the Hertz forces of the
 compression zWheel - z - eta less that drop, to 1e-8 of the force (Newton's
 tolerance is 1e-10), while wheel 2 rolls over its flat. Out-of-range values
 fail initialization by name, value and range; a saved state carries the
-flats. The same flat struck through either FMU gives the same impact.
+flats. The same flat struck through either FMU gives the same impact, and
+the contact pair strikes it as the monolithic reference does.
 """
 
 import math
@@ -22,7 +23,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Error
 
-from conftest import Slave
+from conftest import Slave, monolithic_reference
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "study"))
 from coupling import F, Case, run, run_contact  # noqa: E402
@@ -172,4 +173,30 @@ def test_the_contact_track_and_the_rail_in_vehicle_strike_the_same_flat():
     print(f"peak force {peaks[0][0] / 1e3:.2f} vs {peaks[1][0] / 1e3:.2f} kN, rail at the section "
           f"{peaks[0][1] * 1e3:.4f} vs {peaks[1][1] * 1e3:.4f} mm: {', '.join(f'{100 * e:.3f} %' for e in errors)}")
     assert peaks[0][0] > 200e3, "the flat strikes"
+    assert max(errors) < 0.01
+
+
+def test_the_contact_pair_strikes_the_flat_as_the_monolithic_reference():
+    """The leading wheel's 0.05 m, 0.36 mm flat struck at the monitoring
+    section, at 250 km/h with irregularity: the contact pair (plain Jacobi
+    exchange at h = solver.dt) against the monolithic reference
+    (`coupled_reference`, vehicle and track in one scheme, the forces
+    iterated to 1e-9 of the wheel load each step). The peak wheel force
+    and the peak rail displacement at the section agree within 1 %, the
+    accuracy asked of the pair, for the reason the test above gives: the
+    force lagging one step moves the wheel by about 3e-10 m against a Hertz
+    compression of 1e-4 m."""
+    fmus = ROOT / "target" / "fmu"
+    length, depth = 0.05, 0.05 ** 2 / (16 * 0.43)
+    case = Case(mud_length=0.0, speed_kmh=250.0, approach=12.0, travel=5.0,
+                track_overrides={"wheel.flat.length": length, "wheel.flat.x": Case().monitor_x,
+                                 "wheel[1].flat.depth": depth})
+    pair = run_contact(str(fmus / "TrackSubgradeContact.fmu"), str(fmus / "VehicleCRH2CForceIn.fmu"), case)
+    reference = monolithic_reference(case, (depth, length, Case().monitor_x))
+    peaks = (max(pair[n].max() for n in F), pair["monitor.rail.z"].max())
+    expected = (reference["wheel_force_max_with_run_in"], reference["monitor_rail_max"])
+    errors = [abs(a / b - 1) for a, b in zip(peaks, expected)]
+    print(f"peak force {peaks[0] / 1e3:.2f} vs {expected[0] / 1e3:.2f} kN, rail at the section "
+          f"{peaks[1] * 1e3:.4f} vs {expected[1] * 1e3:.4f} mm: {', '.join(f'{100 * e:.3f} %' for e in errors)}")
+    assert expected[0] > 200e3, "the flat strikes in the reference"
     assert max(errors) < 0.01
