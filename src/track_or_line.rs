@@ -112,10 +112,11 @@ impl TrackOrLine {
         }
     }
 
-    /// After a failed step with the contact, puts the track or line back
-    /// as it was before the step ([`LineTrack::undo_failed_step`]; a fixed
-    /// track's step leaves its state as it was on error).
-    pub fn undo_failed_contact_step(&mut self) -> Result<(), ModelError> {
+    /// After a failed step, with the contact or under forces, puts the
+    /// track or line back as it was before the step
+    /// ([`LineTrack::undo_failed_step`]; a fixed track's step leaves its
+    /// state as it was on error).
+    pub fn undo_failed_step(&mut self) -> Result<(), ModelError> {
         match self {
             Self::Fixed(_) => Ok(()),
             Self::Line(l) => l.undo_failed_step(),

@@ -360,6 +360,7 @@ impl LineTrack {
     /// Advances one step of `dt` s under `wheels` (line positions, loads
     /// at the step's end), moving the window first if they need it.
     pub fn step(&mut self, dt: f64, wheels: &[WheelLoad]) -> Result<(), ModelError> {
+        self.before_move = None;
         self.with_wheels(wheels, |model, local| model.step(dt, local))
     }
 
@@ -417,9 +418,10 @@ impl LineTrack {
         })
     }
 
-    /// After [`Self::step_with_contact`] failed, puts the line back as it
-    /// was before it: the window's model leaves its state as it was on
-    /// error, so only a move of the window the step made is undone.
+    /// After [`Self::step`] or [`Self::step_with_contact`] failed, puts
+    /// the line back as it was before it: the window's model leaves its
+    /// state as it was on error, so only a move of the window the step made
+    /// is undone.
     pub fn undo_failed_step(&mut self) -> Result<(), ModelError> {
         match self.before_move.take() {
             Some(state) => self.restore(&state),

@@ -312,7 +312,7 @@ impl Fmu2Model for ContactFmu {
         self.forces.clone_from(&self.forces_before);
         match self.track.model.as_mut() {
             Some(model) => model
-                .undo_failed_contact_step()
+                .undo_failed_step()
                 .map_err(|e| ModelFailure::Invalid(message(&e))),
             None => Ok(()),
         }

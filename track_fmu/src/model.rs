@@ -334,6 +334,23 @@ impl Fmu2Model for TrackFmu {
         }
     }
 
+    /// The step leaves the track's state as it was on error but for a
+    /// move of the window, which the line undoes: a one-substep step
+    /// copies no state (docs/performance.md, "A step without a copy of the
+    /// state").
+    fn undoes_one_substep(&self) -> bool {
+        self.model.is_some()
+    }
+
+    fn undo_substep(&mut self) -> Result<(), ModelFailure> {
+        match self.model.as_mut() {
+            Some(model) => model
+                .undo_failed_step()
+                .map_err(|e| ModelFailure::Invalid(message(&e))),
+            None => Ok(()),
+        }
+    }
+
     fn substep(&mut self, inputs: &Inputs, tau: f64, h: f64) -> Result<(), ModelFailure> {
         for (w, load) in self.loads.iter_mut().enumerate() {
             *load = WheelLoad {

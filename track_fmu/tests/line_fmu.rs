@@ -13,6 +13,8 @@
 //!   and a state saved there restores from its bytes, bitwise.
 //! - A loaded wheel beyond the window's reach is refused with fmi2Error, by
 //!   name, and the instance's outputs keep their last values.
+//! - A step that fails (fmi2Discard) leaves the instance as it was, where
+//!   the step moved the window too.
 //! - The contact track on a window returns the wheel–rail forces of the
 //!   contact track computed as a whole, within 1 % in the peaks.
 
@@ -20,7 +22,7 @@ mod support;
 
 use std::ptr;
 
-use fmi2::types::fmi2Status::{fmi2Error, fmi2OK};
+use fmi2::types::fmi2Status::{fmi2Discard, fmi2Error, fmi2OK};
 use fmi2::types::*;
 use support::{vr, Host};
 use track_fmu::exports::*;
@@ -224,6 +226,77 @@ fn restore_bytes(h: &Host, bytes: &[fmi2Byte]) {
         assert_eq!(fmi2SetFMUstate(h.c, copy), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(h.c, &mut copy), fmi2OK);
     }
+}
+
+/// [`state_bytes`] but for the state machine's phase (stepFailed after a
+/// failed step) and the checksum of the bytes, its last eight.
+fn state_bytes_but_phase(h: &Host) -> Vec<fmi2Byte> {
+    let mut bytes = state_bytes(h);
+    bytes.truncate(bytes.len() - 8);
+    bytes.remove(fmi2::serialize::PHASE_OFFSET);
+    bytes
+}
+
+/// A step of one substep that fails (wheel 1 pressing with 1e10 N, which
+/// would move the rail beyond the displacement limit) returns fmi2Discard
+/// and leaves the instance as it was: its saved state is the same bytes as
+/// that of an instance with the same inputs that did not take the step,
+/// at every step of 20 m of travel. The leading wheel starts at 65 m, 5.8
+/// m before the default window (100.8 m, 30 m margins) must move, so some
+/// of the failed steps moved the window first. The master then recovers
+/// by setting the state it saved before the step, as FMI 2.0 has it.
+/// The same on the track computed as a whole, over 50 steps.
+#[test]
+fn a_failed_step_leaves_the_instance_as_it_was() {
+    assert!(
+        failed_steps_leave_the_instance_as_it_was(true, 20.0) > 0,
+        "no failed step moved the window"
+    );
+    failed_steps_leave_the_instance_as_it_was(false, 50.0 * SPEED * DT);
+}
+
+/// The check of [`a_failed_step_leaves_the_instance_as_it_was`] over
+/// `travel` m, on the window or not; the failed steps that moved the
+/// window.
+fn failed_steps_leave_the_instance_as_it_was(window: bool, travel: f64) -> usize {
+    let lead = 65.0;
+    let failing = started(201.6, 103.32, window, lead);
+    let reference = started(201.6, 103.32, window, lead);
+    let mut moves_failed = 0;
+    for k in 0..(travel / SPEED / DT).round() as usize {
+        let t = k as f64 * DT;
+        for h in [&failing, &reference] {
+            place(h, lead + SPEED * (t + DT));
+            assert_eq!(h.set_real("wheel[1].F", 1e10), fmi2OK);
+        }
+        let mut saved = ptr::null_mut();
+        // SAFETY: a live, initialized instance; `saved` is freed below.
+        assert_eq!(unsafe { fmi2GetFMUstate(failing.c, &mut saved) }, fmi2OK);
+        let before = state_bytes_but_phase(&failing);
+        assert_eq!(step(&failing, t), fmi2Discard, "step {k}");
+        let after = state_bytes_but_phase(&failing);
+        assert!(
+            after == before,
+            "step {k}: the failed step changed the state"
+        );
+        assert!(after == state_bytes_but_phase(&reference), "step {k}");
+        // SAFETY: as above.
+        unsafe {
+            assert_eq!(fmi2SetFMUstate(failing.c, saved), fmi2OK);
+            fmi2FreeFMUstate(failing.c, &mut saved);
+        }
+        for h in [&failing, &reference] {
+            place(h, lead + SPEED * (t + DT));
+        }
+        let span_before = reference.get_real("window.start");
+        for h in [&failing, &reference] {
+            assert_eq!(step(h, t), fmi2OK, "step {k}: {:?}", h.messages());
+        }
+        if reference.get_real("window.start") != span_before {
+            moves_failed += 1;
+        }
+    }
+    moves_failed
 }
 
 /// An instance on the 10 080 m line with 20.16 m of mud pumping at
