@@ -28,7 +28,8 @@
 use crate::coupled::Coupled;
 use crate::error::ModelError;
 use crate::model::{ContactWheel, TrackModel, WheelLoad};
-use crate::params::{MudPumping, TrackParams};
+use crate::params::TrackParams;
+use crate::passage::centred_case;
 use crate::vehicle::{VehicleParams, WHEELS};
 use crate::vehicle_dynamics::{VehicleIntegrator, VehicleMotion};
 
@@ -96,18 +97,10 @@ const DIVERGED: f64 = 1e6;
 /// The track of the runs: 100.8 m, irregularity on, a zone of `mud` m
 /// centred on the monitoring section, internal step `dt` s.
 fn track(mud: f64, dt: f64) -> Result<TrackModel, ModelError> {
-    let centre = 5.04 * (100.8f64 / 10.08).floor() + 2.52;
     TrackModel::new(TrackParams {
-        track_length: 100.8,
-        monitor_x: centre,
-        mud_pumping: MudPumping {
-            start: centre - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
         irregularity_enabled: true,
         dt,
-        ..TrackParams::default()
+        ..centred_case(100.8, mud)
     })
 }
 

@@ -18,8 +18,7 @@
 use std::time::Instant;
 use track_subgrade::line::{LineTrack, WindowSettings};
 use track_subgrade::model::ContactWheel;
-use track_subgrade::params::MudPumping;
-use track_subgrade::passage::static_wheels;
+use track_subgrade::passage::{centred_case, static_wheels};
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{ModelError, TrackParams};
 
@@ -32,22 +31,19 @@ const NEAR: f64 = 50.0;
 /// The wheels' displacement with the contact, m: about their static one.
 const WHEEL_Z: f64 = 0.9e-3;
 
-fn line(mud: f64, monitor: f64, middle: f64) -> Result<LineTrack, ModelError> {
+/// The 1 km line with `mud` m of mud pumping centred at its middle, its
+/// monitoring section at `monitor` m (the middle if `None`).
+fn line(mud: f64, monitor: Option<f64>) -> Result<LineTrack, ModelError> {
+    let centred = centred_case(LENGTH, mud);
     LineTrack::new(TrackParams {
-        track_length: LENGTH,
-        monitor_x: monitor,
-        mud_pumping: MudPumping {
-            start: middle - 0.5 * mud,
-            length: mud,
-            ..TrackParams::default().mud_pumping
-        },
+        monitor_x: monitor.unwrap_or(centred.monitor_x),
         explicit_soil: true,
         window: WindowSettings {
             length: 100.8,
             rear_margin: 30.0,
             front_margin: 30.0,
         },
-        ..TrackParams::default()
+        ..centred
     })
 }
 
@@ -59,12 +55,8 @@ fn median_and_mean(mut times: Vec<f64>) -> (f64, f64) {
 }
 
 fn run(mud: f64, contact: bool) -> Result<(), ModelError> {
-    let period = TrackParams::default().slab_period();
-    let middle = period * (LENGTH / (2.0 * period)).floor() + 0.5 * period;
-    let mut lines = [
-        line(mud, middle, middle)?,
-        line(mud, LENGTH - 20.0, middle)?,
-    ];
+    let mut lines = [line(mud, None)?, line(mud, Some(LENGTH - 20.0))?];
+    let middle = lines[0].line().monitor_x;
     let vehicle = VehicleParams::default();
     let hertz = vehicle.hertz_coefficient();
     let held = |centre: f64| -> Vec<ContactWheel> {
