@@ -58,14 +58,8 @@ impl<T: Track> Coupled<T> {
         speed: f64,
         start_x: f64,
     ) -> Result<Self, ModelError> {
-        let none = WheelFlats::none(WHEELS);
-        Self::with_flats(
-            track,
-            vehicle,
-            speed,
-            start_x,
-            (none.length, none.x, [0.0; WHEELS]),
-        )
+        let no_flats = (WheelFlats::DEFAULT_LENGTH, 0.0, [0.0; WHEELS]);
+        Self::with_flats(track, vehicle, speed, start_x, no_flats)
     }
 
     /// [`Coupled::new`] with wheel flats of `length` m, each wheel's of
@@ -225,8 +219,9 @@ mod tests {
     use super::*;
     use crate::passage::centred_case;
 
-    /// A flat out of its range is refused before anything is computed,
-    /// by the FMUs' parameter name, the value and the range.
+    /// A flat out of its range is refused before the vehicle's
+    /// equilibrium is sought, by the FMUs' parameter name, the value and
+    /// the range.
     #[test]
     fn a_flat_out_of_range_is_refused_by_name() {
         let track = TrackModel::new(centred_case(60.48, 0.0)).expect("a track");

@@ -18,7 +18,7 @@
 use std::time::Instant;
 use track_subgrade::coupled::Coupled;
 use track_subgrade::passage::centred_case;
-use track_subgrade::vehicle::VehicleParams;
+use track_subgrade::vehicle::{VehicleParams, WHEELS};
 use track_subgrade::{TrackModel, TrackParams};
 
 /// Run-in distance excluded from the vehicle peaks, m.
@@ -39,7 +39,7 @@ fn main() {
         (arg(1, 6.3), arg(2, 250.0), arg(3, 1.0) > 0.5, arg(4, 100.8));
     let (approach, travel) = (arg(5, 30.0), arg(6, 60.0));
     let unilateral = arg(7, 0.0) > 0.5;
-    let mut depths = [0.0; 4];
+    let mut depths = [0.0; WHEELS];
     depths[0] = arg(8, 0.0);
     let flat = (arg(9, 0.05), arg(10, 0.0), depths);
     let p = TrackParams {

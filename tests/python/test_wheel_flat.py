@@ -149,54 +149,36 @@ def test_a_saved_state_carries_the_flats(contact):
         second.close()
 
 
-def test_the_contact_track_and_the_rail_in_vehicle_strike_the_same_flat():
+def test_the_flat_strikes_alike_in_either_fmu_and_in_the_monolithic_reference():
     """A 0.05 m, 0.36 mm flat on the leading wheel, its centre on the rail
     at the monitoring section, at 250 km/h with irregularity: once in the
-    contact track (the contact pair, plain Jacobi exchange) and once in
-    VehicleCRH2C (the iterative scheme of the force pair): two
-    implementations of the flat and two couplings. The peak wheel force
-    and the peak rail displacement at the section agree within 1 %, the
-    accuracy asked of the pair (tests/python/test_contact_pair.py, 0.07 %
-    measured without a flat): at the impact a force lagging one step of h
-    moves the 1000 kg wheel by dF h^2 / (2 m), about 3e-10 m for 60 kN,
-    against a Hertz compression of 1e-4 m."""
+    contact track (the contact pair, plain Jacobi exchange), once in
+    VehicleCRH2C (the iterative scheme of the force pair), and once in the
+    monolithic reference (`coupled_reference`, vehicle and track in one
+    scheme, the forces iterated to 1e-9 of the wheel load each step):
+    three implementations of the flat and three couplings. Against the
+    contact pair, the other two's peak wheel force and peak rail
+    displacement at the section agree within 1 %, the accuracy asked of
+    the pair (tests/python/test_contact_pair.py, 0.07 % measured without a
+    flat): at the impact a force lagging one step of h moves the 1000 kg
+    wheel by dF h^2 / (2 m), about 3e-10 m for 60 kN, against a Hertz
+    compression of 1e-4 m."""
     fmus = ROOT / "target" / "fmu"
     base = dict(mud_length=0.0, speed_kmh=250.0, approach=12.0, travel=5.0)
-    flat = {"wheel.flat.length": 0.05, "wheel.flat.x": Case().monitor_x,
-            "wheel[1].flat.depth": 0.05 ** 2 / (16 * 0.43)}
+    length, depth, x = 0.05, 0.05 ** 2 / (16 * 0.43), Case().monitor_x
+    flat = {"wheel.flat.length": length, "wheel.flat.x": x, "wheel[1].flat.depth": depth}
     in_track = run_contact(str(fmus / "TrackSubgradeContact.fmu"), str(fmus / "VehicleCRH2CForceIn.fmu"),
                            Case(**base, track_overrides=flat))
     in_vehicle = run(str(fmus / "TrackSubgrade.fmu"), str(fmus / "VehicleCRH2C.fmu"),
                      Case(**base, vehicle_overrides=flat), scheme="iterative")
-    peaks = [(max(h[n].max() for n in F), h["monitor.rail.z"].max()) for h in (in_track, in_vehicle)]
-    errors = [abs(a / b - 1) for a, b in zip(*peaks)]
-    print(f"peak force {peaks[0][0] / 1e3:.2f} vs {peaks[1][0] / 1e3:.2f} kN, rail at the section "
-          f"{peaks[0][1] * 1e3:.4f} vs {peaks[1][1] * 1e3:.4f} mm: {', '.join(f'{100 * e:.3f} %' for e in errors)}")
-    assert peaks[0][0] > 200e3, "the flat strikes"
-    assert max(errors) < 0.01
-
-
-def test_the_contact_pair_strikes_the_flat_as_the_monolithic_reference():
-    """The leading wheel's 0.05 m, 0.36 mm flat struck at the monitoring
-    section, at 250 km/h with irregularity: the contact pair (plain Jacobi
-    exchange at h = solver.dt) against the monolithic reference
-    (`coupled_reference`, vehicle and track in one scheme, the forces
-    iterated to 1e-9 of the wheel load each step). The peak wheel force
-    and the peak rail displacement at the section agree within 1 %, the
-    accuracy asked of the pair, for the reason the test above gives: the
-    force lagging one step moves the wheel by about 3e-10 m against a Hertz
-    compression of 1e-4 m."""
-    fmus = ROOT / "target" / "fmu"
-    length, depth = 0.05, 0.05 ** 2 / (16 * 0.43)
-    case = Case(mud_length=0.0, speed_kmh=250.0, approach=12.0, travel=5.0,
-                track_overrides={"wheel.flat.length": length, "wheel.flat.x": Case().monitor_x,
-                                 "wheel[1].flat.depth": depth})
-    pair = run_contact(str(fmus / "TrackSubgradeContact.fmu"), str(fmus / "VehicleCRH2CForceIn.fmu"), case)
-    reference = monolithic_reference(case, (depth, length, Case().monitor_x))
-    peaks = (max(pair[n].max() for n in F), pair["monitor.rail.z"].max())
-    expected = (reference["wheel_force_max_with_run_in"], reference["monitor_rail_max"])
-    errors = [abs(a / b - 1) for a, b in zip(peaks, expected)]
-    print(f"peak force {peaks[0] / 1e3:.2f} vs {expected[0] / 1e3:.2f} kN, rail at the section "
-          f"{peaks[1] * 1e3:.4f} vs {expected[1] * 1e3:.4f} mm: {', '.join(f'{100 * e:.3f} %' for e in errors)}")
-    assert expected[0] > 200e3, "the flat strikes in the reference"
-    assert max(errors) < 0.01
+    reference = monolithic_reference(Case(**base), (depth, length, x))
+    pair = (max(in_track[n].max() for n in F), in_track["monitor.rail.z"].max())
+    others = {"VehicleCRH2C": (max(in_vehicle[n].max() for n in F), in_vehicle["monitor.rail.z"].max()),
+              "monolithic": (reference["wheel_force_max_with_run_in"], reference["monitor_rail_max"])}
+    assert pair[0] > 200e3 and others["monolithic"][0] > 200e3, "the flat strikes"
+    for name, peaks in others.items():
+        errors = [abs(a / b - 1) for a, b in zip(pair, peaks)]
+        print(f"contact pair against {name}: peak force {pair[0] / 1e3:.2f} vs {peaks[0] / 1e3:.2f} kN, rail at "
+              f"the section {pair[1] * 1e3:.4f} vs {peaks[1] * 1e3:.4f} mm: "
+              f"{', '.join(f'{100 * e:.3f} %' for e in errors)}")
+        assert max(errors) < 0.01, name
