@@ -1,0 +1,78 @@
+"""The monitoring section's accelerations on the moving window against the
+whole line as one fixed track: the car at 250 km/h on smooth rail over
+intact track (the rolled study's case, 504 m line, 200 m approach, 340 m
+of travel, soil explicit), through libcosim and the shipped system file.
+Prints, for both, the peaks of the slab, base and subgrade accelerations
+at the section over the roll after the run-in, and for the window where
+the base acceleration's peak falls: the car centre's distance from the
+section, the window moves, and the largest value within 20 ms after each
+move that holds the section, against the largest within 10 m of the
+passage.
+
+    .venv/bin/python study/window_section.py
+
+Needs `cargo run --release -p fmu_build` first. About a minute.
+"""
+
+import numpy as np
+from libcosimpy.CosimEnums import CosimVariableType
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+
+from coupling import Case
+from libcosim_run import execution, ssp_values
+from rolling import H, SSP
+from study import RUN_IN
+from vehicle_figures import LONG
+
+SIGNALS = ["monitor.slab.a", "monitor.base.a", "monitor.subgrade.a", "window.start"]
+# After a move, the stretch in which its effect is looked for, steps (20 ms).
+AFTER = 200
+
+
+def history(window):
+    """The signals of one run, and the car centre's distance from the
+    section at each sample, m."""
+    case = Case(mud_length=0.0, speed_kmh=250.0, irregularity=False, seed=0, explicit_soil=True,
+                **{**LONG, "window": window})
+    speed = case.speed_kmh / 3.6
+    steps = int(round(case.travel / speed / H))
+    run, index, refs = execution(SSP, ssp_values(case))
+    log_output_level(CosimLogLevel.ERROR)
+    series = CosimObserver.create_time_series(buffer_size=steps + 1)
+    run.add_observer(observer=series)
+    for name in SIGNALS:
+        if not series.start_time_series(index["track"], refs["track"][name], CosimVariableType.REAL):
+            raise RuntimeError(f"libcosim does not record track.{name}")
+    if not run.step(step_count=steps):
+        raise RuntimeError("the run failed")
+    signals = {}
+    for name in SIGNALS:
+        times, _, values = series.time_series_real_samples(index["track"], refs["track"][name], from_step=1,
+                                                           sample_count=steps)
+        signals[name] = np.array(values)
+    travelled = np.array(times) * 1e-9 * speed
+    return signals, travelled, travelled - case.approach
+
+
+def main():
+    runs = {"window": history(True), "fixed track": history(False)}
+    print("smooth rail, intact track, 250 km/h, soil explicit: peaks at the section after the run-in, m/s2")
+    for label, (signals, travelled, _) in runs.items():
+        rolling = travelled >= RUN_IN
+        peaks = ", ".join(f"{name.split('.')[1]} {np.abs(signals[name][rolling]).max():.4f}" for name in SIGNALS[:3])
+        print(f"  {label:12s} {peaks}")
+    signals, travelled, centre = runs["window"]
+    base = np.abs(signals["monitor.base.a"])
+    base[travelled < RUN_IN] = 0.0
+    k = int(np.argmax(base))
+    print(f"window: the base acceleration's peak {base[k]:.4f} m/s2 with the car centre {centre[k]:+.1f} m from the "
+          f"section; within 10 m of it at most {base[np.abs(centre) < 10].max():.4f}")
+    for m in np.nonzero(np.diff(signals["window.start"]))[0] + 1:
+        after = base[m:m + AFTER].max()
+        if after > 0.0:
+            print(f"  move at {centre[m]:+6.1f} m: largest base acceleration in the 20 ms after it {after:.4f}")
+
+
+if __name__ == "__main__":
+    main()
