@@ -26,6 +26,21 @@ const HEADER: usize = 8 + 4 + 4 + 8;
 /// after the header (magic, version, input count, fingerprint).
 pub const PHASE_OFFSET: usize = HEADER;
 
+/// Bytes of the checksum that ends the serialized state.
+const CHECKSUM: usize = 8;
+
+/// The serialized state `bytes` without the state machine's phase and the
+/// checksum: what two states share when they differ in the phase alone (an
+/// instance after a discarded step and one that did not take it).
+pub fn without_phase_and_checksum(bytes: &[u8]) -> Vec<u8> {
+    let body = &bytes[..bytes.len().saturating_sub(CHECKSUM)];
+    let mut kept = body.to_vec();
+    if kept.len() > PHASE_OFFSET {
+        kept.remove(PHASE_OFFSET);
+    }
+    kept
+}
+
 /// Everything needed to put an instance back where it was.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SavedState<M: Fmu2Model> {
@@ -92,8 +107,8 @@ impl<M: Fmu2Model> SavedState<M> {
                 "format version {version}, this FMU reads version {FORMAT_VERSION}"
             ));
         }
-        let (body, tail) = bytes.split_at(bytes.len() - 8);
-        let mut sum = [0; 8];
+        let (body, tail) = bytes.split_at(bytes.len() - CHECKSUM);
+        let mut sum = [0; CHECKSUM];
         sum.copy_from_slice(tail);
         if fnv1a(body) != u64::from_le_bytes(sum) {
             return Err("checksum mismatch: the serialized state is damaged".to_owned());
@@ -195,5 +210,19 @@ impl<M: Fmu2Model> Instance<M> {
         self.time = saved.time;
         self.last_successful_time = saved.last_successful_time;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Of 40 numbered bytes, the phase's (at 24) and the last eight go.
+    #[test]
+    fn the_phase_and_the_checksum_are_left_out() {
+        let bytes: Vec<u8> = (0..40).collect();
+        let kept = without_phase_and_checksum(&bytes);
+        let expected: Vec<u8> = (0..32).filter(|&b| b != PHASE_OFFSET as u8).collect();
+        assert_eq!(kept, expected);
     }
 }

@@ -118,8 +118,8 @@ impl Slave {
 
     /// The instance's state as fmi2SerializeFMUstate writes it, but for
     /// the state machine's phase (stepFailed after a failed step) and the
-    /// checksum of the bytes, its last eight.
-    fn serialized(&self) -> Vec<fmi2Byte> {
+    /// checksum of the bytes.
+    fn serialized(&self) -> Vec<u8> {
         let mut state = ptr::null_mut();
         let mut size = 0;
         // SAFETY: a live instance; the state is freed before returning and
@@ -133,9 +133,8 @@ impl Slave {
                 fmi2OK
             );
             fmi2FreeFMUstate(self.c, &mut state);
-            bytes.truncate(bytes.len() - 8);
-            bytes.remove(fmi2::serialize::PHASE_OFFSET);
-            bytes
+            let bytes: Vec<u8> = bytes.iter().map(|&b| b as u8).collect();
+            fmi2::serialize::without_phase_and_checksum(&bytes)
         }
     }
 }

@@ -229,12 +229,10 @@ fn restore_bytes(h: &Host, bytes: &[fmi2Byte]) {
 }
 
 /// [`state_bytes`] but for the state machine's phase (stepFailed after a
-/// failed step) and the checksum of the bytes, its last eight.
-fn state_bytes_but_phase(h: &Host) -> Vec<fmi2Byte> {
-    let mut bytes = state_bytes(h);
-    bytes.truncate(bytes.len() - 8);
-    bytes.remove(fmi2::serialize::PHASE_OFFSET);
-    bytes
+/// failed step) and the checksum of the bytes.
+fn state_bytes_but_phase(h: &Host) -> Vec<u8> {
+    let bytes: Vec<u8> = state_bytes(h).iter().map(|&b| b as u8).collect();
+    fmi2::serialize::without_phase_and_checksum(&bytes)
 }
 
 /// A step of one substep that fails (wheel 1 pressing with 1e10 N, which
