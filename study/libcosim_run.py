@@ -38,3 +38,36 @@ def execution(ssp, values):
         else:
             run.real_initial_value(**args)
     return run, index, refs
+
+
+def recorded_run(ssp, values, signals, steps):
+    """`steps` steps of the SSP file `ssp` with `values` (as from
+    `ssp_values`), recording `signals`, (component, variable) pairs, at
+    every step. Returns the wall time of the set-up and the steps, s, the
+    sample times, s, and each signal's samples by variable name, as numpy
+    arrays; raises where libcosim does not record a signal or the run
+    fails."""
+    import time
+
+    import numpy as np
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    start = time.perf_counter()
+    run, index, refs = execution(ssp, values)
+    log_output_level(CosimLogLevel.ERROR)
+    series = CosimObserver.create_time_series(buffer_size=steps + 1)
+    run.add_observer(observer=series)
+    for component, name in signals:
+        if not series.start_time_series(index[component], refs[component][name], CosimVariableType.REAL):
+            raise RuntimeError(f"libcosim does not record {component}.{name}")
+    if not run.step(step_count=steps):
+        raise RuntimeError("the run failed")
+    wall = time.perf_counter() - start
+    history = {}
+    for component, name in signals:
+        times, _, samples = series.time_series_real_samples(index[component], refs[component][name],
+                                                            from_step=1, sample_count=steps)
+        history[name] = np.array(samples)
+    return wall, np.array(times) * 1e-9, history

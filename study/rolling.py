@@ -34,8 +34,6 @@ import tempfile
 import time
 import zipfile
 
-import numpy as np
-
 from coupling import Case
 from study import PAPER_LIMITS, QUANTITIES, SPANS, SPEEDS, THRESHOLDS, limiting_length, peaks
 from vehicle_figures import LONG
@@ -70,37 +68,21 @@ def static_wheel_load(ssp):
 def run_case(ssp_bytes, case, load):
     """One run of `case` on a worker (the SSP arrives as bytes) for a car of
     static wheel load `load` N: its peaks, SI units, and wall time, s."""
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    from libcosim_run import execution, ssp_values
+    from libcosim_run import recorded_run, ssp_values
 
     speed = case.speed_kmh / 3.6
     steps = int(round(case.travel / speed / H))
+    signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
     with tempfile.TemporaryDirectory() as tmp:
         path = pathlib.Path(tmp) / "VehicleTrackContact.ssp"
         path.write_bytes(ssp_bytes)
-        start = time.perf_counter()
-        run, index, refs = execution(path, ssp_values(case))
-        log_output_level(CosimLogLevel.ERROR)
-        series = CosimObserver.create_time_series(buffer_size=steps + 1)
-        run.add_observer(observer=series)
-        signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
-        for component, name in signals:
-            if not series.start_time_series(index[component], refs[component][name], CosimVariableType.REAL):
-                raise RuntimeError(f"{case}: libcosim does not record {component}.{name}")
-        if not run.step(step_count=steps):
-            raise RuntimeError(f"{case}: the run failed")
-        wall = time.perf_counter() - start
-        history = {}
-        for component, name in signals:
-            times, _, values = series.time_series_real_samples(index[component], refs[component][name],
-                                                                from_step=1, sample_count=steps)
-            history[name] = np.array(values)
-        history["time"] = np.array(times) * 1e-9
-    if len(history["time"]) < steps - 1:
-        raise RuntimeError(f"{case}: {len(history['time'])} samples of {steps} steps")
+        try:
+            wall, times, history = recorded_run(path, ssp_values(case), signals, steps)
+        except RuntimeError as e:
+            raise RuntimeError(f"{case}: {e}") from e
+    history["time"] = times
+    if len(times) < steps - 1:
+        raise RuntimeError(f"{case}: {len(times)} samples of {steps} steps")
     return {"case": case, "wall": wall, **peaks(history, load, speed)}
 
 

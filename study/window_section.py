@@ -15,12 +15,9 @@ Needs `cargo run --release -p fmu_build` first. About a minute.
 """
 
 import numpy as np
-from libcosimpy.CosimEnums import CosimVariableType
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
 
 from coupling import Case
-from libcosim_run import execution, ssp_values
+from libcosim_run import recorded_run, ssp_values
 from rolling import H, SSP
 from study import RUN_IN
 from vehicle_figures import LONG
@@ -31,27 +28,14 @@ AFTER = 200
 
 
 def history(window):
-    """The signals of one run, and the car centre's distance from the
-    section at each sample, m."""
+    """The signals of one run, the distance the car centre has travelled,
+    and its distance from the section, at each sample, m."""
     case = Case(mud_length=0.0, speed_kmh=250.0, irregularity=False, seed=0, explicit_soil=True,
                 **{**LONG, "window": window})
     speed = case.speed_kmh / 3.6
     steps = int(round(case.travel / speed / H))
-    run, index, refs = execution(SSP, ssp_values(case))
-    log_output_level(CosimLogLevel.ERROR)
-    series = CosimObserver.create_time_series(buffer_size=steps + 1)
-    run.add_observer(observer=series)
-    for name in SIGNALS:
-        if not series.start_time_series(index["track"], refs["track"][name], CosimVariableType.REAL):
-            raise RuntimeError(f"libcosim does not record track.{name}")
-    if not run.step(step_count=steps):
-        raise RuntimeError("the run failed")
-    signals = {}
-    for name in SIGNALS:
-        times, _, values = series.time_series_real_samples(index["track"], refs["track"][name], from_step=1,
-                                                           sample_count=steps)
-        signals[name] = np.array(values)
-    travelled = np.array(times) * 1e-9 * speed
+    _, times, signals = recorded_run(SSP, ssp_values(case), [("track", name) for name in SIGNALS], steps)
+    travelled = times * speed
     return signals, travelled, travelled - case.approach
 
 
