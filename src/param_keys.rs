@@ -144,6 +144,8 @@ pub enum TrackParam {
     WindowRearMargin,
     /// `TrackParams::window.front_margin`, m.
     WindowFrontMargin,
+    /// `TrackParams::window.section_margin`, m.
+    WindowSectionMargin,
     /// `TrackParams::explicit_soil`.
     ExplicitSoil,
 }

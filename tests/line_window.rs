@@ -16,6 +16,9 @@ use track_subgrade::{ModelError, TrackModel, TrackParams, WheelLoad};
 
 const MONITOR: f64 = 103.32;
 const SPEED: f64 = 250.0 / 3.6;
+/// The passage: the car centre within the car's length (25 m) and 5 m
+/// of the section, m.
+const PASSAGE: f64 = 30.0;
 
 fn line(length: f64) -> TrackParams {
     TrackParams {
@@ -35,6 +38,17 @@ fn settings() -> WindowSettings {
         length: 100.8,
         rear_margin: 30.0,
         front_margin: 30.0,
+        section_margin: 60.0,
+    }
+}
+
+/// [`settings`] with the window's ends following the wheels alone: the
+/// section margin would hold most of a short line in the window while
+/// the car is on it, and these tests need moves.
+fn following_the_wheels() -> WindowSettings {
+    WindowSettings {
+        section_margin: 0.0,
+        ..settings()
     }
 }
 
@@ -84,6 +98,7 @@ fn with_the_unilateral_contact_too() {
         length: 151.2,
         rear_margin: 50.0,
         front_margin: 50.0,
+        ..WindowSettings::default()
     };
     passage_on_a_window_against_the_fixed_track(
         TrackParams {
@@ -151,16 +166,32 @@ fn a_zone_longer_than_the_windows_room_is_modelled_whole() {
     );
 }
 
-/// The car's static loads at 250 km/h over the line `p`, whose section is
-/// at [`MONITOR`]: the peaks at the section on a moving window against
-/// the fixed track, while the car is within 30 m of it; the window moves
-/// at least `moves` times on the way.
+/// The car's static loads at 250 km/h over the line `p`: the peaks at
+/// the section on a moving window against the fixed track, while the car
+/// is within [`PASSAGE`] of the section; the window moves at least
+/// `moves` times on the way.
 fn passage_on_a_window_against_the_fixed_track(
     p: TrackParams,
     window: WindowSettings,
     moves: usize,
 ) {
-    let (first, last) = (50.0, 140.0);
+    peaks_on_a_window_against_the_fixed_track(p, window, moves, PASSAGE);
+}
+
+/// The car's static loads at 250 km/h over the line `p`, from 53.32 m
+/// before its section (or 10 m before `before`) to [`PASSAGE`] past it:
+/// the peaks at the section on a moving window against the fixed track,
+/// while the car centre is less than `before` before the section or
+/// within [`PASSAGE`] past it; the window moves at least `moves` times on
+/// the way.
+fn peaks_on_a_window_against_the_fixed_track(
+    p: TrackParams,
+    window: WindowSettings,
+    moves: usize,
+    before: f64,
+) {
+    let monitor = p.monitor_x;
+    let (first, last) = (monitor - (before + 10.0).max(53.32), monitor + 36.68);
     let mut fixed = TrackModel::new(p.clone()).unwrap();
     let mut moving = LineTrack::new(TrackParams {
         window,
@@ -176,8 +207,7 @@ fn passage_on_a_window_against_the_fixed_track(
         let w = wheels_at(centre);
         fixed.step(p.dt, &w).unwrap();
         moving.step(p.dt, &w).unwrap();
-        // The passage: the car within its length and 5 m of the section.
-        if (centre - MONITOR).abs() > 30.0 {
+        if centre - monitor > PASSAGE || monitor - centre > before {
             continue;
         }
         raise_peaks(&mut peak_fixed, &fixed.section());
@@ -198,6 +228,33 @@ fn passage_on_a_window_against_the_fixed_track(
     }
 }
 
+/// A section enters the window at its front end, beside nodes that start
+/// at rest, and each move takes that end away again: on intact track,
+/// where the section's own accelerations are small, the transients of a
+/// window end near it would show (with a section margin of 0 m the base
+/// acceleration's peak over this run is 2.4 times the fixed track's and
+/// the slab's 3.4 % high). The
+/// window keeps its ends a section margin from the section while the car
+/// nears it, so its peaks from 100 m before the section keep the
+/// window's accuracy. Soil explicit, as in the rolled study.
+#[test]
+fn a_window_keeps_its_ends_away_from_a_section_the_car_nears() {
+    let p = TrackParams {
+        track_length: 302.4,
+        monitor_x: 204.12,
+        explicit_soil: true,
+        ..line(201.6)
+    };
+    let p = TrackParams {
+        mud_pumping: MudPumping {
+            length: 0.0,
+            ..p.mud_pumping
+        },
+        ..p
+    };
+    peaks_on_a_window_against_the_fixed_track(p, settings(), 3, 100.0);
+}
+
 #[test]
 fn the_window_holds_as_many_dofs_on_a_100_km_line_as_on_a_short_one() {
     let dofs = |length: f64| {
@@ -206,7 +263,7 @@ fn the_window_holds_as_many_dofs_on_a_100_km_line_as_on_a_short_one() {
             ..line(length)
         })
         .unwrap();
-        moving.equilibrate(&wheels_at(150.0)).unwrap();
+        moving.equilibrate(&wheels_at(300.0)).unwrap();
         (moving.model().dof_count(), moving.span())
     };
     let (short, span_short) = dofs(403.2);
@@ -225,7 +282,7 @@ fn a_window_has_the_node_columns_of_the_line_on_its_stretch() {
     let p = line(201.6);
     let columns = track_subgrade::mesh::Mesh::columns(&p).unwrap();
     let mut moving = LineTrack::new(TrackParams {
-        window: settings(),
+        window: following_the_wheels(),
         ..p.clone()
     })
     .unwrap();
@@ -259,7 +316,7 @@ fn a_window_has_the_node_columns_of_the_line_on_its_stretch() {
 fn a_state_taken_before_a_move_restores_across_it() {
     let p = line(201.6);
     let mut moving = LineTrack::new(TrackParams {
-        window: settings(),
+        window: following_the_wheels(),
         ..p.clone()
     })
     .unwrap();
@@ -319,7 +376,7 @@ fn wheels_beyond_the_line_or_the_windows_reach_are_errors_that_change_nothing() 
         other => panic!("{other:?}"),
     }
     let mut spread = wheels_at(60.02);
-    spread[0].x = spread[3].x + 60.0;
+    spread[0].x = spread[3].x + 140.0;
     match moving.step(p.dt, &spread) {
         Err(ModelError::InvalidInput {
             valid: InputValid::WithinWindow { .. },
@@ -366,6 +423,10 @@ fn unusable_lines_and_window_settings_are_refused() {
             front_margin: f64::NAN,
             ..settings()
         },
+        WindowSettings {
+            section_margin: f64::INFINITY,
+            ..settings()
+        },
     ] {
         let refused = LineTrack::new(TrackParams {
             window: bad,
@@ -376,7 +437,7 @@ fn unusable_lines_and_window_settings_are_refused() {
             matches!(
                 p,
                 track_subgrade::error::Param::Track(
-                    WindowLength | WindowRearMargin | WindowFrontMargin
+                    WindowLength | WindowRearMargin | WindowFrontMargin | WindowSectionMargin
                 )
             )
         };
@@ -458,7 +519,7 @@ fn a_failed_contact_step_is_undone_even_where_it_moved_the_window() {
     };
     let started = || {
         let mut line = LineTrack::new(TrackParams {
-            window: settings(),
+            window: following_the_wheels(),
             ..p.clone()
         })
         .unwrap();

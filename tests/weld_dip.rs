@@ -66,6 +66,7 @@ fn the_profile_is_the_cosine_dip_on_a_track_and_on_a_window() {
             length: 100.8,
             rear_margin: 30.0,
             front_margin: 30.0,
+            ..WindowSettings::default()
         },
         ..track(1008.0, true)
     })

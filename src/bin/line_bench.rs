@@ -57,6 +57,7 @@ fn one_line(length: f64, explicit_soil: bool) -> Result<(), ModelError> {
         length: 100.8,
         rear_margin: 30.0,
         front_margin: 30.0,
+        ..WindowSettings::default()
     };
     let vehicle = VehicleParams::default();
     let first = centre - RUN;

@@ -42,6 +42,7 @@ fn line(mud: f64, monitor: Option<f64>) -> Result<LineTrack, ModelError> {
             length: 100.8,
             rear_margin: 30.0,
             front_margin: 30.0,
+            ..WindowSettings::default()
         },
         ..centred
     })

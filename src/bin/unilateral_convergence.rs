@@ -100,11 +100,13 @@ fn main() -> Result<(), ModelError> {
             length: 100.8,
             rear_margin: 30.0,
             front_margin: 30.0,
+            ..WindowSettings::default()
         },
         WindowSettings {
             length: 151.2,
             rear_margin: 50.0,
             front_margin: 50.0,
+            ..WindowSettings::default()
         },
     ];
     println!("\nwindows against the fixed track at the same step, error of each peak:");

@@ -1,7 +1,8 @@
 //! How long the moving window's margins must be. The car's four static
 //! wheel loads cross 6.3 m of mud pumping at 250 km/h on a 302.4 m line,
 //! computed on the whole line as one fixed track and then on windows
-//! with several margins. Prints, per run, the largest relative error of
+//! with several margins, and section margins (0 m: the window's ends
+//! follow the wheels alone). Prints, per run, the largest relative error of
 //! the peak displacements (rail, slab, base) and the errors of the peak
 //! accelerations (slab, base, subgrade) at the monitoring section
 //! against the fixed track, the window models built and moves made, and
@@ -9,7 +10,8 @@
 //! lengthened by 100.8 m beyond the line's far end: how much the
 //! reference depends on its own ends. Then the paper's reference case:
 //! the car coupled with the track over irregular rail, on the fixed track
-//! and on the window of 100.8 m with 30 m margins.
+//! and on the default window (100.8 m, 30 m margins, 60 m section
+//! margin).
 //!
 //! The peaks are those of the passage, while the car centre is within
 //! [`PASSAGE`] of the section; the car starts 164 m before it, so that
@@ -149,11 +151,12 @@ fn coupled_comparison(p: &TrackParams, settings: WindowSettings) -> Result<(), M
     })?)?;
     println!(
         "\nthe car coupled with the track, irregularity seed 1: fixed track {LINE} m \
-         ({:.3} ms per step) against the window {} m, margins {} m and {} m ({:.3} ms per step)",
+         ({:.3} ms per step) against the window {} m, margins {} m and {} m, section margin {} m ({:.3} ms per step)",
         fixed_step * 1e3,
         settings.length,
         settings.rear_margin,
         settings.front_margin,
+        settings.section_margin,
         moving_step * 1e3
     );
     let names = [
@@ -190,8 +193,8 @@ fn main() -> Result<(), ModelError> {
         reference[5]
     );
     println!(
-        "{:>24} {:>9} {:>9} {:>9} {:>9} {:>7} {:>6} {:>8}",
-        "window, rear, front (m)",
+        "{:>29} {:>9} {:>9} {:>9} {:>9} {:>7} {:>6} {:>8}",
+        "window, rear, front, sect (m)",
         "disp err",
         "slab a",
         "base a",
@@ -202,7 +205,7 @@ fn main() -> Result<(), ModelError> {
     );
     let row = |label: String, e: [f64; 4], builds: String, moves: String, step: f64| {
         println!(
-            "{label:>24} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% {builds:>7} {moves:>6} {:>8.3}",
+            "{label:>29} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% {builds:>7} {moves:>6} {:>8.3}",
             e[0],
             e[1],
             e[2],
@@ -224,15 +227,18 @@ fn main() -> Result<(), ModelError> {
         "-".into(),
         step,
     );
-    for (length, rear, front) in [
-        (80.64, 20.0, 20.0),
-        (100.8, 30.0, 30.0),
-        (120.96, 40.0, 40.0),
+    for (length, rear, front, section) in [
+        (80.64, 20.0, 20.0, 0.0),
+        (100.8, 30.0, 30.0, 0.0),
+        (120.96, 40.0, 40.0, 0.0),
+        (100.8, 30.0, 30.0, 30.0),
+        (100.8, 30.0, 30.0, 60.0),
     ] {
         let settings = WindowSettings {
             length,
             rear_margin: rear,
             front_margin: front,
+            section_margin: section,
         };
         let mut moving = LineTrack::new(TrackParams {
             window: settings,
@@ -247,19 +253,12 @@ fn main() -> Result<(), ModelError> {
             dt,
         )?;
         row(
-            format!("{length:.2} {rear:.1} {front:.1}"),
+            format!("{length:.2} {rear:.1} {front:.1} {section:.1}"),
             errors(&peaks, &reference),
             moving.builds().to_string(),
             moving.moves().to_string(),
             step,
         );
     }
-    coupled_comparison(
-        &p,
-        WindowSettings {
-            length: 100.8,
-            rear_margin: 30.0,
-            front_margin: 30.0,
-        },
-    )
+    coupled_comparison(&p, WindowSettings::default())
 }

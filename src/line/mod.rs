@@ -216,8 +216,9 @@ impl LineTrack {
     }
 
     /// Checks `wheels` (line positions) against the line and moves the
-    /// window, if needed, so that the loaded ones keep their margins and
-    /// every mud-pumping zone near them is modelled; on error nothing
+    /// window, if needed, so that the loaded ones keep their margins, a
+    /// monitoring section near them keeps its own, and every mud-pumping
+    /// zone near them is modelled ([`window::reach`]); on error nothing
     /// changes.
     pub fn place(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
         check_wheels(wheels, self.line.track_length)?;
@@ -231,9 +232,10 @@ impl LineTrack {
             return Ok(());
         }
         let s = &self.settings;
-        let reach = (lo - s.rear_margin, hi + s.front_margin);
+        let reach = window::reach(&self.line, s, lo, hi);
         let fits = |span: &Span| {
             window::keeps_margins(&self.line, s, span, lo, hi)
+                && window::holds_sections_near(&self.line, s, span, lo, hi)
                 && window::models_zones_near(&self.line, span, reach.0, reach.1)
         };
         if fits(&self.span) {

@@ -40,14 +40,49 @@ pub fn span_at(line: &TrackParams, k: usize, periods: usize) -> Span {
     }
 }
 
+/// The stretch of line, m, a window must model for loaded wheels in
+/// [`lo`, `hi`] m: the wheels with their margins, and every monitoring
+/// section near them ([`sections_near`]) with its section margin either
+/// side. A window that moves while the wheels pass a section so keeps
+/// its ends, and the transients a move starts there, that far from it.
+pub fn reach(line: &TrackParams, settings: &WindowSettings, lo: f64, hi: f64) -> (f64, f64) {
+    let margin = settings.section_margin;
+    sections_near(line, settings, lo, hi)
+        .fold(wheels_reach(settings, lo, hi), |(rear, front), x| {
+            (rear.min(x - margin), front.max(x + margin))
+        })
+}
+
+/// The wheels in [`lo`, `hi`] m with their margins, m.
+fn wheels_reach(settings: &WindowSettings, lo: f64, hi: f64) -> (f64, f64) {
+    (lo - settings.rear_margin, hi + settings.front_margin)
+}
+
+/// The monitoring sections, m (the scalar one and a line file's), whose
+/// stretch of the section margin either side overlaps the loaded wheels
+/// in [`lo`, `hi`] m with their margins.
+fn sections_near<'a>(
+    line: &'a TrackParams,
+    settings: &WindowSettings,
+    lo: f64,
+    hi: f64,
+) -> impl Iterator<Item = f64> + 'a {
+    let margin = settings.section_margin;
+    let (rear, front) = wheels_reach(settings, lo, hi);
+    std::iter::once(line.monitor_x)
+        .chain(line.features.monitors.iter().map(|m| m.item))
+        .filter(move |x| x + margin >= rear && x - margin <= front)
+}
+
 /// The window for loaded wheels in [`lo`, `hi`] m, as (start, slab
 /// periods): it starts at [`start_for`] and spans `settings.length`, or
-/// more where that window would not model a mud-pumping zone within the
-/// margins of the wheels whole, or where taking in a zone behind the
-/// wheels pulled its start back so far that the foremost wheel loses its
-/// front margin. It then ends a slab period past such zones, and the
-/// wheels keep at least the margins they would keep on intact track. So a
-/// zone near the wheels is modelled whole whatever its length; a train
+/// more where that window would not end a section margin past a
+/// monitoring section in the [`reach`], or would not model a mud-pumping zone
+/// within the reach whole, or where taking in a zone or a section behind
+/// the wheels pulled its start back so far that the foremost wheel loses
+/// its front margin. It then ends a slab period past such zones, and the
+/// wheels keep at least the margins they would keep on intact track. So
+/// a zone near the wheels is modelled whole whatever its length; a train
 /// longer than the window less its margins still does not fit.
 pub fn window_for(
     line: &TrackParams,
@@ -57,15 +92,17 @@ pub fn window_for(
 ) -> (usize, usize) {
     let period = line.slab_period();
     let least = least_periods(line, settings);
-    let start = start_for(line, settings, lo);
+    let reach = reach(line, settings, lo, hi);
+    let start = start_for(line, lo, reach.0);
     let on_period = |x: f64| (x / period - 1e-9).ceil() * period;
-    let for_wheels = (clamp_start(line, lo - settings.rear_margin) + least) as f64 * period;
-    let reach = (lo - settings.rear_margin, hi + settings.front_margin);
+    let (wheels_rear, wheels_front) = wheels_reach(settings, lo, hi);
+    let for_wheels = (clamp_start(line, wheels_rear) + least) as f64 * period;
     let end = line
         .defect_zones()
         .filter(|z| z.end() >= reach.0 && z.start <= reach.1)
         .map(|z| z.end() + period)
-        .fold(for_wheels.min(on_period(reach.1)), f64::max);
+        .chain((reach.1 > wheels_front).then(|| on_period(reach.1)))
+        .fold(for_wheels.min(on_period(wheels_front)), f64::max);
     let periods = ((end - start as f64 * period) / period - 1e-9).ceil() as usize;
     (start, periods.max(least).min(line_periods(line) - start))
 }
@@ -110,13 +147,12 @@ pub fn last_start(line: &TrackParams) -> usize {
     ((periods - 2.0).floor().max(0.0)) as usize
 }
 
-/// The slab period the window starts at for loaded wheels from `lo` m:
-/// the rearmost one at least the rear margin from the start, and every
-/// mud-pumping zone within the rear margin at least a slab period from it
-/// (so that the window models it whole).
-pub fn start_for(line: &TrackParams, settings: &WindowSettings, lo: f64) -> usize {
+/// The slab period the window starts at for loaded wheels from `lo` m
+/// and a reach from `rear` m ([`reach`]): the rearmost one at or before
+/// `rear`, and every mud-pumping zone across it at least a slab period
+/// from it (so that the window models it whole).
+fn start_for(line: &TrackParams, lo: f64, mut rear: f64) -> usize {
     let period = line.slab_period();
-    let mut rear = lo - settings.rear_margin;
     // Moving the start back to take in one zone can reach the next one
     // behind it; the zones are finite, so this ends.
     while let Some(zone) = line
@@ -176,6 +212,26 @@ pub fn keeps_margins(
     let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin;
     let front_ok = at_line_end(line, span) || span.end() - hi >= settings.front_margin;
     rear_ok && front_ok
+}
+
+/// Whether the window holds every monitoring section near loaded wheels
+/// in [`lo`, `hi`] m ([`sections_near`]) with its section margin either
+/// side (a margin cut by the line's end is kept by the line's end). The
+/// bounds are judged to a micrometre: [`window_for`] rounds them to slab
+/// periods.
+pub fn holds_sections_near(
+    line: &TrackParams,
+    settings: &WindowSettings,
+    span: &Span,
+    lo: f64,
+    hi: f64,
+) -> bool {
+    const SLACK: f64 = 1e-6;
+    let margin = settings.section_margin;
+    sections_near(line, settings, lo, hi).all(|x| {
+        (span.start == 0.0 || span.start <= x - margin + SLACK)
+            && (at_line_end(line, span) || span.end() >= x + margin - SLACK)
+    })
 }
 
 /// Whether `zone` lies in the window with a slab period of intact track

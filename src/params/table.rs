@@ -106,6 +106,7 @@ pub const REAL_PARAMETERS: &[RealParameter<TrackParams, TrackParam>] = &[
     real!(WindowRearMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.rear_margin),
     real!(WindowFrontMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.front_margin),
     real!(SoilMaxHeight, "m", Range::open_above(0.01, true), soil_max_height),
+    real!(WindowSectionMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.section_margin),
 ];
 
 /// All Integer parameters.

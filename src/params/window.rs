@@ -10,6 +10,11 @@ pub struct WindowSettings {
     pub rear_margin: f64,
     /// Track kept ahead of the foremost loaded wheel, m.
     pub front_margin: f64,
+    /// Track kept either side of a monitoring section whose stretch of
+    /// this much either side comes within the wheels' margins, m: the
+    /// window's ends, and the transients a move starts there, stay this
+    /// far from the section while the wheels pass it.
+    pub section_margin: f64,
 }
 
 impl Default for WindowSettings {
@@ -21,6 +26,7 @@ impl Default for WindowSettings {
             length: 100.8,
             rear_margin: 30.0,
             front_margin: 30.0,
+            section_margin: 60.0,
         }
     }
 }

@@ -162,7 +162,8 @@ fn outputs_after(h: &Host, from: usize, steps: usize, lead: f64) -> Vec<Vec<f64>
 
 #[test]
 fn a_state_saved_before_a_move_restores_bitwise() {
-    let (length, monitor, lead) = (10_080.0, 5042.52, 5000.0);
+    // The section (and its zone) 2 km ahead, beyond the section margin.
+    let (length, monitor, lead) = (10_080.0, 7058.52, 5000.0);
     let h = started(length, monitor, true, lead);
     outputs_after(&h, 0, 100, lead);
     let mut state = ptr::null_mut();
@@ -239,9 +240,10 @@ fn state_bytes_but_phase(h: &Host) -> Vec<u8> {
 /// would move the rail beyond the displacement limit) returns fmi2Discard
 /// and leaves the instance as it was: its saved state is the same bytes as
 /// that of an instance with the same inputs that did not take the step,
-/// at every step of 20 m of travel. The leading wheel starts at 65 m, 5.8
-/// m before the default window (100.8 m, 30 m margins) must move, so some
-/// of the failed steps moved the window first. The master then recovers
+/// at every step of 20 m of travel. The leading wheel starts at 65 m of a
+/// 403.2 m line, 5.8 m before the default window (100.8 m, 30 m margins)
+/// must move, with the section beyond its margin at 304.92 m, so some of
+/// the failed steps moved the window first. The master then recovers
 /// by setting the state it saved before the step, as FMI 2.0 has it.
 /// The same on the track computed as a whole, over 50 steps.
 #[test]
@@ -258,8 +260,8 @@ fn a_failed_step_leaves_the_instance_as_it_was() {
 /// window.
 fn failed_steps_leave_the_instance_as_it_was(window: bool, travel: f64) -> usize {
     let lead = 65.0;
-    let failing = started(201.6, 103.32, window, lead);
-    let reference = started(201.6, 103.32, window, lead);
+    let failing = started(403.2, 304.92, window, lead);
+    let reference = started(403.2, 304.92, window, lead);
     let mut moves_failed = 0;
     for k in 0..(travel / SPEED / DT).round() as usize {
         let t = k as f64 * DT;

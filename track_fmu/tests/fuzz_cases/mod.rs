@@ -320,7 +320,14 @@ pub fn parameter_set(data: &[u8]) -> bool {
             }
         }
     }
-    let valid = params.validate().is_ok() && policy.validate().is_ok();
+    // A line on a moving window is checked as a line (its length may pass
+    // the longest whole track).
+    let checked = if params.window_enabled {
+        params.validate_as_line()
+    } else {
+        params.validate()
+    };
+    let valid = checked.is_ok() && policy.validate().is_ok();
     if valid && params.estimated_dofs() > MAX_BUILT_DOFS {
         return false;
     }
