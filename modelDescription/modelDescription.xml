@@ -475,7 +475,7 @@
     <ScalarVariable name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows, whose intact-track subgrade velocity is 6 % high against a mesh finer everywhere; 0.3 m brings every dynamic peak&apos;s part below 100 Hz within 1.1 % of it, at 2.5 times the cost per step" causality="parameter" variability="fixed" initial="exact">
       <Real start="100" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="window.sectionMargin" valueReference="1056" description="Track the moving window keeps either side of a monitoring section while the wheels pass it: from when their front margin reaches this far before the section until their rear margin is this far past it, so that no window end, and no transient a move starts there, comes nearer (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.sectionMargin" valueReference="1056" description="Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window&apos;s ends follow the wheels alone (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="60" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">

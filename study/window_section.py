@@ -12,7 +12,7 @@ within 20 ms after each move that holds the section.
 
     .venv/bin/python study/window_section.py
 
-Needs `cargo run --release -p fmu_build` first. About three minutes.
+Needs `cargo run --release -p fmu_build` first. About a minute and a half.
 """
 
 import numpy as np
@@ -42,15 +42,15 @@ def history(window, section_margin=None):
     values = ssp_values(case)
     if section_margin is not None:
         values["track.window.sectionMargin"] = section_margin
-    _, times, signals = recorded_run(SSP, values, [("track", name) for name in SIGNALS], steps)
+    wall, times, signals = recorded_run(SSP, values, [("track", name) for name in SIGNALS], steps)
     travelled = times * speed
-    return signals, travelled, travelled - case.approach
+    return signals, travelled, travelled - case.approach, wall
 
 
-def peaks(label, signals, travelled):
+def peaks(label, signals, travelled, wall):
     rolling = travelled >= RUN_IN
     values = ", ".join(f"{name.split('.')[1]} {np.abs(signals[name][rolling]).max():.4f}" for name in SIGNALS[:3])
-    print(f"  {label:22s} {values}")
+    print(f"  {label:22s} {values}; the run {wall:.1f} s")
 
 
 def moves(signals, travelled, centre):
@@ -67,11 +67,11 @@ def moves(signals, travelled, centre):
 
 def main():
     print("smooth rail, intact track, 250 km/h, soil explicit: peaks at the section after the run-in, m/s2")
-    signals, travelled, _ = history(False)
-    peaks("fixed track", signals, travelled)
+    signals, travelled, _, wall = history(False)
+    peaks("fixed track", signals, travelled, wall)
     for margin in SECTION_MARGINS:
-        signals, travelled, centre = history(True, margin)
-        peaks(f"window, section {margin:g} m", signals, travelled)
+        signals, travelled, centre, wall = history(True, margin)
+        peaks(f"window, section {margin:g} m", signals, travelled, wall)
         moves(signals, travelled, centre)
 
 

@@ -58,20 +58,28 @@ fn wheels_reach(settings: &WindowSettings, lo: f64, hi: f64) -> (f64, f64) {
     (lo - settings.rear_margin, hi + settings.front_margin)
 }
 
-/// The monitoring sections, m (the scalar one and a line file's), whose
-/// stretch of the section margin either side overlaps the loaded wheels
-/// in [`lo`, `hi`] m with their margins.
+/// The monitoring sections, m (the scalar one and a line file's), from
+/// the start of the window of `window.length` that the wheels in [`lo`,
+/// `hi`] m would get on intact track to the front margin past its end. A
+/// section so comes near a front margin before that window's end reaches
+/// it, and the window then holds it with its section margin until the
+/// wheels' own window starts past it: it enters the window a section
+/// margin from the front end, with the end it replaces about a front
+/// margin before it, and leaves it behind the start. A section margin of
+/// 0 m holds none: the window's ends then follow the wheels alone.
 fn sections_near<'a>(
     line: &'a TrackParams,
     settings: &WindowSettings,
     lo: f64,
     hi: f64,
 ) -> impl Iterator<Item = f64> + 'a {
-    let margin = settings.section_margin;
-    let (rear, front) = wheels_reach(settings, lo, hi);
+    let start = clamp_start(line, wheels_reach(settings, lo, hi).0);
+    let own = span_at(line, start, least_periods(line, settings));
+    let front_margin = settings.front_margin;
+    let held = settings.section_margin > 0.0;
     std::iter::once(line.monitor_x)
         .chain(line.features.monitors.iter().map(|m| m.item))
-        .filter(move |x| x + margin >= rear && x - margin <= front)
+        .filter(move |&x| held && x >= own.start && x <= own.end() + front_margin)
 }
 
 /// The window for loaded wheels in [`lo`, `hi`] m, as (start, slab
@@ -200,8 +208,15 @@ fn at_line_end(line: &TrackParams, span: &Span) -> bool {
     span.end() >= line.track_length - 1e-9
 }
 
+/// How far, m, a wheel's or a section's margin may fall short of a
+/// window end and still count as kept: [`window_for`] rounds the ends to
+/// slab periods, which can leave them a few ulp short of the margin they
+/// were rounded from (287.52 + 30 m on periods of 5.04 m).
+const SLACK: f64 = 1e-6;
+
 /// Whether the window keeps the margins around loaded wheels in [`lo`,
-/// `hi`] m (a margin cut by the line's end is kept by the line's end).
+/// `hi`] m (a margin cut by the line's end is kept by the line's end),
+/// to [`SLACK`].
 pub fn keeps_margins(
     line: &TrackParams,
     settings: &WindowSettings,
@@ -209,16 +224,15 @@ pub fn keeps_margins(
     lo: f64,
     hi: f64,
 ) -> bool {
-    let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin;
-    let front_ok = at_line_end(line, span) || span.end() - hi >= settings.front_margin;
+    let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin - SLACK;
+    let front_ok = at_line_end(line, span) || span.end() - hi >= settings.front_margin - SLACK;
     rear_ok && front_ok
 }
 
 /// Whether the window holds every monitoring section near loaded wheels
 /// in [`lo`, `hi`] m ([`sections_near`]) with its section margin either
-/// side (a margin cut by the line's end is kept by the line's end). The
-/// bounds are judged to a micrometre: [`window_for`] rounds them to slab
-/// periods.
+/// side (a margin cut by the line's end is kept by the line's end), to
+/// [`SLACK`].
 pub fn holds_sections_near(
     line: &TrackParams,
     settings: &WindowSettings,
@@ -226,7 +240,6 @@ pub fn holds_sections_near(
     lo: f64,
     hi: f64,
 ) -> bool {
-    const SLACK: f64 = 1e-6;
     let margin = settings.section_margin;
     sections_near(line, settings, lo, hi).all(|x| {
         (span.start == 0.0 || span.start <= x - margin + SLACK)
@@ -313,6 +326,33 @@ pub fn window_params(line: &TrackParams, span: &Span) -> TrackParams {
 mod tests {
     use super::*;
     use crate::params::MudPumping;
+
+    /// A car past a monitoring section, on a window that starts the
+    /// section margin behind it: the window's end, the wheels' front
+    /// margin rounded to a slab period, came out 4e-14 m short of that
+    /// margin (287.52 + 30 m on slab boundaries of 5.04 m), and the
+    /// wheels were refused in the middle of the rolled study's run (a
+    /// 504 m line, the section at 254.52 m, 200 km/h).
+    #[test]
+    fn a_window_grown_for_a_section_keeps_the_wheels_margins_to_round_off() {
+        let line = TrackParams {
+            track_length: 504.0,
+            window_enabled: true,
+            monitor_x: 254.52,
+            ..TrackParams::default()
+        };
+        let settings = line.window;
+        let hi = 287.52000000000004;
+        let lo = hi - 20.0;
+        let (start, periods) = window_for(&line, &settings, lo, hi);
+        let span = span_at(&line, start, periods);
+        assert!(span.start <= 254.52 - 60.0, "{span:?}");
+        assert!(keeps_margins(&line, &settings, &span, lo, hi), "{span:?}");
+        assert!(
+            holds_sections_near(&line, &settings, &span, lo, hi),
+            "{span:?}"
+        );
+    }
 
     /// A zone that starts on a slab boundary one period into a window: its
     /// start shifted into the window came out a few ulp short of the

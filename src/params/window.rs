@@ -10,10 +10,12 @@ pub struct WindowSettings {
     pub rear_margin: f64,
     /// Track kept ahead of the foremost loaded wheel, m.
     pub front_margin: f64,
-    /// Track kept either side of a monitoring section whose stretch of
-    /// this much either side comes within the wheels' margins, m: the
-    /// window's ends, and the transients a move starts there, stay this
-    /// far from the section while the wheels pass it.
+    /// Track kept either side of a monitoring section while the wheels
+    /// pass it, m: from when the section comes within the front margin of
+    /// the end of the window the wheels alone would get until that window
+    /// starts past it. The window's ends, and the transients a move
+    /// starts there, stay this far from the section meanwhile; 0 lets
+    /// the ends follow the wheels alone.
     pub section_margin: f64,
 }
 

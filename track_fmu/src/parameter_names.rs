@@ -72,7 +72,7 @@ pub fn public(key: TrackParam) -> (&'static str, &'static str) {
         WindowLength => ("window.length", "Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more (with window.enabled)"),
         WindowRearMargin => ("window.rearMargin", "Track the moving window keeps behind the rearmost loaded wheel (with window.enabled)"),
         WindowFrontMargin => ("window.frontMargin", "Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)"),
-        WindowSectionMargin => ("window.sectionMargin", "Track the moving window keeps either side of a monitoring section while the wheels pass it: from when their front margin reaches this far before the section until their rear margin is this far past it, so that no window end, and no transient a move starts there, comes nearer (with window.enabled)"),
+        WindowSectionMargin => ("window.sectionMargin", "Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window's ends follow the wheels alone (with window.enabled)"),
         ExplicitSoil => ("solver.explicitSoil", "Integrate the subgrade's continuum elements explicitly, on a lumped mass, and the rest of the track implicitly: a step then solves only the track above the soil and the soil's top row. Elements not stable at solver.dt stay implicit; the lumped mass changes the dynamic peaks (docs/model.md)"),
     }
 }
