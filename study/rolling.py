@@ -205,16 +205,16 @@ def report(results, out):
         print(f"  {kmh:>5g} km/h {len(walls):>4} {statistics.median(walls):>7.1f} s {sum(walls):>8.0f} s")
 
 
-def largest_departure(results, other):
-    """The largest relative departure of a peak of `results` from the same
-    run's in `other` (both as `run_case` returns them), as (departure,
-    quantity, run key); runs missing from `other` and zero peaks there are
-    left out. None when no peak compares."""
+def largest_departures(results, other):
+    """Per quantity, the largest relative departure of a peak of `results`
+    from the same run's in `other` (both as `run_case` returns them), as
+    {quantity: (departure, run key)}; runs missing from `other` and zero
+    peaks there are left out, and so are quantities no peak compares in."""
     def run_key(case):
         return (*key(case), case.seed)
 
     theirs = {run_key(r["case"]): r for r in other}
-    worst = None
+    worst = {}
     for r in results:
         o = theirs.get(run_key(r["case"]))
         if o is None:
@@ -222,19 +222,39 @@ def largest_departure(results, other):
         for q, _, _ in QUANTITIES:
             if o[q] != 0.0:
                 d = abs(r[q] - o[q]) / abs(o[q])
-                if worst is None or d > worst[0]:
-                    worst = (d, q, run_key(r["case"]))
+                if q not in worst or d > worst[q][0]:
+                    worst[q] = (d, run_key(r["case"]))
     return worst
 
 
+def largest_departure(results, other):
+    """The largest of [`largest_departures`], as (departure, quantity, run
+    key); None when no peak compares."""
+    worst = largest_departures(results, other)
+    if not worst:
+        return None
+    q = max(worst, key=lambda q: worst[q][0])
+    return worst[q][0], q, worst[q][1]
+
+
 def print_departure(results, against):
-    worst = largest_departure(results, read_runs(against))
+    def run(run_key):
+        mud, kmh, irregular, seed = run_key
+        return f"{kmh:g} km/h, mud {mud:g} m, {f'seed {seed}' if irregular else 'smooth'}"
+
+    other = read_runs(against)
+    worst = largest_departure(results, other)
     if worst is None:
         print(f"\nno run of {against} compares with these")
         return
-    d, q, (mud, kmh, irregular, seed) = worst
-    print(f"\nlargest departure of a peak from {against}: {d:.2e} (relative), {q} at {kmh:g} km/h, mud {mud:g} m, "
-          f"{f'seed {seed}' if irregular else 'smooth'}")
+    d, q, run_key = worst
+    print(f"\nlargest departure of a peak from {against}: {d:.2e} (relative), {q} at {run(run_key)}")
+    print("per quantity, the largest departure on intact track and with mud pumping:")
+    for label, chosen in [("intact", lambda c: c.mud_length == 0.0), ("mud", lambda c: c.mud_length > 0.0)]:
+        some = largest_departures([r for r in results if chosen(r["case"])], other)
+        for q, _, _ in QUANTITIES:
+            if q in some:
+                print(f"  {label:6s} {q:24s} {some[q][0]:.2e} at {run(some[q][1])}")
 
 
 def main():

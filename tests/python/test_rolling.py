@@ -115,3 +115,10 @@ def test_the_largest_departure_names_the_peak_and_the_run():
     assert q == "slab_acceleration" and case == (6.3, 250.0, True, 2)
     assert abs(d - 0.25) < 1e-12
     assert rolling.largest_departure(ours, []) is None
+    per_quantity = rolling.largest_departures(ours, theirs)
+    assert set(per_quantity) == {q for q, _, _ in QUANTITIES}
+    # Seed 2's base acceleration is 0 in theirs: only seed 1's compares.
+    assert per_quantity["base_acceleration"] == (0.0, (0.0, 250.0, True, 1))
+    assert per_quantity["wheel_force"][1] == (0.0, 250.0, True, 1)
+    assert abs(per_quantity["wheel_force"][0] - 0.01) < 1e-12
+    assert per_quantity["rail_displacement"][0] == 0.0
