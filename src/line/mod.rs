@@ -218,7 +218,7 @@ impl LineTrack {
     /// Checks `wheels` (line positions) against the line and moves the
     /// window, if needed, so that the loaded ones keep their margins, a
     /// monitoring section near them keeps its own, and every mud-pumping
-    /// zone near them is modelled ([`window::reach`]); on error nothing
+    /// zone near them is modelled (`window::reach`); on error nothing
     /// changes.
     pub fn place(&mut self, wheels: &[WheelLoad]) -> Result<(), ModelError> {
         check_wheels(wheels, self.line.track_length)?;
