@@ -454,7 +454,7 @@
     <ScalarVariable name="mudPumping.voidDepth" valueReference="1051" description="Depth of the void under the base inside the mud-pumping zone, unloaded; with contact.unilateral the removed support returns where the base sinks this deep" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.01" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="window.length" valueReference="1052" description="Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.length" valueReference="1052" description="Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more, or to hold a monitoring section they pass with window.sectionMargin either side (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.8" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="window.rearMargin" valueReference="1053" description="Track the moving window keeps behind the rearmost loaded wheel (with window.enabled)" causality="parameter" variability="fixed" initial="exact">

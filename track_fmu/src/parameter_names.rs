@@ -69,7 +69,7 @@ pub fn public(key: TrackParam) -> (&'static str, &'static str) {
         MudPumpingVoidDepth => ("mudPumping.voidDepth", "Depth of the void under the base inside the mud-pumping zone, unloaded; with contact.unilateral the removed support returns where the base sinks this deep"),
         ContactUnilateral => ("contact.unilateral", "Base-subgrade contact in compression only, preloaded by the self-weight of rail, slabs and base (false = bilateral, the paper's model)"),
         WindowEnabled => ("window.enabled", "Compute the track as a line on a window that follows the wheels (track.length is then the line's, up to 1e6 m), instead of as a whole"),
-        WindowLength => ("window.length", "Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more (with window.enabled)"),
+        WindowLength => ("window.length", "Least length of the moving window, rounded down to whole slab periods; the window grows where a mud-pumping zone near the wheels needs more, or to hold a monitoring section they pass with window.sectionMargin either side (with window.enabled)"),
         WindowRearMargin => ("window.rearMargin", "Track the moving window keeps behind the rearmost loaded wheel (with window.enabled)"),
         WindowFrontMargin => ("window.frontMargin", "Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)"),
         WindowSectionMargin => ("window.sectionMargin", "Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window's ends follow the wheels alone (with window.enabled)"),
@@ -159,6 +159,7 @@ mod tests {
         rejects(|p| p.window.length = 0.0, "window.length");
         rejects(|p| p.window.rear_margin = -1.0, "window.rearMargin");
         rejects(|p| p.window.front_margin = f64::NAN, "window.frontMargin");
+        rejects(|p| p.window.section_margin = -1.0, "window.sectionMargin");
     }
 
     #[test]
