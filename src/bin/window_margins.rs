@@ -10,8 +10,8 @@
 //! lengthened by 100.8 m beyond the line's far end: how much the
 //! reference depends on its own ends. Then the paper's reference case:
 //! the car coupled with the track over irregular rail, on the fixed track
-//! and on the default window (100.8 m, 30 m margins, 60 m section
-//! margin).
+//! and on windows of 100.8 m with 30 m margins and section margins of 0,
+//! 60 (the default) and 90 m.
 //!
 //! The peaks are those of the passage, while the car centre is within
 //! [`PASSAGE`] of the section; the car starts 164 m before it, so that
@@ -260,5 +260,14 @@ fn main() -> Result<(), ModelError> {
             step,
         );
     }
-    coupled_comparison(&p, WindowSettings::default())
+    for section_margin in [0.0, 60.0, 90.0] {
+        coupled_comparison(
+            &p,
+            WindowSettings {
+                section_margin,
+                ..WindowSettings::default()
+            },
+        )?;
+    }
+    Ok(())
 }
