@@ -174,6 +174,11 @@ pub fn build(
     } else if cross {
         command.args(["--target", target]);
     }
+    // One codegen unit: the shipped binaries come out smaller (the FMUs
+    // must stay under 2 MB with all three platforms), at the cost of a
+    // longer build of them alone; their own target directories keep it
+    // away from the host's release builds.
+    command.env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "1");
     if platform == Platform::LinuxAarch64 {
         // This machine's binutils strip x86 binaries only: rustc strips
         // this one as it links.
