@@ -234,8 +234,7 @@ impl LineTrack {
         let s = &self.settings;
         let reach = window::reach(&self.line, s, lo, hi);
         let fits = |span: &Span| {
-            window::keeps_margins(&self.line, s, span, lo, hi)
-                && window::holds_sections_near(&self.line, s, span, lo, hi)
+            window::covers(&self.line, span, reach)
                 && window::models_zones_near(&self.line, span, reach.0, reach.1)
         };
         if fits(&self.span) {

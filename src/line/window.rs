@@ -214,37 +214,14 @@ fn at_line_end(line: &TrackParams, span: &Span) -> bool {
 /// were rounded from (287.52 + 30 m on periods of 5.04 m).
 const SLACK: f64 = 1e-6;
 
-/// Whether the window keeps the margins around loaded wheels in [`lo`,
-/// `hi`] m (a margin cut by the line's end is kept by the line's end),
-/// to [`SLACK`].
-pub fn keeps_margins(
-    line: &TrackParams,
-    settings: &WindowSettings,
-    span: &Span,
-    lo: f64,
-    hi: f64,
-) -> bool {
-    let rear_ok = span.start == 0.0 || lo - span.start >= settings.rear_margin - SLACK;
-    let front_ok = at_line_end(line, span) || span.end() - hi >= settings.front_margin - SLACK;
+/// Whether the window holds the stretch [`rear`, `front`] m of the line,
+/// to [`SLACK`] (a stretch cut by the line's end is held by the line's
+/// end): for a [`reach`], whether the loaded wheels keep their margins
+/// and the sections near them theirs.
+pub fn covers(line: &TrackParams, span: &Span, (rear, front): (f64, f64)) -> bool {
+    let rear_ok = span.start == 0.0 || span.start <= rear + SLACK;
+    let front_ok = at_line_end(line, span) || span.end() >= front - SLACK;
     rear_ok && front_ok
-}
-
-/// Whether the window holds every monitoring section near loaded wheels
-/// in [`lo`, `hi`] m ([`sections_near`]) with its section margin either
-/// side (a margin cut by the line's end is kept by the line's end), to
-/// [`SLACK`].
-pub fn holds_sections_near(
-    line: &TrackParams,
-    settings: &WindowSettings,
-    span: &Span,
-    lo: f64,
-    hi: f64,
-) -> bool {
-    let margin = settings.section_margin;
-    sections_near(line, settings, lo, hi).all(|x| {
-        (span.start == 0.0 || span.start <= x - margin + SLACK)
-            && (at_line_end(line, span) || span.end() >= x + margin - SLACK)
-    })
 }
 
 /// Whether `zone` lies in the window with a slab period of intact track
@@ -347,9 +324,12 @@ mod tests {
         let (start, periods) = window_for(&line, &settings, lo, hi);
         let span = span_at(&line, start, periods);
         assert!(span.start <= 254.52 - 60.0, "{span:?}");
-        assert!(keeps_margins(&line, &settings, &span, lo, hi), "{span:?}");
         assert!(
-            holds_sections_near(&line, &settings, &span, lo, hi),
+            covers(&line, &span, wheels_reach(&settings, lo, hi)),
+            "{span:?}"
+        );
+        assert!(
+            covers(&line, &span, reach(&line, &settings, lo, hi)),
             "{span:?}"
         );
     }
