@@ -16,6 +16,7 @@
 //! features share their model, so a move over intact track costs only the
 //! copy of the state.
 
+mod static_start;
 mod transfer;
 mod window;
 
@@ -303,12 +304,13 @@ impl LineTrack {
         let built = self.window_model(params, &span)?;
         let target = built.as_ref().unwrap_or(&self.model);
         let carried = transfer::carry(self.model.mesh(), &from, target.mesh(), shift);
-        let state = TrackState {
+        let mut state = TrackState {
             time: old.time,
-            displacement: carried.u,
-            velocity: carried.v,
-            acceleration: carried.a,
+            displacement: carried.state.u,
+            velocity: carried.state.v,
+            acceleration: carried.state.a,
         };
+        static_start::settle_resting(target.system(), &mut state.displacement, &carried.resting)?;
         match built {
             Some(mut model) => {
                 model.restore(&state)?;

@@ -43,6 +43,8 @@ fn locate(nodes: &[f64], x: f64) -> Source {
 struct Copier<'a> {
     from: &'a Kinematics,
     to: &'a mut Kinematics,
+    /// Per new dof: whether it took a value from the old window.
+    carried: Vec<bool>,
 }
 
 impl Copier<'_> {
@@ -51,6 +53,7 @@ impl Copier<'_> {
     fn node(&mut self, target: NodeDofs, source: Source, old_dofs: impl Fn(usize) -> NodeDofs) {
         for (k, t) in target.into_iter().enumerate() {
             let Some(t) = t else { continue };
+            self.carried[t] = !matches!(source, Source::Rest);
             let read = |values: &[f64], i: usize| old_dofs(i)[k].map_or(0.0, |d| values[d]);
             let pick = |values: &[f64]| match source {
                 Source::Rest => 0.0,
@@ -64,11 +67,23 @@ impl Copier<'_> {
     }
 }
 
+/// A state carried onto a new window.
+pub struct Carried {
+    /// The new window's state, at rest beyond the old window.
+    pub state: Kinematics,
+    /// The new window's dofs beyond the old window, increasing.
+    pub resting: Vec<usize>,
+}
+
 /// The state `from` on mesh `old` carried onto mesh `new`, whose window
 /// starts `shift` m further along the line.
-pub fn carry(old: &Mesh, from: &Kinematics, new: &Mesh, shift: f64) -> Kinematics {
+pub fn carry(old: &Mesh, from: &Kinematics, new: &Mesh, shift: f64) -> Carried {
     let mut to = Kinematics::zeros(new.dof_count);
-    let mut copier = Copier { from, to: &mut to };
+    let mut copier = Copier {
+        from,
+        to: &mut to,
+        carried: vec![false; new.dof_count],
+    };
     for (r, &x) in new.rail_x.iter().enumerate() {
         let source = locate(&old.rail_x, x + shift);
         copier.node(new.rail_dofs[r], source, |i| old.rail_dofs[i]);
@@ -84,7 +99,8 @@ pub fn carry(old: &Mesh, from: &Kinematics, new: &Mesh, shift: f64) -> Kinematic
             carry_block(&mut copier, new, new_slab, old, &old.slabs[s], shift);
         }
     }
-    to
+    let resting = (0..new.dof_count).filter(|&d| !copier.carried[d]).collect();
+    Carried { state: to, resting }
 }
 
 /// Every node of `new_block` from `old_block` (same rows).
