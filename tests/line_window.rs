@@ -33,13 +33,22 @@ fn line(length: f64) -> TrackParams {
     }
 }
 
-/// The default window, written out: these tests measure it.
 fn settings() -> WindowSettings {
     WindowSettings {
         length: 100.8,
         rear_margin: 30.0,
         front_margin: 30.0,
+        section_margin: 60.0,
+    }
+}
+
+/// [`settings`] with the window's ends following the wheels alone: the
+/// section margin would hold most of a short line in the window while
+/// the car is on it, and these tests need moves.
+fn following_the_wheels() -> WindowSettings {
+    WindowSettings {
         section_margin: 0.0,
+        ..settings()
     }
 }
 
@@ -219,31 +228,51 @@ fn peaks_on_a_window_against_the_fixed_track(
     }
 }
 
-/// A section enters the window at its front end, and the next moves take
-/// that end away again: on intact track, where the section's own
-/// accelerations are small, a transient of a move would show. The track
-/// that enters a window starts in static equilibrium with the track
-/// carried across, so the peaks from 100 m before the section keep the
-/// window's accuracy with no section margin (the default). Started at
-/// rest instead, the base acceleration's peak over this run was 2.4
-/// times the fixed track's and the slab's 3.4 % high. Soil explicit, as
-/// in the rolled study.
-#[test]
-fn a_section_entering_the_window_sees_no_transient_of_the_moves() {
+/// An intact 302.4 m line, its section at 204.12 m, soil explicit (the
+/// rolled study's scheme).
+fn intact_line_soil_explicit() -> TrackParams {
     let p = TrackParams {
         track_length: 302.4,
         monitor_x: 204.12,
         explicit_soil: true,
         ..line(201.6)
     };
-    let p = TrackParams {
+    TrackParams {
         mud_pumping: MudPumping {
             length: 0.0,
             ..p.mud_pumping
         },
         ..p
-    };
-    peaks_on_a_window_against_the_fixed_track(p, settings(), 3, 100.0);
+    }
+}
+
+/// The default window keeps its ends a section margin from the section
+/// while the car nears and passes it: on intact track, where the
+/// section's own accelerations are small, its peaks from 100 m before
+/// the section keep the window's accuracy. Soil explicit, as in the
+/// rolled study.
+#[test]
+fn a_window_keeps_its_ends_away_from_a_section_the_car_nears() {
+    peaks_on_a_window_against_the_fixed_track(intact_line_soil_explicit(), settings(), 3, 100.0);
+}
+
+/// A section enters the window at its front end, and the next moves take
+/// that end away again: on intact track, where the section's own
+/// accelerations are small, a transient of a move would show. The track
+/// that enters a window starts in static equilibrium with the track
+/// carried across, so the peaks from 100 m before the section keep the
+/// window's accuracy even with no section margin. Started at
+/// rest instead, the base acceleration's peak over this run was 2.4
+/// times the fixed track's and the slab's 3.4 % high. Soil explicit, as
+/// in the rolled study.
+#[test]
+fn a_section_entering_the_window_sees_no_transient_of_the_moves() {
+    peaks_on_a_window_against_the_fixed_track(
+        intact_line_soil_explicit(),
+        following_the_wheels(),
+        3,
+        100.0,
+    );
 }
 
 #[test]
@@ -273,7 +302,7 @@ fn a_window_has_the_node_columns_of_the_line_on_its_stretch() {
     let p = line(201.6);
     let columns = track_subgrade::mesh::Mesh::columns(&p).unwrap();
     let mut moving = LineTrack::new(TrackParams {
-        window: settings(),
+        window: following_the_wheels(),
         ..p.clone()
     })
     .unwrap();
@@ -307,7 +336,7 @@ fn a_window_has_the_node_columns_of_the_line_on_its_stretch() {
 fn a_state_taken_before_a_move_restores_across_it() {
     let p = line(201.6);
     let mut moving = LineTrack::new(TrackParams {
-        window: settings(),
+        window: following_the_wheels(),
         ..p.clone()
     })
     .unwrap();
@@ -510,7 +539,7 @@ fn a_failed_contact_step_is_undone_even_where_it_moved_the_window() {
     };
     let started = || {
         let mut line = LineTrack::new(TrackParams {
-            window: settings(),
+            window: following_the_wheels(),
             ..p.clone()
         })
         .unwrap();

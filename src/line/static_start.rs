@@ -3,11 +3,11 @@
 //!
 //! A node beyond the old window has no state to take. Starting it at zero
 //! displacement leaves a step in the strain where the old window ended,
-//! and that step runs back into the window as a wave: next to a
-//! monitoring section it is larger than the base's response to the
-//! passing car. Displacements that solve the stiffness rows of the new
-//! nodes, the carried ones held, leave no such step; the track ahead of
-//! the wheels moves slowly, so velocity and acceleration start at zero.
+//! and that step starts a transient: next to a monitoring section it was
+//! larger than the base's response to the passing car. Displacements
+//! that solve the stiffness rows of the new nodes, the carried ones held,
+//! leave no such step; the track ahead of the wheels moves slowly, so
+//! velocity and acceleration start at zero.
 
 use crate::assembly::System;
 use crate::error::ModelError;

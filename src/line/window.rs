@@ -316,10 +316,6 @@ mod tests {
             track_length: 504.0,
             window_enabled: true,
             monitor_x: 254.52,
-            window: WindowSettings {
-                section_margin: 60.0,
-                ..WindowSettings::default()
-            },
             ..TrackParams::default()
         };
         let settings = line.window;
