@@ -11,7 +11,8 @@
 //! comes within the front margin of its end, the window moves forward by
 //! whole slab periods, to where the rearmost loaded wheel is the rear
 //! margin (rounded down to a slab period) from its start, and the state is
-//! carried across (`transfer`). The cost of a step is that of the
+//! carried across (`transfer`), the track new to the window started
+//! static (`static_start`). The cost of a step is that of the
 //! window, whatever the line's length; windows over equal stretches of
 //! features share their model, so a move over intact track costs only the
 //! copy of the state.

@@ -7,7 +7,8 @@
 //! exactly. Where a feature's refinement entered or left the window (at
 //! its ends, far from the wheels) a new node between old ones takes the
 //! linear interpolation of its neighbours. Nodes beyond the old window
-//! start at rest: the track ahead of the train has not moved yet.
+//! take nothing here and are listed, for `static_start` to give them
+//! the displacement that holds them in equilibrium with the rest.
 
 use crate::mesh::{Block, Mesh, NodeDofs};
 use crate::newmark::Kinematics;
