@@ -27,28 +27,24 @@ pub fn settle_resting(system: &System, u: &mut [f64], resting: &[usize]) -> Resu
     for (k, &d) in resting.iter().enumerate() {
         local[d] = k;
     }
+    // K is stored in both triangles, so column d of the resting dof d
+    // holds both its row of K_rr and its row of K_rc.
     let mut col_ptr = Vec::with_capacity(resting.len() + 1);
     let mut rows = Vec::new();
     let mut values = Vec::new();
     let mut rhs = vec![0.0; resting.len()];
     col_ptr.push(0);
-    for &d in resting {
+    for (r, &d) in resting.iter().enumerate() {
         let column = pattern.col_ptr[d]..pattern.col_ptr[d + 1];
         for (&row, &k) in pattern.rows[column.clone()].iter().zip(&stiffness[column]) {
-            if local[row] != usize::MAX {
+            if local[row] == usize::MAX {
+                rhs[r] -= k * u[row];
+            } else {
                 rows.push(local[row]);
                 values.push(k);
             }
         }
         col_ptr.push(rows.len());
-    }
-    for col in (0..pattern.n).filter(|&c| local[c] == usize::MAX && u[c] != 0.0) {
-        for p in pattern.col_ptr[col]..pattern.col_ptr[col + 1] {
-            let row = local[pattern.rows[p]];
-            if row != usize::MAX {
-                rhs[row] -= stiffness[p] * u[col];
-            }
-        }
     }
     let sub = Pattern {
         n: resting.len(),
