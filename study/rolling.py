@@ -65,10 +65,20 @@ def static_wheel_load(ssp):
     return (start["vehicle.bodyMass"] + 2 * start["vehicle.bogieMass"] + 4 * start["vehicle.wheelMass"]) * 9.81 / 4
 
 
-def run_case(ssp_bytes, case, load):
+def run_case(ssp_bytes, case, load, master=None):
     """One run of `case` on a worker (the SSP arrives as bytes) for a car of
-    static wheel load `load` N: its peaks, SI units, and wall time, s."""
-    from libcosim_run import recorded_run, ssp_values
+    static wheel load `load` N, by `master` (the path of ssp_run, or None
+    for libcosim): its peaks, SI units, and wall time, s."""
+    from libcosim_run import ssp_values
+
+    if master is None:
+        from libcosim_run import recorded_run
+    else:
+        import functools
+
+        import compiled_run
+
+        recorded_run = functools.partial(compiled_run.recorded_run, master=master)
 
     speed = case.speed_kmh / 3.6
     steps = int(round(case.travel / speed / H))
@@ -268,6 +278,8 @@ def main():
     parser.add_argument("--explicit-soil", action="store_true",
                         help="the subgrade integrated explicitly (solver.explicitSoil)")
     parser.add_argument("--ssp", type=pathlib.Path, default=SSP)
+    parser.add_argument("--master", choices=["ssp_run", "libcosim"], default="ssp_run",
+                        help="the compiled master that runs the SSP (default ssp_run, built here)")
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "rolling")
     parser.add_argument("--report", type=pathlib.Path, metavar="RUNS_CSV",
                         help="no run: the summary and Table 2 of the runs in a runs.csv this script wrote")
@@ -287,23 +299,30 @@ def main():
 
     from dask.distributed import Client, LocalCluster, as_completed
 
+    master = None
+    if args.master == "ssp_run":
+        import compiled_run
+
+        compiled_run.build()
+        master = str(compiled_run.MASTER)
+
     runs = [(m, s, True, seed) for s in args.speeds for m in args.lengths for seed in range(1, args.seeds + 1)]
     if args.smooth:
         runs += [(m, s, False, 1) for s in args.speeds for m in args.lengths]
     # The slowest first, so that no worker is left with a long run at the end.
     cases = sorted((long_case(*run, args.explicit_soil) for run in runs), key=lambda c: c.speed_kmh)
     print(f"{len(cases)} runs of {LONG['travel']:g} m, {'explicit' if args.explicit_soil else 'implicit'} soil, "
-          f"{args.workers} workers", flush=True)
+          f"{args.workers} workers, {args.master}", flush=True)
     cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
     client = Client(cluster)
     start = time.perf_counter()
     try:
         # The modules a case's run needs, on every worker, local or remote.
-        for module in ["coupling.py", "study.py", "vehicle_figures.py", "libcosim_run.py"]:
+        for module in ["coupling.py", "study.py", "vehicle_figures.py", "libcosim_run.py", "compiled_run.py"]:
             client.upload_file(str(pathlib.Path(__file__).with_name(module)))
         ssp = client.scatter(args.ssp.read_bytes(), broadcast=True)
         load = static_wheel_load(args.ssp)
-        futures = [client.submit(run_case, ssp, c, load, pure=False) for c in cases]
+        futures = [client.submit(run_case, ssp, c, load, master, pure=False) for c in cases]
         results = []
         for k, future in enumerate(as_completed(futures), 1):
             r = future.result()

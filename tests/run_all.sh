@@ -19,12 +19,16 @@ phase "formatting, lints and documentation"
 cargo fmt --all --check
 cargo clippy --all-targets -- -D warnings
 cargo clippy -p rust_importer --all-targets -- -D warnings
+cargo clippy -p ssp_run --all-targets -- -D warnings
 # The physics as the FMUs build it: without faer's supernodal factor.
 cargo clippy -p track_subgrade --no-default-features --all-targets -- -D warnings
 # The documentation builds without a broken or private link.
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
 phase "Rust tests"
 cargo test --release
+# The study's compiled master: its reading of system files (its runs are
+# tested in pytest, against coupling.py's exchange).
+cargo test --release -p ssp_run
 # A 64-wheel build (16 cars) of the track FMU through its C functions.
 cargo test --release -p track_fmu --no-default-features --features wheels-64 --test trains
 phase "the C boundary under valgrind"

@@ -1,12 +1,13 @@
-"""study/rolling.py, the study rolled long through libcosim: a short run
-against the same run of study/coupling.py's fmpy master, and its
-statistics over the seeds against numpy's.
+"""study/rolling.py, the study rolled long through a compiled master
+(study/ssp_run, or libcosim): a short run against the same run of
+study/coupling.py's fmpy master, and its statistics over the seeds
+against numpy's.
 
-libcosim passes the outputs twice before the first step and steps with h
-as a difference of nanosecond time points (1e-4 s is 100 000 ns, the
-same double), so its run is `run_contact(passes=2, place_wheels=False)`
-to round-off: 1e-9 of each peak, as for VehicleTrackContact.ssp in
-tests/python/test_contact_pair.py."""
+ssp_run passes the outputs 16 times before the first step, libcosim
+twice, stepping with h as a difference of nanosecond time points (1e-4 s
+is 100 000 ns, the same double), so their runs are `run_contact(passes=16
+or 2, place_wheels=False)` to round-off: 1e-9 of each peak, as for
+VehicleTrackContact.ssp in tests/python/test_contact_pair.py."""
 
 import dataclasses
 import pathlib
@@ -18,6 +19,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "study"))
+import compiled_run  # noqa: E402
 import rolling  # noqa: E402
 from coupling import run_contact  # noqa: E402
 from study import QUANTITIES, peaks  # noqa: E402
@@ -42,18 +44,22 @@ def test_the_static_wheel_load_is_a_quarter_of_the_car():
     assert abs(load / STATIC - 1) < 1e-12
 
 
+@pytest.mark.parametrize("master, passes", [("ssp_run", 16), ("libcosim", 2)])
 @pytest.mark.parametrize("explicit_soil", [False, True])
-def test_a_libcosim_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil):
+def test_a_compiled_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil, master, passes):
     """6.3 m of mud pumping at 250 km/h with irregularity, seed 2, on the
     study's long line and window, the car from 25 m before the section
     over 35 m (the first 20 m the run-in)."""
     case = dataclasses.replace(rolling.long_case(6.3, 250.0, True, 2, explicit_soil), approach=25.0, travel=35.0)
-    got = rolling.run_case(rolling.SSP.read_bytes(), case, STATIC)
-    history = run_contact(fmus["track"], fmus["vehicle"], case, passes=2, place_wheels=False)
+    if master == "ssp_run":
+        compiled_run.build()
+    executable = str(compiled_run.MASTER) if master == "ssp_run" else None
+    got = rolling.run_case(rolling.SSP.read_bytes(), case, STATIC, executable)
+    history = run_contact(fmus["track"], fmus["vehicle"], case, passes=passes, place_wheels=False)
     want = peaks({name: values[1:] for name, values in history.items()}, STATIC, 250.0 / 3.6)
     errors = {q: abs(got[q] - want[q]) / abs(want[q]) for q, _, _ in QUANTITIES}
     worst = max(errors, key=errors.get)
-    print(f"explicit soil {explicit_soil}: wheel force {got['wheel_force'] / 1e3:.3f} kN, section rail "
+    print(f"{master}, explicit soil {explicit_soil}: wheel force {got['wheel_force'] / 1e3:.3f} kN, section rail "
           f"{got['rail_displacement'] * 1e3:.4f} mm; worst {worst} {errors[worst]:.2e}")
     assert 60e3 < got["wheel_force"] < 120e3, "a plausible run"
     assert got["rail_displacement"] > 1e-3, "the car passed the section"
