@@ -1,6 +1,8 @@
-"""The paper's study rolled long, through a compiled master: libcosim runs
+"""The paper's study rolled long, through a compiled master: ssp_run
+(study/ssp_run, built here; `--master libcosim` for libcosim) runs
 VehicleTrackContact.ssp (TrackSubgradeContact + VehicleCRH2CForceIn, a
-plain Jacobi exchange at h = solver.dt = 1e-4 s) for every case, on the
+plain Jacobi exchange at h = solver.dt = 1e-4 s, started in the joint
+static equilibrium, which libcosim's start is not) for every case, on the
 long roll of study/vehicle_figures.py: a 504 m line computed on the
 moving window, the car rolling 340 m, 320 m of them after the 20 m run-in
 the peaks leave out, with the monitoring section and the mud-pumping zone
@@ -17,7 +19,7 @@ RUNS_CSV` prints and writes the same from a runs.csv, without running;
 peak from the same run in another runs.csv (two builds' studies).
 
     .venv/bin/python study/rolling.py [--seeds 5] [--speeds 200 250 300 350]
-        [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil]
+        [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil] [--master ssp_run|libcosim]
     .venv/bin/python study/rolling.py --report study/results/rolling_runs.csv [--against OTHER_RUNS_CSV]
 
 The default is the 44 irregular cases of the paper's sweep (4 speeds, 11
