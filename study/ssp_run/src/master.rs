@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use fmu_runner::model_description::{ScalarVariable, SignalType};
 use fmu_runner::{FmuInstance, FmuLibrary};
 
-use crate::system::{Bound, System};
+use crate::system::{boolean, Bound, System};
 
 /// Exchanges of the initialization. The contact pair's static wheel forces
 /// settle to 1e-12 of the load in 8 (each pass cuts the error about 100
@@ -63,53 +63,51 @@ fn real<'a>(
     }
 }
 
+/// `start` as a value of `v`'s own type.
+fn typed(full_name: &str, v: &ScalarVariable, start: &Start) -> Result<Bound, String> {
+    let text = match start {
+        Start::Bound(b) => return Ok(b.clone()),
+        Start::Text(t) => t,
+    };
+    match v.signal_type {
+        SignalType::Real(_) => text
+            .parse()
+            .map(Bound::Real)
+            .map_err(|_| format!("{full_name} = {text}: not a number (a Real variable)")),
+        SignalType::Integer(_) => text.parse().map(Bound::Integer).map_err(|_| {
+            format!("{full_name} = {text}: not a whole number from -2^31 to 2^31 - 1 (an Integer variable)")
+        }),
+        SignalType::Boolean(_) => boolean(text).map(Bound::Boolean).ok_or_else(|| {
+            format!("{full_name} = {text}: not true, false, 1 or 0 (a Boolean variable)")
+        }),
+        _ => Err(format!(
+            "{full_name}: neither Real, Integer nor Boolean, the types this master sets"
+        )),
+    }
+}
+
 fn set_start(
     instance: &Instance,
     full_name: &str,
     v: &ScalarVariable,
     start: &Start,
 ) -> Result<(), String> {
-    let wrong = |kind: &str| format!("{full_name} = {start:?}: the variable is {kind}");
-    let status = match (&v.signal_type, start) {
-        (SignalType::Real(_), Start::Bound(Bound::Real(x))) => {
-            instance.set_reals(&HashMap::from([(v, *x)]))
-        }
-        (SignalType::Real(_), Start::Text(t)) => {
-            let x: f64 = t
-                .parse()
-                .map_err(|_| format!("{full_name} = {t}: not a number (a Real variable)"))?;
-            instance.set_reals(&HashMap::from([(v, x)]))
-        }
-        (SignalType::Integer(_), Start::Bound(Bound::Integer(n))) => {
+    let value = typed(full_name, v, start)?;
+    let status = match (&v.signal_type, &value) {
+        (SignalType::Real(_), Bound::Real(x)) => instance.set_reals(&HashMap::from([(v, *x)])),
+        (SignalType::Integer(_), Bound::Integer(n)) => {
             instance.set_integers(&HashMap::from([(v, *n)]))
         }
-        (SignalType::Integer(_), Start::Text(t)) => {
-            let n: i32 = t.parse().map_err(|_| {
-                format!("{full_name} = {t}: not a whole number from -2^31 to 2^31 - 1 (an Integer variable)")
-            })?;
-            instance.set_integers(&HashMap::from([(v, n)]))
-        }
-        (SignalType::Boolean(_), Start::Bound(Bound::Boolean(b))) => {
+        (SignalType::Boolean(_), Bound::Boolean(b)) => {
             instance.set_booleans(&HashMap::from([(v, i32::from(*b))]))
         }
-        (SignalType::Boolean(_), Start::Text(t)) => {
-            let b = match t.as_str() {
-                "true" | "1" => true,
-                "false" | "0" => false,
-                _ => {
-                    return Err(format!(
-                        "{full_name} = {t}: not true, false, 1 or 0 (a Boolean variable)"
-                    ))
-                }
-            };
-            instance.set_booleans(&HashMap::from([(v, i32::from(b))]))
+        _ => {
+            return Err(format!(
+                "{full_name} = {value:?}: not of the variable's type"
+            ))
         }
-        (SignalType::Real(_), _) => return Err(wrong("Real")),
-        (SignalType::Integer(_), _) => return Err(wrong("Integer")),
-        (SignalType::Boolean(_), _) => return Err(wrong("Boolean")),
-        _ => return Err(wrong("of a type this master does not set")),
     };
-    status.map_err(|e| format!("{full_name} = {start:?}: the FMU refused it ({e:?})"))
+    status.map_err(|e| format!("{full_name} = {value:?}: the FMU refused it ({e:?})"))
 }
 
 /// What each component is read for and what each connection carries.
@@ -175,8 +173,7 @@ impl<'a> Plan<'a> {
             })
             .collect::<Result<Vec<_>, _>>()?;
         for &((i, out), (j, into)) in &self.carries {
-            let x = values[i][out];
-            inputs[j].insert(into, x);
+            inputs[j].insert(into, values[i][out]);
         }
         for ((instance, inputs), name) in instances.iter().zip(inputs.iter()).zip(&self.names) {
             if !inputs.is_empty() {

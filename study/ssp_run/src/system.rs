@@ -71,15 +71,25 @@ fn number<T: std::str::FromStr>(e: &BytesStart, name: &str) -> Result<T, String>
         .map_err(|_| format!("<{} {name}=\"{text}\">: not a number", tag(e)))
 }
 
+/// An xs:boolean: true, false, 1 or 0.
+pub fn boolean(text: &str) -> Option<bool> {
+    match text {
+        "true" | "1" => Some(true),
+        "false" | "0" => Some(false),
+        _ => None,
+    }
+}
+
 fn bound(e: &BytesStart) -> Result<Option<Bound>, String> {
     Ok(match tag(e).as_str() {
         "Real" => Some(Bound::Real(number(e, "value")?)),
         "Integer" => Some(Bound::Integer(number(e, "value")?)),
-        "Boolean" => Some(Bound::Boolean(match required(e, "value")?.as_str() {
-            "true" | "1" => true,
-            "false" | "0" => false,
-            other => return Err(format!("<Boolean value=\"{other}\">: not true or false")),
-        })),
+        "Boolean" => {
+            let text = required(e, "value")?;
+            let b = boolean(&text)
+                .ok_or_else(|| format!("<Boolean value=\"{text}\">: not true, false, 1 or 0"))?;
+            Some(Bound::Boolean(b))
+        }
         _ => None,
     })
 }
