@@ -188,6 +188,19 @@ def contact_system_ssd(ssp):
     return root
 
 
+def contact_pair_fmus(ssp, directory):
+    """The two FMUs inside the contact pair's system file `ssp`, extracted
+    into `directory`, so that coupling.py runs exactly those: their paths
+    by component name."""
+    import zipfile
+
+    assert pathlib.Path(ssp).is_file(), f"{ssp} is missing: run `cargo run --release -p fmu_build` first"
+    with zipfile.ZipFile(ssp) as archive:
+        archive.extractall(directory)
+    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
+            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+
+
 def system_connections(root):
     """The connections of an SSD root, as (startElement, startConnector,
     endElement, endConnector)."""

@@ -19,7 +19,6 @@ positions are held.
 import os
 import pathlib
 import sys
-import zipfile
 
 import numpy as np
 import pytest
@@ -27,7 +26,7 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet
 from libcosimpy.CosimObserver import CosimObserver
 
-from conftest import (ROOT, SSP_NS as NS, contact_system_connections, contact_system_ssd, libcosim_execution,
+from conftest import (ROOT, SSP_NS as NS, contact_pair_fmus, contact_system_connections, contact_system_ssd, libcosim_execution,
                       ssp_values, system_connections)
 
 sys.path.insert(0, str(ROOT / "study"))
@@ -44,12 +43,7 @@ STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory):
     """The FMUs inside the SSP, so that coupling.py runs exactly those."""
-    assert SSP.is_file(), f"{SSP} is missing: run `cargo run --release -p fmu_build` first"
-    directory = tmp_path_factory.mktemp("contact_ssp")
-    with zipfile.ZipFile(SSP) as archive:
-        archive.extractall(directory)
-    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
-            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+    return contact_pair_fmus(SSP, tmp_path_factory.mktemp("contact_ssp"))
 
 
 def peaks(history):

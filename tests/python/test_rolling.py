@@ -12,7 +12,6 @@ VehicleTrackContact.ssp in tests/python/test_contact_pair.py."""
 import dataclasses
 import pathlib
 import sys
-import zipfile
 
 import numpy as np
 import pytest
@@ -21,6 +20,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "study"))
 import compiled_run  # noqa: E402
 import rolling  # noqa: E402
+from conftest import contact_pair_fmus  # noqa: E402
 from coupling import run_contact  # noqa: E402
 from study import QUANTITIES, peaks  # noqa: E402
 
@@ -30,12 +30,7 @@ STATIC = 28_000 * 9.81 / 4
 
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory):
-    assert rolling.SSP.is_file(), f"{rolling.SSP} is missing: run `cargo run --release -p fmu_build` first"
-    directory = tmp_path_factory.mktemp("rolling_ssp")
-    with zipfile.ZipFile(rolling.SSP) as archive:
-        archive.extractall(directory)
-    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
-            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+    return contact_pair_fmus(rolling.SSP, tmp_path_factory.mktemp("rolling_ssp"))
 
 
 def test_the_static_wheel_load_is_a_quarter_of_the_car():

@@ -14,12 +14,11 @@ import os
 import pathlib
 import subprocess
 import sys
-import zipfile
 
 import numpy as np
 import pytest
 
-from conftest import ROOT, ssp_values
+from conftest import ROOT, contact_pair_fmus, ssp_values
 
 sys.path.insert(0, str(ROOT / "study"))
 import compiled_run  # noqa: E402
@@ -37,13 +36,9 @@ STATIC = 28_000 * 9.81 / 4  # N, a quarter of the half car's weight
 def fmus(tmp_path_factory):
     """The FMUs inside the SSP, so that coupling.py runs exactly those;
     and the master built."""
-    assert SSP.is_file(), f"{SSP} is missing: run `cargo run --release -p fmu_build` first"
+    fmus = contact_pair_fmus(SSP, tmp_path_factory.mktemp("ssp_run"))
     compiled_run.build()
-    directory = tmp_path_factory.mktemp("ssp_run")
-    with zipfile.ZipFile(SSP) as archive:
-        archive.extractall(directory)
-    return {"track": str(directory / "resources" / "TrackSubgradeContact.fmu"),
-            "vehicle": str(directory / "resources" / "VehicleCRH2CForceIn.fmu")}
+    return fmus
 
 
 def test_ssp_run_is_the_jacobi_exchange_started_in_the_joint_equilibrium(fmus):

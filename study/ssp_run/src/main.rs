@@ -146,10 +146,13 @@ fn run(o: Options) -> Result<(), String> {
         )
     })?;
     let rows = master::run(&system, &libs, &o.starts, &o.recorded, h, o.steps)?;
-    let bytes: Vec<u8> = rows.iter().flat_map(|x| x.to_le_bytes()).collect();
-    std::fs::File::create(&o.out)
-        .and_then(|mut f| f.write_all(&bytes))
-        .map_err(|e| format!("--out {}: {e}", o.out.display()))?;
+    let write = || -> std::io::Result<()> {
+        let mut out = std::io::BufWriter::new(std::fs::File::create(&o.out)?);
+        rows.iter()
+            .try_for_each(|x| out.write_all(&x.to_le_bytes()))?;
+        out.flush()
+    };
+    write().map_err(|e| format!("--out {}: {e}", o.out.display()))?;
     println!(
         "{} steps of {h} s, {} signals recorded",
         o.steps,

@@ -9,10 +9,12 @@ use fmu_runner::{FmuInstance, FmuLibrary};
 
 use crate::system::{boolean, Bound, System};
 
-/// Exchanges of the initialization. The contact pair's static wheel forces
-/// settle to 1e-12 of the load in 8 (each pass cuts the error about 100
-/// times); the vehicle's residual accelerations, about 1e-14 m/s2, move
-/// at round-off in every pass, so no pass leaves every value unchanged.
+/// Exchanges of the initialization. The contact pair's largest wheel load
+/// is 0.28 % off its static value after four passes and 0.008 % after six
+/// (docs/coupling.md, "Starting a run"): each pass cuts the error about 6
+/// times, so ten more leave about 1e-12. A fixed count, since the vehicle's
+/// residual accelerations, about 1e-14 m/s2, move at round-off in every
+/// pass and no pass leaves every value unchanged.
 const INITIALIZATION_PASSES: usize = 16;
 
 /// A value given for a variable before the initialization.
@@ -112,8 +114,7 @@ fn set_start(
 
 /// What each component is read for and what each connection carries.
 struct Plan<'a> {
-    /// Per component, its name in the system.
-    names: Vec<&'a str>,
+    system: &'a System,
     /// Per component, the variables read after each step.
     reads: Vec<Vec<&'a ScalarVariable>>,
     /// Per connection: (from component, variable), (to component, variable).
@@ -145,7 +146,7 @@ impl<'a> Plan<'a> {
             .map(|(c, n)| real(system, libs, c, n).map(&mut read))
             .collect::<Result<_, _>>()?;
         Ok(Plan {
-            names: system.components.iter().map(|c| c.name.as_str()).collect(),
+            system,
             reads,
             carries,
             records,
@@ -165,20 +166,27 @@ impl<'a> Plan<'a> {
         let values = instances
             .iter()
             .zip(&self.reads)
-            .zip(&self.names)
-            .map(|((instance, reads), name)| {
+            .zip(&self.system.components)
+            .map(|((instance, reads), c)| {
                 instance
                     .get_reals(reads)
-                    .map_err(|e| format!("{name}: fmi2GetReal failed ({e:?})"))
+                    .map_err(|e| format!("{}: fmi2GetReal failed ({e:?})", c.name))
             })
             .collect::<Result<Vec<_>, _>>()?;
         for &((i, out), (j, into)) in &self.carries {
             inputs[j].insert(into, values[i][out]);
         }
-        for ((instance, inputs), name) in instances.iter().zip(inputs.iter()).zip(&self.names) {
+        for ((instance, inputs), c) in instances
+            .iter()
+            .zip(inputs.iter())
+            .zip(&self.system.components)
+        {
             if !inputs.is_empty() {
                 instance.set_reals(inputs).map_err(|e| {
-                    format!("{name}: fmi2SetReal of the connected inputs failed ({e:?})")
+                    format!(
+                        "{}: fmi2SetReal of the connected inputs failed ({e:?})",
+                        c.name
+                    )
                 })?;
             }
         }
