@@ -18,7 +18,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import compiled_run
 from libcosim_run import recorded_run as libcosim_run, ssp_values
-from rolling import H, SSP, TRACK_OUT, long_case
+from rolling import SSP, TRACK_OUT, long_case
 
 MASTERS = {"libcosim": libcosim_run, "ssp_run": compiled_run.recorded_run}
 
@@ -27,9 +27,9 @@ def timed_run(master, mud, kmh, seed, explicit_soil):
     """One run of the rolled case by `master`: its wall time, s."""
     case = long_case(mud, kmh, True, seed, explicit_soil)
     signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
-    steps = int(round(case.travel / (case.speed_kmh / 3.6) / H))
+    steps = int(round(case.travel / (case.speed_kmh / 3.6) / case.dt))
     start = time.perf_counter()
-    MASTERS[master](SSP, ssp_values(case), signals, steps)
+    MASTERS[master](SSP, ssp_values(case), signals, steps, step=case.dt)
     return time.perf_counter() - start
 
 

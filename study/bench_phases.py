@@ -1,5 +1,5 @@
 """Where the time of one run of study/rolling.py goes: the case's run
-through libcosim (VehicleTrackContact.ssp, h = solver.dt = 1e-4 s) on the
+through libcosim (VehicleTrackContact.ssp, h = solver.dt, the study's step) on the
 long roll, timed in its phases. Prints the set-up (the execution built
 from the system file, its initial values set), the first step (the FMUs'
 initialization: the window's model, its factorization and the static
@@ -24,7 +24,7 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
 from libcosim_run import execution, ssp_values
-from rolling import H, SSP, TRACK_OUT, long_case
+from rolling import SSP, TRACK_OUT, long_case
 
 # Car-centre distance from the section within which a stretch counts as
 # near it, m: about where the window holds the section (and the zone
@@ -50,9 +50,9 @@ def main():
 
     case = long_case(args.mud, args.speed, not args.smooth, 1, args.explicit_soil)
     speed = case.speed_kmh / 3.6
-    steps = int(round(case.travel / speed / H))
+    steps = int(round(case.travel / speed / case.dt))
     start = time.perf_counter()
-    run, index, refs = execution(args.ssp, ssp_values(case))
+    run, index, refs = execution(args.ssp, ssp_values(case), case.dt)
     log_output_level(CosimLogLevel.ERROR)
     signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
     if not args.no_observer:
@@ -73,7 +73,7 @@ def main():
         assert run.step(step_count=n), f"the run failed after {done} steps"
         elapsed = time.perf_counter() - start
         stepping += elapsed
-        per_step.append(((done + 0.5 * n) * H * speed - case.approach, elapsed / n))
+        per_step.append(((done + 0.5 * n) * case.dt * speed - case.approach, elapsed / n))
         done += n
     start = time.perf_counter()
     if not args.no_observer:

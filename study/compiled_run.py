@@ -32,9 +32,10 @@ def text(value):
     raise TypeError(f"{value!r}: not a boolean, whole or real number")
 
 
-def recorded_run(ssp, values, signals, steps, master=MASTER):
-    """`steps` steps of the SSP file `ssp` with `values` ("component.name":
-    value, as from libcosim_run.ssp_values), recording `signals`,
+def recorded_run(ssp, values, signals, steps, master=MASTER, step=None):
+    """`steps` steps of h = `step` s (None: the SSP's own step) of the SSP
+    file `ssp` with `values` ("component.name": value, as from
+    libcosim_run.ssp_values), recording `signals`,
     (component, variable) pairs, after every step. Returns the wall time
     of the master's process (unpacking, loading, set-up and steps), s, the
     sample times, s, and each signal's samples by variable name, as numpy
@@ -46,6 +47,8 @@ def recorded_run(ssp, values, signals, steps, master=MASTER):
     with tempfile.TemporaryDirectory() as tmp:
         out = pathlib.Path(tmp) / "samples.f64"
         args = [str(master), str(ssp), "--steps", str(steps), "--out", str(out)]
+        if step is not None:
+            args += ["--step", text(step)]
         for name, value in values.items():
             args += ["--set", f"{name}={text(value)}"]
         for component, name in signals:

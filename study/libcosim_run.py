@@ -7,25 +7,27 @@ from coupling import track_integers, track_switches
 
 def ssp_values(case):
     """Every parameter of `case` as the values of an SSP's components
-    ("track.<name>", "vehicle.<name>"), without solver.dt, which comes
-    from the SSP's own bindings."""
+    ("track.<name>", "vehicle.<name>"), solver.dt included: a master
+    that runs them steps with h = `case.dt` (`recorded_run`'s `step`),
+    since the contact pair is coupled at h = solver.dt."""
     values = {f"track.{k}": v for k, v in case.track_parameters().items()}
     values.update({f"track.{k}": v for k, v in track_switches(case).items()})
     values.update({f"track.{k}": v for k, v in track_integers(case).items()})
     values.update({f"vehicle.{k}": v for k, v in case.vehicle_parameters().items()})
-    return {k: v for k, v in values.items() if not k.endswith(".solver.dt")}
+    return values
 
 
-def execution(ssp, values):
+def execution(ssp, values, step=None):
     """libcosim's execution of the SSP file `ssp` with `values` (as from
-    `ssp_values`) set as initial values. Returns the execution, the slave
+    `ssp_values`) set as initial values, stepping h = `step` s (None: the
+    SSP's own step). Returns the execution, the slave
     index by component name and the value references by component and
     variable name."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.WARNING)
-    run = CosimExecution.from_ssp_file(str(ssp))
+    run = CosimExecution.from_ssp_file(str(ssp), step_size=None if step is None else nanoseconds(step))
     index = {s.name.decode(): s.index for s in run.slave_infos()}
     refs = {name: {v.name.decode(): v.reference for v in run.slave_variables(i)} for name, i in index.items()}
     for full_name, value in values.items():
@@ -40,10 +42,19 @@ def execution(ssp, values):
     return run, index, refs
 
 
-def recorded_run(ssp, values, signals, steps):
-    """`steps` steps of the SSP file `ssp` with `values` (as from
-    `ssp_values`), recording `signals`, (component, variable) pairs, at
-    every step. Returns the wall time of the set-up and the steps, s, the
+def nanoseconds(step):
+    """A step, s, as libcosim's whole nanoseconds; raises where it is not
+    one."""
+    ns = round(step * 1e9)
+    if ns < 1 or abs(ns - step * 1e9) > 1e-6 * ns:
+        raise ValueError(f"step {step!r} s: libcosim steps in whole nanoseconds, at least 1 ns")
+    return ns
+
+
+def recorded_run(ssp, values, signals, steps, step=None):
+    """`steps` steps of h = `step` s (None: the SSP's own step) of the SSP
+    file `ssp` with `values` (as from `ssp_values`), recording `signals`,
+    (component, variable) pairs, at every step. Returns the wall time of the set-up and the steps, s, the
     sample times, s, and each signal's samples by variable name, as numpy
     arrays; raises where libcosim does not record a signal or the run
     fails."""
@@ -55,7 +66,7 @@ def recorded_run(ssp, values, signals, steps):
     from libcosimpy.CosimObserver import CosimObserver
 
     start = time.perf_counter()
-    run, index, refs = execution(ssp, values)
+    run, index, refs = execution(ssp, values, step)
     log_output_level(CosimLogLevel.ERROR)
     series = CosimObserver.create_time_series(buffer_size=steps + 1)
     run.add_observer(observer=series)

@@ -1,7 +1,7 @@
 """The paper's study rolled long, through a compiled master: ssp_run
 (study/ssp_run, built here; `--master libcosim` for libcosim) runs
 VehicleTrackContact.ssp (TrackSubgradeContact + VehicleCRH2CForceIn, a
-plain Jacobi exchange at h = solver.dt = 1e-4 s, started in the joint
+plain Jacobi exchange at h = solver.dt = 1e-4 s (`--dt`), started in the joint
 static equilibrium, which libcosim's start is not) for every case, on the
 long roll of study/vehicle_figures.py: a 504 m line computed on the
 moving window, the car rolling 340 m, 320 m of them after the 20 m run-in
@@ -19,7 +19,7 @@ RUNS_CSV` prints and writes the same from a runs.csv, without running;
 peak from the same run in another runs.csv (two builds' studies).
 
     .venv/bin/python study/rolling.py [--seeds 5] [--speeds 200 250 300 350]
-        [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil] [--master ssp_run|libcosim]
+        [--lengths 0 ... 6.3] [--smooth] [--workers N] [--explicit-soil] [--dt S] [--master ssp_run|libcosim]
     .venv/bin/python study/rolling.py --report study/results/rolling_runs.csv [--against OTHER_RUNS_CSV]
 
 The default is the 44 irregular cases of the paper's sweep (4 speeds, 11
@@ -42,16 +42,20 @@ from vehicle_figures import LONG
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SSP = ROOT / "target" / "fmu" / "VehicleTrackContact.ssp"
-H = 1e-4  # s: the SSP's solver.dt and communication step
+# s: the study's solver.dt and communication step, the FMUs' default.
+# Twice it halves the steps but leaves the slab's acceleration under a
+# passing wheel up to 18 % low (docs/paper-comparison.md, "The study's
+# time step").
+STEP = 1e-4
 TRACK_OUT = ["wheel[1].F", "wheel[2].F", "wheel[3].F", "wheel[4].F",
              "monitor.rail.z", "monitor.slab.z", "monitor.slab.a", "monitor.base.z", "monitor.base.a",
              "monitor.subgrade.z", "monitor.subgrade.v", "monitor.subgrade.a"]
 
 
-def long_case(mud, kmh, irregular, seed, explicit_soil):
-    """One run of the sweep on the long roll."""
+def long_case(mud, kmh, irregular, seed, explicit_soil, dt=STEP):
+    """One run of the sweep on the long roll, at solver.dt = h = `dt` s."""
     return Case(mud_length=mud, speed_kmh=kmh, irregularity=irregular, seed=seed, explicit_soil=explicit_soil,
-                **LONG)
+                dt=dt, **LONG)
 
 
 def static_wheel_load(ssp):
@@ -83,13 +87,13 @@ def run_case(ssp_bytes, case, load, master=None):
         recorded_run = functools.partial(compiled_run.recorded_run, master=master)
 
     speed = case.speed_kmh / 3.6
-    steps = int(round(case.travel / speed / H))
+    steps = int(round(case.travel / speed / case.dt))
     signals = [("track", n) for n in TRACK_OUT] + [("vehicle", "body.a")]
     with tempfile.TemporaryDirectory() as tmp:
         path = pathlib.Path(tmp) / "VehicleTrackContact.ssp"
         path.write_bytes(ssp_bytes)
         try:
-            wall, times, history = recorded_run(path, ssp_values(case), signals, steps)
+            wall, times, history = recorded_run(path, ssp_values(case), signals, steps, step=case.dt)
         except RuntimeError as e:
             raise RuntimeError(f"{case}: {e}") from e
     history["time"] = times
@@ -148,8 +152,9 @@ def read_runs(path):
     results = []
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
+            # Files written before the step was a column ran at 1e-4 s.
             case = long_case(float(row["mud_length_m"]), float(row["speed_kmh"]), row["irregularity"] == "1",
-                             int(row["seed"]), False)
+                             int(row["seed"]), False, float(row.get("dt_s", 1e-4)))
             peaks_si = {scales[k][0]: float(v) / scales[k][1] for k, v in row.items() if k in scales}
             results.append({"case": case, "wall": float(row["wall_s"]), **peaks_si})
     return results
@@ -159,11 +164,11 @@ def write(results, summary, limits, out):
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "runs.csv", "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["irregularity", "speed_kmh", "mud_length_m", "seed"]
+        writer.writerow(["irregularity", "speed_kmh", "mud_length_m", "seed", "dt_s"]
                         + [f"{q}_{u}" for q, u, _ in QUANTITIES] + ["wall_s"])
         for r in sorted(results, key=lambda r: (not r["case"].irregularity, *key(r["case"])[1::-1], r["case"].seed)):
             c = r["case"]
-            writer.writerow([int(c.irregularity), c.speed_kmh, c.mud_length, c.seed]
+            writer.writerow([int(c.irregularity), c.speed_kmh, c.mud_length, c.seed, c.dt]
                             + [r[q] * s for q, _, s in QUANTITIES] + [r["wall"]])
     with open(out / "summary.csv", "w", newline="") as f:
         writer = csv.writer(f)
@@ -279,6 +284,8 @@ def main():
     parser.add_argument("--workers", type=int, default=os.cpu_count(), help="local cluster size")
     parser.add_argument("--explicit-soil", action="store_true",
                         help="the subgrade integrated explicitly (solver.explicitSoil)")
+    parser.add_argument("--dt", type=float, default=STEP,
+                        help=f"solver.dt and communication step, s (default {STEP:g})")
     parser.add_argument("--ssp", type=pathlib.Path, default=SSP)
     parser.add_argument("--master", choices=["ssp_run", "libcosim"], default="ssp_run",
                         help="the compiled master that runs the SSP (default ssp_run, built here)")
@@ -296,6 +303,8 @@ def main():
         return
     if args.seeds < 0 or (args.seeds == 0 and not args.smooth):
         parser.error(f"--seeds {args.seeds}: give at least one seed, or 0 with --smooth for the smooth cases alone")
+    if not args.dt > 0:
+        parser.error(f"--dt {args.dt}: give a step above 0 s (the FMUs take 1e-7 to 1e-3 s)")
     if not args.ssp.is_file():
         raise SystemExit(f"{args.ssp} is missing: run `cargo run --release -p fmu_build` first")
 
@@ -312,9 +321,9 @@ def main():
     if args.smooth:
         runs += [(m, s, False, 1) for s in args.speeds for m in args.lengths]
     # The slowest first, so that no worker is left with a long run at the end.
-    cases = sorted((long_case(*run, args.explicit_soil) for run in runs), key=lambda c: c.speed_kmh)
+    cases = sorted((long_case(*run, args.explicit_soil, args.dt) for run in runs), key=lambda c: c.speed_kmh)
     print(f"{len(cases)} runs of {LONG['travel']:g} m, {'explicit' if args.explicit_soil else 'implicit'} soil, "
-          f"{args.workers} workers, {args.master}", flush=True)
+          f"h = {args.dt:g} s, {args.workers} workers, {args.master}", flush=True)
     cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
     client = Client(cluster)
     start = time.perf_counter()

@@ -19,7 +19,7 @@ import numpy as np
 
 from coupling import Case
 from libcosim_run import recorded_run, ssp_values
-from rolling import H, SSP
+from rolling import SSP
 from study import RUN_IN
 from vehicle_figures import LONG
 
@@ -38,11 +38,11 @@ def history(window, section_margin=None):
     case = Case(mud_length=0.0, speed_kmh=250.0, irregularity=False, seed=0, explicit_soil=True,
                 **{**LONG, "window": window})
     speed = case.speed_kmh / 3.6
-    steps = int(round(case.travel / speed / H))
+    steps = int(round(case.travel / speed / case.dt))
     values = ssp_values(case)
     if section_margin is not None:
         values["track.window.sectionMargin"] = section_margin
-    wall, times, signals = recorded_run(SSP, values, [("track", name) for name in SIGNALS], steps)
+    wall, times, signals = recorded_run(SSP, values, [("track", name) for name in SIGNALS], steps, case.dt)
     travelled = times * speed
     return signals, travelled, travelled - case.approach, wall
 

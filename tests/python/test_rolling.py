@@ -5,9 +5,10 @@ against numpy's.
 
 ssp_run passes the outputs 16 times before the first step, libcosim
 twice, stepping with h as a difference of nanosecond time points (1e-4 s
-is 100 000 ns, the same double), so their runs are `run_contact(passes=16
-or 2, place_wheels=False)` to round-off: 1e-9 of each peak, as for
-VehicleTrackContact.ssp in tests/python/test_contact_pair.py."""
+is 100 000 ns, 2e-4 s 200 000 ns, the same doubles), so their runs are
+`run_contact(passes=16 or 2, place_wheels=False)` to round-off: 1e-9 of
+each peak, as for VehicleTrackContact.ssp in
+tests/python/test_contact_pair.py."""
 
 import dataclasses
 import pathlib
@@ -40,12 +41,13 @@ def test_the_static_wheel_load_is_a_quarter_of_the_car():
 
 
 @pytest.mark.parametrize("master, passes", [("ssp_run", 16), ("libcosim", 2)])
-@pytest.mark.parametrize("explicit_soil", [False, True])
-def test_a_compiled_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil, master, passes):
+@pytest.mark.parametrize("explicit_soil, dt", [(False, rolling.STEP), (True, rolling.STEP), (True, 2 * rolling.STEP)])
+def test_a_compiled_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil, dt, master, passes):
     """6.3 m of mud pumping at 250 km/h with irregularity, seed 2, on the
     study's long line and window, the car from 25 m before the section
-    over 35 m (the first 20 m the run-in)."""
-    case = dataclasses.replace(rolling.long_case(6.3, 250.0, True, 2, explicit_soil), approach=25.0, travel=35.0)
+    over 35 m (the first 20 m the run-in), at the study's step and at a
+    step the master is given (`--dt`)."""
+    case = dataclasses.replace(rolling.long_case(6.3, 250.0, True, 2, explicit_soil, dt), approach=25.0, travel=35.0)
     if master == "ssp_run":
         compiled_run.build()
     executable = str(compiled_run.MASTER) if master == "ssp_run" else None
@@ -54,7 +56,7 @@ def test_a_compiled_run_is_the_fmpy_run_of_the_same_case(fmus, explicit_soil, ma
     want = peaks({name: values[1:] for name, values in history.items()}, STATIC, 250.0 / 3.6)
     errors = {q: abs(got[q] - want[q]) / abs(want[q]) for q, _, _ in QUANTITIES}
     worst = max(errors, key=errors.get)
-    print(f"{master}, explicit soil {explicit_soil}: wheel force {got['wheel_force'] / 1e3:.3f} kN, section rail "
+    print(f"{master}, explicit soil {explicit_soil}, h = {dt:g} s: wheel force {got['wheel_force'] / 1e3:.3f} kN, section rail "
           f"{got['rail_displacement'] * 1e3:.4f} mm; worst {worst} {errors[worst]:.2e}")
     assert 60e3 < got["wheel_force"] < 120e3, "a plausible run"
     assert got["rail_displacement"] > 1e-3, "the car passed the section"
@@ -86,9 +88,9 @@ def test_the_runs_file_reads_back_as_written(tmp_path):
     is what the run wrote, but for the round-off of the units' scales
     (a value times its scale and back: 2 ulp)."""
     rng = np.random.default_rng(11)
-    results = [{"case": rolling.long_case(m, kmh, True, seed, False), "wall": rng.uniform(5, 9),
+    results = [{"case": rolling.long_case(m, kmh, True, seed, False, dt), "wall": rng.uniform(5, 9),
                 **{q: rng.uniform(1e-4, 2e5) for q, _, _ in QUANTITIES}}
-               for m in (0.0, 3.15, 6.3) for kmh in (200.0, 350.0) for seed in (1, 2)]
+               for m in (0.0, 3.15, 6.3) for kmh in (200.0, 350.0) for seed, dt in ((1, 1e-4), (2, 5e-5))]
     rolling.write(results, rolling.summarize(results), {q: "n/a" for q in rolling.THRESHOLDS}, tmp_path)
     back = rolling.read_runs(tmp_path / "runs.csv")
     assert len(back) == len(results)
@@ -98,6 +100,7 @@ def test_the_runs_file_reads_back_as_written(tmp_path):
         for q, _, _ in QUANTITIES:
             assert got[q] == pytest.approx(r[q], rel=4.5e-16), q
         assert got["wall"] == r["wall"]
+        assert got["case"].dt == r["case"].dt
 
 
 def test_the_largest_departure_names_the_peak_and_the_run():

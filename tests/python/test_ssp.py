@@ -206,8 +206,9 @@ def test_fmpy_ssp_player_repeats_the_jacobi_coupling(ssp, references):
 
 
 def run_libcosim(ssp):
-    """The SSP as it stands: step and solver.dt from the file, the case as
-    initial values; every signal recorded after each step."""
+    """The SSP as it stands: the step from the file, the case (its
+    solver.dt the file's) as initial values; every signal recorded after
+    each step."""
     execution, index, refs = libcosim_execution(ssp, ssp_values(CASE))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
