@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{e70d98b8-40f6-745e-8e8e-cc9f4280982d}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgrade" guid="{cda17fc0-0cc5-016f-a1a2-769afcd815a7}" description="Slab track on a layered subgrade with a mud-pumping defect (2D finite elements, one rail, 4 wheels): wheel forces in, rail displacements out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgrade" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -21,6 +21,9 @@
       <BaseUnit s="1"/>
     </Unit>
     <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
     <Unit name="N">
@@ -477,6 +480,12 @@
     </ScalarVariable>
     <ScalarVariable name="window.sectionMargin" valueReference="1056" description="Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window&apos;s ends follow the wheels alone (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="60" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.absorbingLength" valueReference="1057" description="Length of the soil&apos;s absorbing layer at each end of the track (or of the moving window), 0 for none: mass-proportional damping rising as the square of the depth into it to boundary.absorbingDamping at the end, which damps the waves the end boundaries reflect. At most a quarter of track.length (of window.length), and at most window.rearMargin and window.frontMargin with window.enabled, so that no wheel enters it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="15" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.absorbingDamping" valueReference="1058" description="Mass-proportional damping coefficient of the absorbing layer at the track&apos;s very ends (see boundary.absorbingLength)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="200" unit="1/s"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.railDivisions" valueReference="2000" description="Rail beam elements per continuum element along the track" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2"/>

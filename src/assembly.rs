@@ -147,6 +147,7 @@ fn for_each_element(
             (&mesh.base, &base_material[..], false),
             (&mesh.soil, &soil_materials[..], true),
         ]);
+    let end_x = [mesh.x[0], mesh.x[mesh.x.len() - 1]];
     for (block, materials, is_soil) in bodies {
         for row in 0..block.rows() - 1 {
             let layer = &materials[block.row_material[row]];
@@ -175,8 +176,13 @@ fn for_each_element(
                     }
                 }
                 let lumped = is_soil && p.explicit_soil;
+                let layer_alpha = if is_soil {
+                    absorbing_alpha(p, end_x, 0.5 * (x0 + x1))
+                } else {
+                    0.0
+                };
                 let e = cache
-                    .get(x1 - x0, z1 - z0, material, lumped, free)
+                    .get(x1 - x0, z1 - z0, material, lumped, free, layer_alpha)
                     .ok_or_else(|| {
                         ModelError::Solver(format!("degenerate element at x = {x0} m, z = {z0} m"))
                     })?;
@@ -289,6 +295,21 @@ fn interface_pair(
             explicit: None,
         });
     }
+}
+
+/// The absorbing layer's mass-proportional damping, 1/s, at `x` m on a
+/// mesh whose ends are at `end_x` m: `p.absorbing_damping` times the
+/// square of the depth into the layer over its length, 0 beyond it. A
+/// quadratic rise reflects less at the layer's start than a step would,
+/// and the end's dashpots take what the layer leaves.
+fn absorbing_alpha(p: &TrackParams, end_x: [f64; 2], x: f64) -> f64 {
+    let length = p.absorbing_length;
+    let depth = length - (x - end_x[0]).min(end_x[1] - x);
+    if length <= 0.0 || depth <= 0.0 {
+        return 0.0;
+    }
+    let share = depth / length;
+    p.absorbing_damping * share * share
 }
 
 /// Dashpots rho c and springs E/t (normal) and G/t (tangential) of a

@@ -73,6 +73,15 @@ pub enum Valid {
         /// Unit of both.
         unit: &'static str,
     },
+    /// [0, `other` / `divisor` = `bound`], m.
+    AtMostShareOf {
+        /// The parameter that bounds it.
+        other: Param,
+        /// Its share: 1 for the whole of it, 4 for a quarter.
+        divisor: f64,
+        /// That share's value, m.
+        bound: f64,
+    },
     /// (0, half the slab length], m.
     HalfSlabLength(f64),
     /// [two slab periods, 5000], m.
@@ -458,6 +467,18 @@ fn describe_valid(valid: &Valid, names: &dyn Names) -> String {
             bound,
             unit: u,
         } => format!("({} = {bound}, inf){}", names.parameter(*other), unit(u)),
+        Valid::AtMostShareOf {
+            other,
+            divisor,
+            bound,
+        } => {
+            let share = if *divisor == 1.0 {
+                String::new()
+            } else {
+                format!(" / {divisor}")
+            };
+            format!("[0, {}{share} = {bound}] m", names.parameter(*other))
+        }
         Valid::HalfSlabLength(half) => {
             format!("(0, {} / 2 = {half}] m", track(TrackParam::SlabLength))
         }

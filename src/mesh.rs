@@ -481,6 +481,8 @@ mod tests {
     fn mesh(edit: impl Fn(&mut TrackParams)) -> (TrackParams, Mesh) {
         let mut p = TrackParams {
             track_length: 30.0,
+            // A short track: no absorbing layer at its ends.
+            absorbing_length: 0.0,
             monitor_x: 12.6,
             mud_pumping: crate::params::MudPumping {
                 start: 12.6,

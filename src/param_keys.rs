@@ -146,6 +146,10 @@ pub enum TrackParam {
     WindowFrontMargin,
     /// `TrackParams::window.section_margin`, m.
     WindowSectionMargin,
+    /// `TrackParams::absorbing_length`, m.
+    BoundaryAbsorbingLength,
+    /// `TrackParams::absorbing_damping`, 1/s.
+    BoundaryAbsorbingDamping,
     /// `TrackParams::explicit_soil`.
     ExplicitSoil,
 }

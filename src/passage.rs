@@ -13,11 +13,14 @@ use crate::vehicle::{VehicleParams, WHEELS};
 
 /// The defaults on a fixed track of `length` m, with the monitoring
 /// section at the centre of the slab nearest its middle (slabs of the
-/// default 5.04 m period) and `mud` m of mud pumping centred on it.
+/// default 5.04 m period), `mud` m of mud pumping centred on it, and the
+/// default absorbing layer, or a quarter of the track where that is
+/// shorter (the longest a track takes).
 pub fn centred_case(length: f64, mud: f64) -> TrackParams {
     let section = 5.04 * (length / 10.08).floor() + 2.52;
     TrackParams {
         track_length: length,
+        absorbing_length: crate::params::DEFAULT_ABSORBING_LENGTH.min(0.25 * length),
         monitor_x: section,
         mud_pumping: MudPumping {
             start: section - 0.5 * mud,

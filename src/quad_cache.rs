@@ -6,7 +6,10 @@
 //! matrices depend on its sides and material alone when computed in the
 //! element's own coordinates (first node at the origin), not on where it
 //! lies. The assembly walks the elements twice (pattern, then values);
-//! both walks read the one computation per shape kept here.
+//! both walks read the one computation per shape kept here. The damping
+//! is not part of a shape: an absorbing layer's varies along the track,
+//! so each element's is formed from the kept mass and stiffness, and its
+//! stable step from the kept highest frequency.
 
 use std::collections::HashMap;
 
@@ -19,10 +22,19 @@ pub struct QuadMatrices {
     pub stiffness: Matrix8,
     /// Mass, kg: consistent, or row-sum lumped for an explicit soil.
     pub mass: Matrix8,
-    /// Rayleigh damping alpha M + beta K, N s/m.
+    /// Damping (alpha + layer alpha) M + beta K, N s/m.
     pub damping: Matrix8,
     /// The element's stable step, s, when it is integrated explicitly.
     pub explicit: Option<f64>,
+}
+
+/// What is kept of one rectangle: its undamped matrices.
+#[derive(Debug, Clone)]
+struct Undamped {
+    stiffness: Matrix8,
+    mass: Matrix8,
+    /// The highest frequency on the free dofs, rad/s, of a lumped element.
+    highest: Option<f64>,
 }
 
 /// What a rectangle's matrices depend on, as bits: its sides, its
@@ -43,7 +55,7 @@ pub struct QuadCache {
     rayleigh: (f64, f64),
     /// The least stable step an explicit element may have, s.
     least_stable: f64,
-    shapes: HashMap<Shape, Option<QuadMatrices>>,
+    shapes: HashMap<Shape, Option<Undamped>>,
 }
 
 impl QuadCache {
@@ -60,8 +72,9 @@ impl QuadCache {
 
     /// The matrices of the rectangle `width` x `height` m (height signed
     /// as the mesh's z runs) of `material`, its mass lumped if `lumped`,
-    /// with free dofs `free` (bit i for dof i); `None` for a degenerate
-    /// one.
+    /// with free dofs `free` (bit i for dof i) and `layer_alpha` 1/s of
+    /// mass-proportional damping over the Rayleigh damping; `None` for a
+    /// degenerate one.
     pub fn get(
         &mut self,
         width: f64,
@@ -69,7 +82,8 @@ impl QuadCache {
         material: &quad::Material,
         lumped: bool,
         free: u8,
-    ) -> Option<&QuadMatrices> {
+        layer_alpha: f64,
+    ) -> Option<QuadMatrices> {
         let shape = Shape {
             sides: [width.to_bits(), height.to_bits()],
             material: [
@@ -82,21 +96,24 @@ impl QuadCache {
             lumped,
             free,
         };
-        let (rayleigh, least_stable) = (self.rayleigh, self.least_stable);
-        self.shapes
+        let undamped = self
+            .shapes
             .entry(shape)
-            .or_insert_with(|| {
-                compute(
-                    width,
-                    height,
-                    material,
-                    lumped,
-                    free,
-                    rayleigh,
-                    least_stable,
-                )
-            })
-            .as_ref()
+            .or_insert_with(|| undamped(width, height, material, lumped, free))
+            .as_ref()?;
+        let (alpha, beta) = (self.rayleigh.0 + layer_alpha, self.rayleigh.1);
+        // Elements too small to be stable at the step stay implicit (at
+        // the defaults, those of the half gaps at the track's ends).
+        let explicit = undamped
+            .highest
+            .map(|omega| stable_step(omega, alpha, beta))
+            .filter(|&stable| stable >= self.least_stable);
+        Some(QuadMatrices {
+            damping: undamped.mass * alpha + undamped.stiffness * beta,
+            stiffness: undamped.stiffness,
+            mass: undamped.mass,
+            explicit,
+        })
     }
 
     /// Distinct rectangles computed so far.
@@ -106,15 +123,13 @@ impl QuadCache {
     }
 }
 
-fn compute(
+fn undamped(
     width: f64,
     height: f64,
     material: &quad::Material,
     lumped: bool,
     free: u8,
-    (alpha, beta): (f64, f64),
-    least_stable: f64,
-) -> Option<QuadMatrices> {
+) -> Option<Undamped> {
     let coords = [[0.0, 0.0], [width, 0.0], [width, height], [0.0, height]];
     let stiffness = quad::stiffness(&coords, material)?;
     let consistent = quad::mass(&coords, material)?;
@@ -123,27 +138,28 @@ fn compute(
     } else {
         consistent
     };
-    // Elements too small to be stable at the step stay implicit (at the
-    // defaults, those of the half gaps at the track's ends).
-    let explicit = lumped
-        .then(|| stable_step(&mass, &stiffness, free, alpha, beta))
-        .filter(|&stable| stable >= least_stable);
-    Some(QuadMatrices {
-        damping: mass * alpha + stiffness * beta,
+    let highest = lumped.then(|| highest_frequency(&mass, &stiffness, free));
+    Some(Undamped {
         stiffness,
         mass,
-        explicit,
+        highest,
     })
 }
 
-/// The largest stable step of an element with the lumped (diagonal) mass
-/// `m` and stiffness `k`, free dofs `free`, if integrated explicitly, s:
-/// 2 (sqrt(1 + xi^2) - xi) / omega for its highest frequency omega on its
-/// free dofs and the Rayleigh ratio xi = alpha / (2 omega) + beta omega / 2
-/// there (central differences with the damping on the predicted
-/// velocity). The mesh's highest frequency is at most the highest of its
-/// elements' (Irons' bound).
-fn stable_step(m: &Matrix8, k: &Matrix8, free: u8, alpha: f64, beta: f64) -> f64 {
+/// The largest stable step, s, of an element integrated explicitly whose
+/// highest frequency is `omega` rad/s: 2 (sqrt(1 + xi^2) - xi) / omega
+/// for the ratio xi = alpha / (2 omega) + beta omega / 2 of its damping
+/// alpha M + beta K there (central differences with the damping on the
+/// predicted velocity). The mesh's highest frequency is at most the
+/// highest of its elements' (Irons' bound).
+fn stable_step(omega: f64, alpha: f64, beta: f64) -> f64 {
+    let xi = alpha / (2.0 * omega) + 0.5 * beta * omega;
+    2.0 * ((1.0 + xi * xi).sqrt() - xi) / omega
+}
+
+/// The highest frequency, rad/s, of an element with the lumped
+/// (diagonal) mass `m` and stiffness `k` on its free dofs `free`.
+fn highest_frequency(m: &Matrix8, k: &Matrix8, free: u8) -> f64 {
     // The fixed dofs' rows and columns zeroed: their eigenvalues are 0,
     // the rest those of the free block.
     let is_free = |i: usize| free & (1 << i) != 0;
@@ -154,13 +170,11 @@ fn stable_step(m: &Matrix8, k: &Matrix8, free: u8, alpha: f64, beta: f64) -> f64
             0.0
         }
     });
-    let highest = scaled
+    scaled
         .symmetric_eigenvalues()
         .iter()
-        .fold(0.0f64, |h, &l| h.max(l));
-    let omega = highest.sqrt();
-    let xi = alpha / (2.0 * omega) + 0.5 * beta * omega;
-    2.0 * ((1.0 + xi * xi).sqrt() - xi) / omega
+        .fold(0.0f64, |h, &l| h.max(l))
+        .sqrt()
 }
 
 #[cfg(test)]
@@ -183,7 +197,7 @@ mod tests {
     fn a_rectangle_has_the_matrices_of_its_sides_wherever_it_lies() {
         let mut cache = QuadCache::new((0.5, 1e-4), 1e-4);
         let (w, h) = (0.63, 0.25);
-        let local = cache.get(w, h, &soil(), false, 0xff).unwrap().clone();
+        let local = cache.get(w, h, &soil(), false, 0xff, 0.0).unwrap();
         let (x0, z0) = (250.47, -1.35);
         let placed = [[x0, z0], [x0 + w, z0], [x0 + w, z0 + h], [x0, z0 + h]];
         let k = quad::stiffness(&placed, &soil()).unwrap();
@@ -193,10 +207,10 @@ mod tests {
         let scale = k.amax();
         assert!((local.stiffness - k).amax() <= 1e-12 * scale);
         assert_eq!(cache.len(), 1);
-        cache.get(w, h, &soil(), false, 0xff).unwrap();
+        cache.get(w, h, &soil(), false, 0xff, 0.0).unwrap();
         assert_eq!(cache.len(), 1, "the same shape is computed once");
-        cache.get(w, h, &soil(), true, 0xff).unwrap();
-        cache.get(w, h, &soil(), true, 0x0f).unwrap();
+        cache.get(w, h, &soil(), true, 0xff, 0.0).unwrap();
+        cache.get(w, h, &soil(), true, 0x0f, 0.0).unwrap();
         assert_eq!(
             cache.len(),
             3,
@@ -211,24 +225,24 @@ mod tests {
         let (w, h) = (0.63, 0.25);
         let mut cache = QuadCache::new((0.5, 1e-4), 0.0);
         let all = cache
-            .get(w, h, &soil(), true, 0xff)
+            .get(w, h, &soil(), true, 0xff, 0.0)
             .unwrap()
             .explicit
             .unwrap();
         let top_free = cache
-            .get(w, h, &soil(), true, 0x0f)
+            .get(w, h, &soil(), true, 0x0f, 0.0)
             .unwrap()
             .explicit
             .unwrap();
         assert!(top_free >= all);
         let mut strict = QuadCache::new((0.5, 1e-4), 2.0 * all);
         assert!(strict
-            .get(w, h, &soil(), true, 0xff)
+            .get(w, h, &soil(), true, 0xff, 0.0)
             .unwrap()
             .explicit
             .is_none());
         assert!(strict
-            .get(w, h, &soil(), false, 0xff)
+            .get(w, h, &soil(), false, 0xff, 0.0)
             .unwrap()
             .explicit
             .is_none());
@@ -237,6 +251,6 @@ mod tests {
     #[test]
     fn a_degenerate_rectangle_has_no_matrices() {
         let mut cache = QuadCache::new((0.5, 1e-4), 1e-4);
-        assert!(cache.get(0.0, 0.25, &soil(), false, 0xff).is_none());
+        assert!(cache.get(0.0, 0.25, &soil(), false, 0xff, 0.0).is_none());
     }
 }

@@ -15,6 +15,8 @@ const RIGID: f64 = 1.0e4;
 fn rigid_track(spacing: f64, fastener_k: f64) -> TrackParams {
     let mut p = TrackParams {
         track_length: 40.32,
+        // A short track: no absorbing layer at its ends.
+        absorbing_length: 0.0,
         monitor_x: 20.16 + 2.52,
         mud_pumping: MudPumping {
             start: 20.16,

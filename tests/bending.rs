@@ -15,6 +15,8 @@ use track_subgrade::TrackParams;
 fn strip_deflection(plate_rows: i32) -> (f64, f64) {
     let p = TrackParams {
         track_length: 30.0,
+        // A short track: no absorbing layer at its ends.
+        absorbing_length: 0.0,
         monitor_x: 12.6,
         mud_pumping: MudPumping {
             start: 12.6,

@@ -19,6 +19,8 @@ fn winkler_track(mass_scale: f64) -> TrackParams {
     let spacing = 0.1575;
     let mut p = TrackParams {
         track_length: 40.32,
+        // A short track: no absorbing layer at its ends.
+        absorbing_length: 0.0,
         monitor_x: 20.16 + 2.52,
         mud_pumping: MudPumping {
             start: 20.16,
@@ -113,6 +115,8 @@ fn moving_load_reaches_the_winkler_steady_state() {
 fn simply_supported_rail_matches_frybas_series() {
     let mut p = TrackParams {
         track_length: 10.08,
+        // A short track: no absorbing layer at its ends.
+        absorbing_length: 0.0,
         monitor_x: 2.52,
         mud_pumping: MudPumping {
             start: 0.0,

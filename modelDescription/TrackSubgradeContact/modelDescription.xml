@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{db87e7cd-a41b-a33e-a84b-1930f920bfc3}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackSubgradeContact" guid="{32a75cd6-9b89-ecab-c40c-d5b6b0e2cf65}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -21,6 +21,9 @@
       <BaseUnit s="1"/>
     </Unit>
     <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
     <Unit name="N">
@@ -468,6 +471,12 @@
     </ScalarVariable>
     <ScalarVariable name="window.sectionMargin" valueReference="1056" description="Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window&apos;s ends follow the wheels alone (with window.enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real start="60" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.absorbingLength" valueReference="1057" description="Length of the soil&apos;s absorbing layer at each end of the track (or of the moving window), 0 for none: mass-proportional damping rising as the square of the depth into it to boundary.absorbingDamping at the end, which damps the waves the end boundaries reflect. At most a quarter of track.length (of window.length), and at most window.rearMargin and window.frontMargin with window.enabled, so that no wheel enters it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="15" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary.absorbingDamping" valueReference="1058" description="Mass-proportional damping coefficient of the absorbing layer at the track&apos;s very ends (see boundary.absorbingLength)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="200" unit="1/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.radius" valueReference="1900" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of the contact (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.43" unit="m"/>

@@ -34,6 +34,9 @@ pub const MAX_SOIL_ROWS: usize = 500_000;
 /// --release --bin soil_convergence`, docs/verification.md).
 pub const DEFAULT_SOIL_MAX_HEIGHT: f64 = 100.0;
 
+/// Default [`TrackParams::absorbing_length`], m.
+pub const DEFAULT_ABSORBING_LENGTH: f64 = 15.0;
+
 pub use features::{CaLoss, Features, Knot, Located, Origin, ProfilePoint, RailDip};
 pub use mud_pumping::MudPumping;
 pub use table::*;
@@ -137,6 +140,16 @@ pub struct TrackParams {
     pub damping_f2: f64,
     /// Virtual depth of the Kelvin-Voigt boundary springs (E/t), m.
     pub boundary_depth: f64,
+    /// Length of the soil's absorbing layer at each end of the track (of
+    /// a window, at each of its ends), m; 0 for none. Its elements carry
+    /// mass-proportional damping over the Rayleigh damping, rising from 0
+    /// as the square of the depth into the layer to
+    /// [`TrackParams::absorbing_damping`] at the end, so that the waves
+    /// the spring-dashpot ends reflect are damped before they come back.
+    pub absorbing_length: f64,
+    /// Mass-proportional damping coefficient of the absorbing layer at
+    /// the track's ends, 1/s.
+    pub absorbing_damping: f64,
     /// Bottom boundary: false = fixed bedrock, true = spring-dashpot.
     pub bottom_absorbing: bool,
     /// Whether the rail is pinned at the track's start and end (the
@@ -244,6 +257,8 @@ impl Default for TrackParams {
             damping_f1: 5.0,
             damping_f2: 200.0,
             boundary_depth: 10.0,
+            absorbing_length: DEFAULT_ABSORBING_LENGTH,
+            absorbing_damping: 200.0,
             bottom_absorbing: false,
             rail_ends_pinned: [true; 2],
             element_length: 0.63,
@@ -363,6 +378,7 @@ impl TrackParams {
             ));
         }
         self.validate_relations()?;
+        self.validate_absorbing_layer(TrackParam::TrackLength, self.track_length)?;
         self.validate_size()
     }
 
@@ -381,6 +397,43 @@ impl TrackParams {
                 self.window.length,
                 Valid::TwoSlabPeriods(shortest),
             );
+        }
+        self.validate_absorbing_layer(TrackParam::WindowLength, self.window.length)?;
+        // No wheel enters a window's layer: a window moves before a wheel
+        // comes nearer its end than a margin.
+        for (margin, value) in [
+            (TrackParam::WindowRearMargin, self.window.rear_margin),
+            (TrackParam::WindowFrontMargin, self.window.front_margin),
+        ] {
+            if self.absorbing_length > value {
+                return fail(
+                    TrackParam::BoundaryAbsorbingLength,
+                    self.absorbing_length,
+                    Valid::AtMostShareOf {
+                        other: crate::error::Param::Track(margin),
+                        divisor: 1.0,
+                        bound: value,
+                    },
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// The absorbing layers at the two ends of a track `length` m long
+    /// (the parameter `of`) leave at least its middle half undamped.
+    fn validate_absorbing_layer(&self, of: TrackParam, length: f64) -> Result<(), ModelError> {
+        let bound = 0.25 * length;
+        if self.absorbing_length > bound {
+            return Err(ModelError::track(
+                TrackParam::BoundaryAbsorbingLength,
+                self.absorbing_length,
+                Valid::AtMostShareOf {
+                    other: crate::error::Param::Track(of),
+                    divisor: 4.0,
+                    bound,
+                },
+            ));
         }
         Ok(())
     }

@@ -107,6 +107,10 @@ pub const REAL_PARAMETERS: &[RealParameter<TrackParams, TrackParam>] = &[
     real!(WindowFrontMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.front_margin),
     real!(SoilMaxHeight, "m", Range::open_above(0.01, true), soil_max_height),
     real!(WindowSectionMargin, "m", Range::closed(0.0, MAX_TRACK_LENGTH), window.section_margin),
+    real!(BoundaryAbsorbingLength, "m", Range::closed(0.0, MAX_TRACK_LENGTH), absorbing_length),
+    // A bound of its own: at 1e6 1/s the layer's damping ratio is above
+    // 1 up to 80 kHz, beyond anything a step resolves.
+    real!(BoundaryAbsorbingDamping, "1/s", Range::closed(0.0, 1e6), absorbing_damping),
 ];
 
 /// All Integer parameters.

@@ -60,6 +60,7 @@ pub const UNITS: &[Unit] = &[
     unit("m4", 0, 4, 0),
     unit("s", 0, 0, 1),
     unit("Hz", 0, 0, -1),
+    unit("1/s", 0, 0, -1),
     unit("N", 1, 1, -2),
     unit("N/m", 1, 0, -2),
     unit("m/N", -1, 0, 2),

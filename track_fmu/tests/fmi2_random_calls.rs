@@ -56,6 +56,9 @@ const CALLS: usize = 40;
 fn small_track(host: &Host) {
     for (name, value) in [
         ("track.length", 20.16),
+        // A quarter of the shortest track picked below: the longest
+        // absorbing layer both lengths take.
+        ("boundary.absorbingLength", 2.52),
         ("monitor.x", 7.56),
         ("mudPumping.start", 6.0),
     ] {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TrackSubgradeContact" instantiationToken="{db87e7cd-a41b-a33e-a84b-1930f920bfc3}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TrackSubgradeContact" instantiationToken="{32a75cd6-9b89-ecab-c40c-d5b6b0e2cf65}" description="Slab track on a layered subgrade with a mud-pumping defect and the Hertz wheel-rail contact inside (2D finite elements, one rail, 4 wheels): wheel displacements in, wheel-rail forces out" version="0.1.0" generationTool="fmu_build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TrackSubgradeContact" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -21,6 +21,9 @@
       <BaseUnit s="1"/>
     </Unit>
     <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
     <Unit name="N">
@@ -196,6 +199,8 @@
     <Float64 name="window.frontMargin" valueReference="1054" description="Track the moving window keeps ahead of the foremost loaded wheel; the window moves when a wheel comes closer to its end (with window.enabled)" causality="parameter" variability="fixed" initial="exact" unit="m" start="30"/>
     <Float64 name="mesh.soilMaxHeight" valueReference="1055" description="Largest height of a subgrade element row: rows the growth ratio would make taller are this tall. The default caps none of the default rows, whose intact-track subgrade velocity is 6 % high against a mesh finer everywhere; 0.3 m brings every dynamic peak&apos;s part below 100 Hz within 1.1 % of it, at 2.5 times the cost per step" causality="parameter" variability="fixed" initial="exact" unit="m" start="100"/>
     <Float64 name="window.sectionMargin" valueReference="1056" description="Track the moving window keeps either side of a monitoring section while the wheels pass it: from when the section comes within window.frontMargin of the end of the window the wheels alone would get until that window starts past it, so that no window end, and no transient a move starts there, comes nearer; 0 lets the window&apos;s ends follow the wheels alone (with window.enabled)" causality="parameter" variability="fixed" initial="exact" unit="m" start="60"/>
+    <Float64 name="boundary.absorbingLength" valueReference="1057" description="Length of the soil&apos;s absorbing layer at each end of the track (or of the moving window), 0 for none: mass-proportional damping rising as the square of the depth into it to boundary.absorbingDamping at the end, which damps the waves the end boundaries reflect. At most a quarter of track.length (of window.length), and at most window.rearMargin and window.frontMargin with window.enabled, so that no wheel enters it" causality="parameter" variability="fixed" initial="exact" unit="m" start="15"/>
+    <Float64 name="boundary.absorbingDamping" valueReference="1058" description="Mass-proportional damping coefficient of the absorbing layer at the track&apos;s very ends (see boundary.absorbingLength)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="200"/>
     <Float64 name="wheel.radius" valueReference="1900" description="Wheel radius, sets the Hertz coefficient G = 4.57e-8 R^-0.149 m/N^(2/3) of the contact (assumed, not in the paper)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.43"/>
     <Float64 name="wheel.flat.length" valueReference="1901" description="Length along the tread of every wheel flat, (0, 0.5] m: a rounded flat lowers the wheel&apos;s contact point by 0.5 depth (1 - cos(2 pi s / length)) at s m past its leading edge" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
     <Float64 name="wheel.flat.x" valueReference="1902" description="Position of a wheel with a flat when the flat&apos;s centre is on the rail; it is there again every wheel circumference (2 pi times the wheel radius) before and after" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>

@@ -25,8 +25,10 @@ use track_subgrade::params::{
 
 /// The shortest valid track, so that one case costs about a millisecond;
 /// wheel 1 stands loaded on the first slab.
-const TINY_TRACK: [(&str, f64); 5] = [
+const TINY_TRACK: [(&str, f64); 6] = [
     ("track.length", 10.08),
+    // The longest layer the tiny track takes: a quarter of it.
+    ("boundary.absorbingLength", 2.52),
     ("mudPumping.start", 5.0),
     ("monitor.x", 2.52),
     ("wheel[1].x", 3.0),
@@ -269,6 +271,7 @@ pub fn parameter_set(data: &[u8]) -> bool {
     tiny_track(&i);
     let mut params = TrackParams {
         track_length: 10.08,
+        absorbing_length: 2.52,
         mud_pumping: MudPumping {
             start: 5.0,
             ..TrackParams::default().mud_pumping
