@@ -31,8 +31,9 @@ VEHICLE_FMU = os.environ.get("VEHICLE_FMU", str(ROOT / "target" / "fmu" / "Vehic
 CYCLES = int(os.environ.get("FMU_LEAK_CYCLES", "200"))
 STEPS, H = 5, 1e-4
 # The shortest valid track (two slab periods) keeps a lifetime at about a
-# millisecond; the wheel stands on the first slab.
-TINY_TRACK = {"track.length": 10.08, "mudPumping.start": 5.0, "monitor.x": 2.52,
+# millisecond; the wheel stands on the first slab. Its absorbing layers
+# are the longest it takes, a quarter of it.
+TINY_TRACK = {"track.length": 10.08, "boundary.absorbingLength": 2.52, "mudPumping.start": 5.0, "monitor.x": 2.52,
               "wheel[1].x": 3.0, "wheel[1].F": 68_700.0}
 
 
