@@ -13,7 +13,7 @@
 //! build before them), so this fails where the layers do nothing.
 
 use track_subgrade::params::MudPumping;
-use track_subgrade::passage::{raise_peaks, static_wheels};
+use track_subgrade::passage::{raise_peaks, static_wheels, PASSAGE_PEAKS};
 use track_subgrade::vehicle::VehicleParams;
 use track_subgrade::{TrackModel, TrackParams};
 
@@ -67,15 +67,7 @@ fn the_section_does_not_see_where_the_track_ends() {
     let length = TrackParams::default().absorbing_length;
     let short = passage(track(302.4, length));
     let long = passage(track(403.2, length));
-    let names = [
-        "rail z",
-        "slab z",
-        "base z",
-        "slab a",
-        "base a",
-        "subgrade a",
-    ];
-    for (k, name) in names.iter().enumerate() {
+    for (k, name) in PASSAGE_PEAKS.iter().enumerate() {
         let departure = (long[k] / short[k] - 1.0).abs();
         println!(
             "{name}: {:.6e} lengthened by 100.8 m, {:.3} %",
