@@ -591,4 +591,51 @@ mod tests {
         // At full support the base bends over about a third of a metre.
         assert!((with(1.0) - 0.348).abs() < 1e-3, "{}", with(1.0));
     }
+
+    /// A layer over a quarter of the track, or on a line over a quarter
+    /// of the window or over a margin, is refused, the bound named.
+    #[test]
+    fn an_absorbing_layer_longer_than_its_track_allows_is_refused() {
+        let message = |result: Result<(), ModelError>| {
+            result
+                .expect_err("refused")
+                .describe(&crate::error::RustNames)
+        };
+        let fixed = TrackParams {
+            track_length: 40.32,
+            monitor_x: 12.6,
+            mud_pumping: MudPumping {
+                start: 12.6,
+                ..TrackParams::default().mud_pumping
+            },
+            ..TrackParams::default()
+        };
+        assert_eq!(
+            message(fixed.validate()),
+            "parameter BoundaryAbsorbingLength = 1.5e1 is outside its valid range \
+             [0, TrackLength / 4 = 10.08] m"
+        );
+        let quarter = TrackParams {
+            absorbing_length: 10.08,
+            ..fixed
+        };
+        assert!(quarter.validate().is_ok());
+        let mut line = TrackParams {
+            window_enabled: true,
+            ..TrackParams::default()
+        };
+        line.window.front_margin = 12.0;
+        assert_eq!(
+            message(line.validate_as_line()),
+            "parameter BoundaryAbsorbingLength = 1.5e1 is outside its valid range \
+             [0, WindowFrontMargin = 12] m"
+        );
+        line.window.front_margin = 30.0;
+        line.window.length = 50.4;
+        assert_eq!(
+            message(line.validate_as_line()),
+            "parameter BoundaryAbsorbingLength = 1.5e1 is outside its valid range \
+             [0, WindowLength / 4 = 12.6] m"
+        );
+    }
 }
