@@ -602,13 +602,8 @@ mod tests {
                 .describe(&crate::error::RustNames)
         };
         let fixed = TrackParams {
-            track_length: 40.32,
-            monitor_x: 12.6,
-            mud_pumping: MudPumping {
-                start: 12.6,
-                ..TrackParams::default().mud_pumping
-            },
-            ..TrackParams::default()
+            absorbing_length: DEFAULT_ABSORBING_LENGTH,
+            ..crate::passage::centred_case(40.32, 0.0)
         };
         assert_eq!(
             message(fixed.validate()),
